@@ -83,6 +83,10 @@ importers:
       snappyjs:
         specifier: ^0.7.0
         version: 0.7.0
+    devDependencies:
+      fflate:
+        specifier: ^0.8.2
+        version: 0.8.4
 
   packages/grid:
     dependencies:

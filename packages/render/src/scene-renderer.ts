@@ -1,0 +1,74 @@
+/**
+ * The contract every renderer (impostor spheres, grid ray casting on WebGL2 and WebGL1, polygon
+ * baseline) fulfils, so the Viewer can switch between them without knowing their internals.
+ * Each renderer owns its canvas because a canvas can hold only one kind of context.
+ */
+export type RendererKind = 'impostor' | 'grid' | 'grid-webgl1' | 'polygon';
+
+export interface InstanceGroupData {
+  /** First atom of the group in the scene arrays. */
+  start: number;
+  /** Number of atoms in the group. */
+  count: number;
+  /** 12 floats per operator: a row-major 3×4 affine matrix [r00 r01 r02 t0 r10 r11 r12 t1 r20 r21 r22 t2]. */
+  operators: Float32Array;
+}
+
+export interface GridData {
+  dims: [number, number, number];
+  origin: [number, number, number];
+  cellSize: [number, number, number];
+  /** Two u32 per cell (x fastest, then y, then z): start into atomIndices, count. */
+  cells: Uint32Array;
+  atomIndices: Uint32Array;
+}
+
+export interface SceneData {
+  atomCount: number;
+  /** Quantization box in Å: position = bboxMin + q / 65535 * (bboxMax - bboxMin). */
+  bboxMin: [number, number, number];
+  bboxMax: [number, number, number];
+  /** 3 × u16 per atom. */
+  positions: Uint16Array;
+  /** Radius per atom in Å. */
+  radii: Float32Array;
+  /** RGBA, 4 bytes per atom. */
+  colors: Uint8Array;
+  groups: InstanceGroupData[];
+  /** Present for the grid renderers (server- or client-built). */
+  grid?: GridData;
+}
+
+/** Camera state handed to a renderer each frame. Matrices are column-major (WebGL convention). */
+export interface ViewState {
+  view: Float32Array;
+  projection: Float32Array;
+  /** Inverse of view: camera-to-world. */
+  viewInverse: Float32Array;
+  /** Camera position in world space. */
+  eye: [number, number, number];
+  width: number;
+  height: number;
+  /** Direction towards the light, in view space (normalized). */
+  lightDirView: [number, number, number];
+  /** Perspective (true) or orthographic (false). */
+  perspective: boolean;
+  near: number;
+  far: number;
+}
+
+export interface DrawResult {
+  atomsDrawn: number;
+}
+
+export interface SceneRenderer {
+  readonly kind: RendererKind;
+  readonly canvas: HTMLCanvasElement;
+  /** Upload the scene once; throws an Error with a clear message if the scene cannot be shown (too large for this renderer, missing grid...). */
+  setScene(scene: SceneData): void;
+  setColors(colors: Uint8Array): void;
+  draw(view: ViewState): DrawResult;
+  /** Resize the drawing buffer (CSS pixels × devicePixelRatio handled by the Viewer). */
+  resize(width: number, height: number): void;
+  dispose(): void;
+}
