@@ -1,0 +1,24 @@
+/**
+ * Starts the real server (built app + API) and a loopback PDB mirror once for the whole suite.
+ * The URL reaches the tests through VIZSTREAM_E2E_URL.
+ */
+import { join } from 'node:path';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { hasSharedData, repoRoot, sharedData, startMirror, startServer } from './server-process.ts';
+import { MIRROR_CIF, MIRROR_ID } from './fixtures-inline.ts';
+
+export default async function globalSetup(): Promise<() => Promise<void>> {
+  const mirrorDir = mkdtempSync(join(tmpdir(), 'vz-mirror-'));
+  writeFileSync(join(mirrorDir, `${MIRROR_ID}.cif`), MIRROR_CIF);
+  const mirror = await startMirror(mirrorDir);
+  const roots = [join(repoRoot, 'fixtures', 'structures')];
+  if (hasSharedData) roots.push(join(sharedData, 'structures'));
+  else console.warn(`e2e: ${sharedData} is absent; tests that need the shared structures are skipped`);
+  const server = await startServer(roots, { VIZSTREAM_PDB_MIRROR: mirror.url });
+  process.env.VIZSTREAM_E2E_URL = server.url;
+  return async () => {
+    await server.stop();
+    await new Promise<void>((ok) => mirror.server.close(() => ok()));
+  };
+}

@@ -1,0 +1,67 @@
+/**
+ * Static molecules end to end: the real server, the built app, real Chromium (SwiftShader WebGL2).
+ * Every check reads the pixels the user sees and compares them with a CPU reference computed
+ * from the page's own camera and the server's own payload.
+ */
+import { expect, test } from '@playwright/test';
+import { coverageMask } from './analytic.ts';
+import { hasSharedData } from './server-process.ts';
+import {
+  canvasImage, foreground, fraction, imageDifference, intersectionOverUnion, openView, pageCamera,
+  serverSpheres, structureId,
+} from './page-helpers.ts';
+
+test('the default page shows the shipped protein as ray-cast spheres', async ({ page }) => {
+  await openView(page, {});
+  const stats = await page.evaluate(() => window.vizstream.stats());
+  expect(stats.renderer).toBe('impostor');
+  expect(stats.atomsDrawn).toBeGreaterThan(500);
+  expect(stats.frames).toBeGreaterThan(0);
+  const img = await canvasImage(page);
+  const fg = fraction(foreground(img));
+  expect(fg, 'share of the canvas covered by the molecule').toBeGreaterThan(0.05);
+  expect(fg).toBeLessThan(0.95);
+});
+
+test.describe('real structures', () => {
+  test.skip(!hasSharedData, '../shared/data is absent: real-structure frame checks skipped');
+
+  test('4E43: covered pixels match the projected spheres for every renderer, and the renderers agree', async ({ page }) => {
+    const id = await structureId('4E43.pdb');
+    await openView(page, { structure: id, assembly: '0', renderer: 'impostor', color: 'element' });
+    const impostor = await canvasImage(page);
+    const cam = await pageCamera(page, impostor);
+    const expected = coverageMask(cam, await serverSpheres(id, '0'));
+    const iou = intersectionOverUnion(foreground(impostor), expected);
+    expect(iou, 'impostor coverage against the projected spheres').toBeGreaterThan(0.97);
+    expect((await page.evaluate(() => window.vizstream.stats())).atomsDrawn).toBe(1877);
+
+    const camera = await page.evaluate(() => window.vizstream.camera());
+    for (const kind of ['grid', 'grid-webgl1'] as const) {
+      await page.evaluate((k) => window.vizstream.setRenderer(k), kind);
+      await page.evaluate((c) => window.vizstream.setCamera(c!), camera);
+      const img = await canvasImage(page);
+      expect(intersectionOverUnion(foreground(img), expected), `${kind} coverage`).toBeGreaterThan(0.97);
+      const diff = imageDifference(img, impostor);
+      expect(diff.mean, `${kind} vs impostor mean difference`).toBeLessThan(4);
+      expect(diff.bigShare, `${kind} vs impostor share of strongly different pixels`).toBeLessThan(0.02);
+    }
+
+    await page.evaluate(() => window.vizstream.setRenderer('polygon'));
+    await page.evaluate((c) => window.vizstream.setCamera(c!), camera);
+    const poly = await canvasImage(page);
+    expect(intersectionOverUnion(foreground(poly), expected), 'polygon baseline coverage').toBeGreaterThan(0.9);
+  });
+
+  test('3J6R assembly 1: 60 operators, 1,032,840 atoms drawn as instances and covering their projection', async ({ page }) => {
+    test.setTimeout(300_000);
+    const id = await structureId('3J6R.pdb');
+    await openView(page, { structure: id, assembly: '1', renderer: 'impostor' });
+    const stats = await page.evaluate(() => window.vizstream.stats());
+    // The fitted view shows the whole capsid: no operator is culled.
+    expect(stats.atomsDrawn).toBe(1_032_840);
+    const img = await canvasImage(page);
+    const expected = coverageMask(await pageCamera(page, img), await serverSpheres(id, '1'));
+    expect(intersectionOverUnion(foreground(img), expected)).toBeGreaterThan(0.97);
+  });
+});
