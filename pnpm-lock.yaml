@@ -23,6 +23,9 @@ importers:
       '@types/ws':
         specifier: ^8.18.2
         version: 8.18.2
+      '@vizstream/codec':
+        specifier: workspace:*
+        version: link:packages/codec
       fast-check:
         specifier: ^4.11.0
         version: 4.11.0

@@ -1,0 +1,134 @@
+/**
+ * Position quantization: each coordinate becomes an unsigned 16-bit integer relative to an
+ * axis-aligned box.
+ *
+ *   Float32[] x, y, z (Å) -> Uint16[] interleaved xyz        q = round((v - min) / step)
+ *   step = (max - min) / 65535 per axis
+ *
+ * Decoding is v' = min + q · step, so |v - v'| <= step / 2 for every v inside the box (values
+ * outside the box are clamped to it; NaN becomes 0, i.e. `min`). The Float32 output of
+ * `dequantizePositions` adds at most half a float32 ulp of v (|v|·2^-24) on top of that.
+ * An axis with zero (or negative / non-finite) extent is degenerate: its step is 0, every value
+ * quantizes to 0 and decodes to `min` exactly.
+ */
+
+export type Vec3 = [number, number, number];
+type Vec3Like = ArrayLike<number>;
+
+/** Largest u16 quantization level. */
+export const U16_LEVELS = 65535;
+
+function extent(bboxMin: Vec3Like, bboxMax: Vec3Like, axis: number): number {
+  const e = bboxMax[axis]! - bboxMin[axis]!;
+  return Number.isFinite(e) && e > 0 ? e : 0;
+}
+
+/** Per-axis quantization step of a box with `levels` (default 65535) intervals: (max - min) / levels; 0 for a degenerate axis. */
+export function quantizationStep(bboxMin: Vec3Like, bboxMax: Vec3Like, levels = U16_LEVELS): Vec3 {
+  return [extent(bboxMin, bboxMax, 0) / levels, extent(bboxMin, bboxMax, 1) / levels, extent(bboxMin, bboxMax, 2) / levels];
+}
+
+/** The error bound of u16 quantization as a function of the box: step / 2 per axis (Å). */
+export function quantizationError(bboxMin: Vec3Like, bboxMax: Vec3Like): Vec3 {
+  const s = quantizationStep(bboxMin, bboxMax);
+  return [s[0] / 2, s[1] / 2, s[2] / 2];
+}
+
+/** Axis-aligned bounding box of coordinate arrays (NaN ignored); [0,0,0] for no atoms. */
+export function boundingBox(x: ArrayLike<number>, y: ArrayLike<number>, z: ArrayLike<number>): { min: Vec3; max: Vec3 } {
+  const min: Vec3 = [Infinity, Infinity, Infinity];
+  const max: Vec3 = [-Infinity, -Infinity, -Infinity];
+  const axes = [x, y, z];
+  for (let a = 0; a < 3; a++) {
+    const v = axes[a]!;
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (let i = 0; i < v.length; i++) {
+      const c = v[i]!;
+      if (c < lo) lo = c;
+      if (c > hi) hi = c;
+    }
+    min[a] = lo;
+    max[a] = hi;
+  }
+  for (let a = 0; a < 3; a++) if (!(min[a]! <= max[a]!)) min[a] = max[a] = 0;
+  return { min, max };
+}
+
+function scales(bboxMin: Vec3Like, bboxMax: Vec3Like): Vec3 {
+  const s: Vec3 = [0, 0, 0];
+  for (let a = 0; a < 3; a++) {
+    const e = extent(bboxMin, bboxMax, a);
+    s[a] = e > 0 ? U16_LEVELS / e : 0;
+  }
+  return s;
+}
+
+/**
+ * Float32[] x, y, z -> Uint16[] interleaved (x0 y0 z0 x1 ...), 3 per atom.
+ * `out` (length >= 3n) is filled when given, otherwise allocated.
+ */
+export function quantizePositions(
+  x: ArrayLike<number>,
+  y: ArrayLike<number>,
+  z: ArrayLike<number>,
+  bboxMin: Vec3Like,
+  bboxMax: Vec3Like,
+  out?: Uint16Array,
+): Uint16Array {
+  const n = x.length;
+  if (y.length !== n || z.length !== n) throw new RangeError('quantizePositions: x, y, z lengths differ');
+  const q = out ?? new Uint16Array(3 * n);
+  if (q.length < 3 * n) throw new RangeError('quantizePositions: out is too short');
+  const [sx, sy, sz] = scales(bboxMin, bboxMax);
+  const mx = bboxMin[0]!;
+  const my = bboxMin[1]!;
+  const mz = bboxMin[2]!;
+  for (let i = 0, j = 0; i < n; i++, j += 3) {
+    q[j] = clampRound((x[i]! - mx) * sx);
+    q[j + 1] = clampRound((y[i]! - my) * sy);
+    q[j + 2] = clampRound((z[i]! - mz) * sz);
+  }
+  return q;
+}
+
+/** Float32[] interleaved xyz -> Uint16[] interleaved xyz (same as quantizePositions for packed input). */
+export function quantizeInterleaved(xyz: ArrayLike<number>, bboxMin: Vec3Like, bboxMax: Vec3Like, out?: Uint16Array): Uint16Array {
+  if (xyz.length % 3 !== 0) throw new RangeError('quantizeInterleaved: length is not a multiple of 3');
+  const q = out ?? new Uint16Array(xyz.length);
+  if (q.length < xyz.length) throw new RangeError('quantizeInterleaved: out is too short');
+  const [sx, sy, sz] = scales(bboxMin, bboxMax);
+  const mx = bboxMin[0]!;
+  const my = bboxMin[1]!;
+  const mz = bboxMin[2]!;
+  for (let j = 0; j < xyz.length; j += 3) {
+    q[j] = clampRound((xyz[j]! - mx) * sx);
+    q[j + 1] = clampRound((xyz[j + 1]! - my) * sy);
+    q[j + 2] = clampRound((xyz[j + 2]! - mz) * sz);
+  }
+  return q;
+}
+
+function clampRound(t: number): number {
+  // t >= 0 for values inside the box; NaN fails both comparisons and yields 0.
+  if (!(t > 0)) return 0;
+  if (t >= U16_LEVELS) return U16_LEVELS;
+  return Math.round(t);
+}
+
+/** Uint16[] interleaved xyz -> Float32[] interleaved xyz (Å): min + q · step. */
+export function dequantizePositions(q: ArrayLike<number>, bboxMin: Vec3Like, bboxMax: Vec3Like, out?: Float32Array): Float32Array {
+  if (q.length % 3 !== 0) throw new RangeError('dequantizePositions: length is not a multiple of 3');
+  const v = out ?? new Float32Array(q.length);
+  if (v.length < q.length) throw new RangeError('dequantizePositions: out is too short');
+  const [sx, sy, sz] = quantizationStep(bboxMin, bboxMax);
+  const mx = bboxMin[0]!;
+  const my = bboxMin[1]!;
+  const mz = bboxMin[2]!;
+  for (let j = 0; j < q.length; j += 3) {
+    v[j] = mx + q[j]! * sx;
+    v[j + 1] = my + q[j + 1]! * sy;
+    v[j + 2] = mz + q[j + 2]! * sz;
+  }
+  return v;
+}

@@ -1,0 +1,94 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { boundingBox, dequantizePositions, quantizationError, quantizationStep, quantizeInterleaved, quantizePositions } from '../src/index.ts';
+import { hasSharedData, loadAdk, readPdbCoordinates, readText, sharedData } from './helpers.ts';
+
+const f32 = (v: number) => Math.fround(v);
+/** step/2 plus float32 rounding of the output and a little slack for the f64 arithmetic */
+function bound(step: number, v: number): number {
+  return step / 2 + Math.abs(v) * 2 ** -24 + 1e-12 * (1 + Math.abs(v));
+}
+
+describe('quantizationStep', () => {
+  it('is extent / 65535 per axis, 0 for a degenerate axis', () => {
+    expect(quantizationStep([0, -1, 5], [65535, 1, 5])).toEqual([1, 2 / 65535, 0]);
+    expect(quantizationError([0, 0, 0], [131070, 0, 1])).toEqual([1, 0, 0.5 / 65535]);
+    expect(quantizationStep([1, 1, 1], [0, NaN, Infinity])).toEqual([0, 0, 0]);
+  });
+});
+
+describe('quantizePositions', () => {
+  it('maps the box corners to 0 and 65535 and interleaves xyz', () => {
+    const q = quantizePositions([0, 10], [-5, 5], [2, 2], [0, -5, 2], [10, 5, 2]);
+    expect(Array.from(q)).toEqual([0, 0, 0, 65535, 65535, 0]);
+  });
+  it('clamps outside values and maps NaN to the box minimum', () => {
+    const q = quantizePositions([-1, 11, NaN], [0, 0, 0], [0, 0, 0], [0, 0, 0], [10, 1, 1]);
+    expect(Array.from(q)).toEqual([0, 0, 0, 65535, 0, 0, 0, 0, 0]);
+  });
+  it('degenerate axis decodes to min exactly', () => {
+    const q = quantizePositions([3, 3], [1, 2], [7, 7], [3, 1, 7], [3, 2, 7]);
+    const d = dequantizePositions(q, [3, 1, 7], [3, 2, 7]);
+    expect(Array.from(d)).toEqual([3, 1, 7, 3, 2, 7]);
+  });
+  it('rejects mismatched lengths and short outputs', () => {
+    expect(() => quantizePositions([1], [1, 2], [1], [0, 0, 0], [1, 1, 1])).toThrow(RangeError);
+    expect(() => quantizePositions([1], [1], [1], [0, 0, 0], [1, 1, 1], new Uint16Array(2))).toThrow(RangeError);
+  });
+
+  it('property: |v - dequantize(quantize(v))| <= step/2 for values in the box', () => {
+    const coord = fc.double({ min: -1e4, max: 1e4, noNaN: true, noDefaultInfinity: true });
+    fc.assert(
+      fc.property(fc.array(fc.tuple(coord, coord, coord), { minLength: 1, maxLength: 200 }), (pts) => {
+        const x = new Float32Array(pts.map((p) => p[0]));
+        const y = new Float32Array(pts.map((p) => p[1]));
+        const z = new Float32Array(pts.map((p) => p[2]));
+        const { min, max } = boundingBox(x, y, z);
+        const step = quantizationStep(min, max);
+        const q = quantizePositions(x, y, z, min, max);
+        const d = dequantizePositions(q, min, max);
+        const inter = quantizeInterleaved(Float32Array.from(pts.flat().map(f32)), min, max);
+        expect(inter).toEqual(q);
+        for (let i = 0; i < x.length; i++) {
+          const axes = [x[i]!, y[i]!, z[i]!];
+          for (let a = 0; a < 3; a++) {
+            const err = Math.abs(d[3 * i + a]! - axes[a]!);
+            if (err > bound(step[a]!, axes[a]!)) return false;
+          }
+        }
+        return true;
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it.skipIf(!hasSharedData)('real data: every adk frame and a PDB structure stay within step/2', () => {
+    const { frames } = loadAdk();
+    let worst = 0;
+    let violations = 0;
+    for (const f of frames) {
+      const x = f.filter((_, i) => i % 3 === 0);
+      const y = f.filter((_, i) => i % 3 === 1);
+      const z = f.filter((_, i) => i % 3 === 2);
+      const { min, max } = boundingBox(x, y, z);
+      const step = quantizationStep(min, max);
+      const d = dequantizePositions(quantizePositions(x, y, z, min, max), min, max);
+      for (let j = 0; j < f.length; j++) {
+        const err = Math.abs(d[j]! - f[j]!);
+        if (err > bound(step[j % 3]!, f[j]!)) violations++;
+        worst = Math.max(worst, err / step[j % 3]!);
+      }
+    }
+    expect(violations).toBe(0);
+    expect(worst).toBeGreaterThan(0.4); // the bound is tight, not vacuous
+    const pdb = readPdbCoordinates(readText(sharedData + '/structures/3sn6.pdb'));
+    expect(pdb.x.length).toBe(10274);
+    const { min, max } = boundingBox(pdb.x, pdb.y, pdb.z);
+    const d = dequantizePositions(quantizePositions(pdb.x, pdb.y, pdb.z, min, max), min, max);
+    const step = quantizationStep(min, max);
+    let bad = 0;
+    for (let i = 0; i < pdb.x.length; i++) if (Math.abs(d[3 * i]! - pdb.x[i]!) > bound(step[0], pdb.x[i]!)) bad++;
+    expect(bad).toBe(0);
+  });
+});
+
