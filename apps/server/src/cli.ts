@@ -1,0 +1,62 @@
+/**
+ * The `vizstream` command line (`pnpm -s vizstream <command>`):
+ *
+ *   inspect FILE [--json]
+ *   grid FILE [--density 5] [--assembly 1] [--assign bbox|sphere] [--max-atoms N] [--json]
+ *   serve --port P --data DIR [--data DIR2] [--host 127.0.0.1] [--web DIR]
+ *   dev [--port 5173] [--host 127.0.0.1] [--data DIR ...]
+ *
+ * Errors print one line on stderr (`vizstream <command>: <file>:<line>: <what>`), never a stack,
+ * and exit non-zero: 2 for usage errors, 1 for everything else.
+ */
+import { UsageError } from './cli/args.ts';
+import { oneLine } from './http-error.ts';
+
+const USAGE = `usage: vizstream <command>
+  inspect FILE [--json]                       summary of a structure file
+  grid FILE [--density 5] [--assembly 1] [--assign bbox|sphere] [--max-atoms N] [--json]
+                                              uniform-grid statistics
+  serve --port P --data DIR [--data DIR2] [--host 127.0.0.1] [--web DIR]
+        [--upload-dir DIR] [--cache-dir DIR] [--max-upload-mb N] [--max-expanded-atoms N]
+                                              API + built web app (apps/web/dist)
+  dev [--port 5173] [--host 127.0.0.1] [--data DIR ...]
+                                              API + web app through Vite
+environment: VIZSTREAM_PDB_MIRROR (default https://files.rcsb.org/download)
+`;
+
+type Command = (argv: readonly string[], write: (s: string) => void) => Promise<void>;
+
+/** Commands are loaded on demand: `inspect` does not pay for express, `grid` does not load Vite. */
+const COMMANDS: Record<string, () => Promise<Command>> = {
+  inspect: async () => (await import('./cli/inspect.ts')).inspectCommand,
+  grid: async () => (await import('./cli/grid.ts')).gridCommand,
+  serve: async () => (await import('./cli/serve.ts')).serveCommand,
+  dev: async () => (await import('./cli/dev.ts')).devCommand,
+};
+
+async function main(argv: readonly string[]): Promise<number> {
+  const [name, ...rest] = argv;
+  const write = (s: string) => void process.stdout.write(s);
+  if (name === undefined || name === 'help' || name === '--help' || name === '-h') {
+    (name === undefined ? process.stderr : process.stdout).write(USAGE);
+    return name === undefined ? 2 : 0;
+  }
+  const load = COMMANDS[name];
+  if (load === undefined) {
+    process.stderr.write(`vizstream: unknown command "${oneLine(name)}" (try: ${Object.keys(COMMANDS).join(', ')})\n`);
+    return 2;
+  }
+  try {
+    const command = await load();
+    await command(rest, write);
+    return 0;
+  } catch (err) {
+    const message = oneLine(err instanceof Error ? err.message : String(err));
+    process.stderr.write(`vizstream ${name}: ${message}\n`);
+    return err instanceof UsageError ? 2 : 1;
+  }
+}
+
+const code = await main(process.argv.slice(2));
+// serve/dev keep running (the server holds the event loop); one-shot commands end here.
+if (code !== 0) process.exitCode = code;

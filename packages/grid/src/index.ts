@@ -1,0 +1,23 @@
+export {
+  buildGrid,
+  gridResolution,
+  GridBuildError,
+  DEFAULT_DENSITY,
+  DEFAULT_MAX_CELLS,
+  MAX_DENSITY,
+} from './uniformGrid.ts';
+export type { GridAssign, GridOptions, GridStats, UniformGrid } from './uniformGrid.ts';
+export {
+  texture2DLayout,
+  texelCoord,
+  packCells,
+  packAtomList,
+  packAtoms,
+  packAtomsQuantized,
+  packColors,
+  GridPackingError,
+  FLOAT_EXACT_LIMIT,
+} from './gridPacking.ts';
+export type { Texture2DLayout, PackedTexture } from './gridPacking.ts';
+export { castRay, raySphere, rayBox } from './gridTraversal.ts';
+export type { GridGeometry, RayHit } from './gridTraversal.ts';
