@@ -13,7 +13,10 @@ export type Operator = Float64Array;
 
 /** One generator of a biological assembly: these operators applied to the atoms of these chains. */
 export interface AssemblyGenerator {
-  /** Author chain ids (PDB chain column / mmCIF label_asym_id as listed by the assembly). */
+  /**
+   * Chain ids as they appear in `Structure.chainIds`: the PDB chain column (REMARK 350 lists author
+   * chains) or the mmCIF label_asym_id (pdbx_struct_assembly_gen.asym_id_list lists label chains).
+   */
   chains: string[];
   /** Operators in the order they are applied; for a product expression `(1-5)(6)` each entry is already the composed operator. */
   operators: Operator[];
@@ -67,9 +70,19 @@ export interface Structure {
   insertionCode: Uint8Array;
   /** Alternate location indicator as a char code, 0 when blank. */
   altLoc: Uint8Array;
-  /** Index into `chainIds`. */
+  /**
+   * Index into `chainIds`. The chain the assemblies refer to: for PDB and GRO the chain column
+   * (GRO has none: one chain ""), for mmCIF the label_asym_id, so that every ligand and water
+   * block has its own chain and `pdbx_struct_assembly_gen.asym_id_list` selects atoms exactly.
+   */
   chainIndex: Uint32Array;
   chainIds: string[];
+  /**
+   * Index into `authChainIds`: the author chain (PDB chain column, mmCIF auth_asym_id), the one a
+   * user calls "chain A". For PDB and GRO these are the same arrays as `chainIndex`/`chainIds`.
+   */
+  authChainIndex: Uint32Array;
+  authChainIds: string[];
   /** Atom serial number as written (hybrid-36 decoded; overflow past 99999 tolerated: -1 when unreadable). */
   serial: Int32Array;
   bFactor: Float32Array;
@@ -77,11 +90,18 @@ export interface Structure {
   /** 1 for HETATM records (and mmCIF group_PDB HETATM), else 0. */
   isHetero: Uint8Array;
 
-  /** Number of distinct residues (chain, seq, insertion code) in the first model. */
+  /**
+   * Number of residues (author chain, seq, insertion code) in the first model, counted as changes
+   * of that key from one atom to the next (so alternate locations do not add residues).
+   */
   residueCount: number;
-  /** Number of distinct chains in the first model. */
+  /** Number of distinct author chains in the first model (`authChainIds.length`). */
   chainCount: number;
 
+  /**
+   * Unit cell (PDB CRYST1, mmCIF cell/symmetry, GRO box converted to lengths/angles in Å). null when
+   * absent, and for the 1 Å cubic "P 1" placeholder that EM and NMR entries write.
+   */
   cell: UnitCell | null;
   assemblies: Assembly[];
   /** Non-fatal observations (e.g. "line 120: element column blank, guessed C from atom name"). */
