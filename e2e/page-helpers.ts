@@ -48,11 +48,19 @@ export async function waitLoaded(page: Page): Promise<void> {
   expect(outcome, 'window.vizstream.loaded rejected').toBeNull();
 }
 
-/** The canvas exactly as the user sees it. */
+/**
+ * The canvas as the user sees it, without the overlays drawn over it (status line, stats.js
+ * panel, banner), which are hidden for the instant of the screenshot.
+ */
 export async function canvasImage(page: Page): Promise<Image> {
   await page.evaluate(() => window.vizstream.frame());
   const canvas = page.locator('#viewport canvas:visible').first();
-  return decodePng(await canvas.screenshot({ animations: 'disabled' }));
+  const style = await page.addStyleTag({ content: '#stage *:not(canvas):not(#viewport) { visibility: hidden !important; }' });
+  try {
+    return decodePng(await canvas.screenshot({ animations: 'disabled' }));
+  } finally {
+    await style.evaluate((el) => el.remove());
+  }
 }
 
 /** The page's camera rebuilt in Node for an image of the given size. */

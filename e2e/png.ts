@@ -2,7 +2,7 @@
  * Minimal PNG decoder for the screenshots Chromium produces (8-bit greyscale, RGB or RGBA,
  * non-interlaced), so frame checks read exactly the pixels a user sees.
  */
-import { inflateSync } from 'node:zlib';
+import { deflateSync, inflateSync } from 'node:zlib';
 
 export interface Image { width: number; height: number; data: Uint8Array /* RGBA */ }
 
@@ -55,6 +55,57 @@ export function decodePng(buf: Buffer): Image {
     const s = p * channels;
     if (channels === 1 || channels === 2) { data[p * 4] = data[p * 4 + 1] = data[p * 4 + 2] = pixels[s]!; data[p * 4 + 3] = channels === 2 ? pixels[s + 1]! : 255; }
     else { data[p * 4] = pixels[s]!; data[p * 4 + 1] = pixels[s + 1]!; data[p * 4 + 2] = pixels[s + 2]!; data[p * 4 + 3] = channels === 4 ? pixels[s + 3]! : 255; }
+  }
+  return { width, height, data };
+}
+
+const CRC_TABLE = (() => {
+  const t = new Uint32Array(256);
+  for (let n = 0; n < 256; n++) {
+    let c = n;
+    for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+    t[n] = c >>> 0;
+  }
+  return t;
+})();
+
+function crc32(bytes: Uint8Array): number {
+  let c = 0xffffffff;
+  for (const b of bytes) c = CRC_TABLE[(c ^ b) & 255]! ^ (c >>> 8);
+  return (c ^ 0xffffffff) >>> 0;
+}
+
+/** Encodes RGBA pixels as a PNG (used to attach reference and difference images to failing tests). */
+export function encodePng(img: Image): Buffer {
+  const raw = Buffer.alloc((img.width * 4 + 1) * img.height);
+  for (let y = 0; y < img.height; y++) {
+    raw[y * (img.width * 4 + 1)] = 0;
+    Buffer.from(img.data.buffer, img.data.byteOffset + y * img.width * 4, img.width * 4).copy(raw, y * (img.width * 4 + 1) + 1);
+  }
+  const chunk = (type: string, body: Buffer): Buffer => {
+    const head = Buffer.alloc(8);
+    head.writeUInt32BE(body.length, 0);
+    head.write(type, 4, 'ascii');
+    const crc = Buffer.alloc(4);
+    crc.writeUInt32BE(crc32(Buffer.concat([head.subarray(4), body])), 0);
+    return Buffer.concat([head, body, crc]);
+  };
+  const ihdr = Buffer.alloc(13);
+  ihdr.writeUInt32BE(img.width, 0);
+  ihdr.writeUInt32BE(img.height, 4);
+  ihdr[8] = 8; ihdr[9] = 6; ihdr[10] = 0; ihdr[11] = 0; ihdr[12] = 0;
+  return Buffer.concat([Buffer.from('89504e470d0a1a0a', 'hex'), chunk('IHDR', ihdr), chunk('IDAT', deflateSync(raw)), chunk('IEND', Buffer.alloc(0))]);
+}
+
+/** Red where only `a` is set, green where only `b` is, grey where both are. */
+export function maskComparison(width: number, height: number, a: Uint8Array, b: Uint8Array): Image {
+  const data = new Uint8Array(width * height * 4);
+  for (let i = 0; i < a.length; i++) {
+    const both = a[i] && b[i];
+    data[i * 4] = both ? 128 : a[i] ? 255 : 0;
+    data[i * 4 + 1] = both ? 128 : b[i] ? 255 : 0;
+    data[i * 4 + 2] = both ? 128 : 0;
+    data[i * 4 + 3] = 255;
   }
   return { width, height, data };
 }

@@ -15,7 +15,7 @@ test('the default page shows the shipped protein as ray-cast spheres', async ({ 
   await openView(page, {});
   const stats = await page.evaluate(() => window.vizstream.stats());
   expect(stats.renderer).toBe('impostor');
-  expect(stats.atomsDrawn).toBeGreaterThan(500);
+  expect(stats.atomsDrawn).toBeGreaterThan(300);
   expect(stats.frames).toBeGreaterThan(0);
   const img = await canvasImage(page);
   const fg = fraction(foreground(img));

@@ -14,7 +14,7 @@ export interface AtomAttributes {
   bFactor: Float32Array;
 }
 
-/** The codec stores chain indices as u16. */
+/** The codec stores chain indices as u16. Chains are the author chains (what users call chain A, B...); mmCIF label_asym_id chains only drive assembly expansion. */
 export const MAX_CHAINS = 65536;
 
 export function radiusTable(): Float32Array {
@@ -31,8 +31,8 @@ export function residueKindTable(s: Structure): Uint8Array {
 
 /** Attributes of atoms `source[k]` (or of every atom when `source` is omitted), in that order. */
 export function gatherAttributes(s: Structure, source?: ArrayLike<number>): AtomAttributes {
-  if (s.chainIds.length > MAX_CHAINS) {
-    throw new HttpError(422, `${s.name}: ${s.chainIds.length} chains, more than the ${MAX_CHAINS} the molecule message can index`);
+  if (s.authChainIds.length > MAX_CHAINS) {
+    throw new HttpError(422, `${s.name}: ${s.authChainIds.length} chains, more than the ${MAX_CHAINS} the molecule message can index`);
   }
   const n = source === undefined ? s.atomCount : source.length;
   const radii = new Float32Array(n);
@@ -47,7 +47,7 @@ export function gatherAttributes(s: Structure, source?: ArrayLike<number>): Atom
     const z = s.element[i]!;
     element[k] = z;
     radii[k] = rTable[z]!;
-    chainIndex[k] = s.chainIndex[i]!;
+    chainIndex[k] = s.authChainIndex[i]!;
     kind[k] = kTable[s.residueNameIndex[i]!]!;
     bFactor[k] = s.bFactor[i]!;
   }

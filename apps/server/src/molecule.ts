@@ -56,7 +56,7 @@ export function buildMolecule(s: Structure, opts: BuildOptions): BuiltMolecule {
         bboxMax: box.max,
         positions: quantizePositions(s.x, s.y, s.z, box.min, box.max),
         ...gatherAttributes(s),
-        chainIds: s.chainIds,
+        chainIds: s.authChainIds,
         groups: [identityGroup(s.atomCount)],
       },
     };
@@ -80,7 +80,7 @@ export function buildMolecule(s: Structure, opts: BuildOptions): BuiltMolecule {
       bboxMax: b.max,
       positions: quantizePositions(pos.x, pos.y, pos.z, b.min, b.max),
       ...gatherAttributes(s, layout.order),
-      chainIds: s.chainIds,
+      chainIds: s.authChainIds,
       groups: layout.groups,
     },
   };
@@ -99,7 +99,7 @@ function buildGridded(s: Structure, assembly: string, opts: BuildOptions): Built
     bboxMax: box.max,
     positions,
     ...attrs,
-    chainIds: s.chainIds,
+    chainIds: s.authChainIds,
     groups: [identityGroup(n)],
   };
   if (n === 0) return { assembly, drawnAtoms: 0, message };
