@@ -1,0 +1,135 @@
+/**
+ * Owns the render package's Viewer inside the page's viewport element: creates it on first use,
+ * keeps its drawing buffer the size of the element, frames the molecule (every assembly operator
+ * included), and reads one pixel back so a frame can be waited for.
+ */
+import { Viewer, sceneWorldBounds, type RendererKind, type SceneData } from '@vizstream/render';
+import type { FrameInfo } from './render-loop.ts';
+
+export class ViewerHost {
+  private viewer: Viewer | null = null;
+  private readonly observer: ResizeObserver;
+  /** World box (every assembly operator, radii included) of the scene's positions, computed once per scene. */
+  private bounds: { positions: Uint16Array; min: [number, number, number]; max: [number, number, number] } | null = null;
+
+  constructor(
+    readonly container: HTMLElement,
+    private readonly hooks: { resized(): void; error(message: string): void; restored(): void },
+  ) {
+    // The Viewer follows the container's size itself; this one only asks for a new frame.
+    this.observer = new ResizeObserver(() => {
+      if (!this.viewer) return;
+      this.viewer.resize();
+      this.hooks.resized();
+    });
+    this.observer.observe(container);
+  }
+
+  get kind(): RendererKind | null {
+    return this.viewer ? this.viewer.rendererKind : null;
+  }
+
+  private wantedKind: RendererKind = 'impostor';
+
+  get ready(): boolean {
+    return this.viewer !== null;
+  }
+
+  get scene(): SceneData | null {
+    return this.viewer?.currentScene ?? null;
+  }
+
+  get canvas(): HTMLCanvasElement | null {
+    return this.viewer?.canvas ?? null;
+  }
+
+  /** Create the Viewer if there is none yet (throws with the WebGL error if it cannot). */
+  ensure(kind: RendererKind = this.wantedKind): Viewer {
+    if (this.viewer) return this.viewer;
+    const v = new Viewer(this.container, { renderer: kind });
+    v.addEventListener('error', (e) => this.hooks.error((e as ErrorEvent).message || 'WebGL error'));
+    v.addEventListener('restored', () => this.hooks.restored());
+    this.viewer = v;
+    return v;
+  }
+
+  /**
+   * Upload a scene without moving the camera (the app decides between fit and a camera from the
+   * link). The camera's near/far bounds cover every assembly operator.
+   */
+  setScene(scene: SceneData): void {
+    const v = this.ensure();
+    v.setScene(scene, { fit: false });
+    const { min, max } = this.worldBox(scene);
+    v.camera.setSceneBounds(min, max);
+  }
+
+  setColors(colors: Uint8Array): void {
+    this.viewer?.setColors(colors);
+  }
+
+  /** Swap renderers; when the new one cannot take the scene the Viewer keeps the previous one and this rethrows. */
+  setRenderer(kind: RendererKind): void {
+    this.wantedKind = kind;
+    if (!this.viewer) return;
+    try {
+      this.viewer.setRenderer(kind);
+    } catch (e) {
+      this.wantedKind = this.viewer.rendererKind;
+      throw new Error(`${kind} renderer: ${(e as Error).message}`);
+    }
+  }
+
+  fit(): void {
+    const v = this.viewer;
+    const scene = v?.currentScene;
+    if (!v || !scene) return;
+    const { min, max } = this.worldBox(scene);
+    const r = this.container.getBoundingClientRect();
+    v.camera.fit(min, max, Math.max(1, r.width) / Math.max(1, r.height));
+  }
+
+  private worldBox(scene: SceneData): { min: [number, number, number]; max: [number, number, number] } {
+    if (this.bounds?.positions !== scene.positions) this.bounds = { positions: scene.positions, ...sceneWorldBounds(scene) };
+    return this.bounds;
+  }
+
+  rotate(dx: number, dy: number): void {
+    this.viewer?.camera.rotate(dx, dy);
+  }
+
+  pan(dx: number, dy: number): void {
+    this.viewer?.camera.pan(dx, dy);
+  }
+
+  zoom(factor: number): void {
+    this.viewer?.camera.zoom(factor);
+  }
+
+  /** Turn the molecule about the screen's vertical axis. */
+  spin(radians: number): void {
+    this.viewer?.camera.spin([0, 1, 0], radians);
+  }
+
+  cameraString(): string | null {
+    return this.viewer ? this.viewer.camera.toString() : null;
+  }
+
+  /** Apply a camera string (throws CameraParseError on a malformed one, leaving the camera as it was). */
+  setCamera(text: string): void {
+    this.ensure().camera.setFromString(text);
+  }
+
+  /** Draw one frame; with `sync`, the time includes a 1-pixel read-back that waits for the GPU. */
+  draw(sync: boolean): FrameInfo | null {
+    if (!this.viewer || !this.viewer.currentScene) return null;
+    const r = this.viewer.render({ sync });
+    return { frameMs: r.frameMs, atomsDrawn: r.atomsDrawn };
+  }
+
+  dispose(): void {
+    this.observer.disconnect();
+    this.viewer?.dispose();
+    this.viewer = null;
+  }
+}

@@ -1,0 +1,155 @@
+/**
+ * `window.vizstream`: the page's API for tests and benchmarks. Everything here goes through the
+ * same code paths as the controls.
+ */
+import type { RendererKind } from '@vizstream/render';
+import type { App, LoadOutcome } from './app.ts';
+import type { FrameInfo, RenderLoop } from './render-loop.ts';
+import { isColorScheme, isPreprocess, isRenderer, parseAssembly, type ColorScheme, type Preprocess } from './view-state.ts';
+import type { ViewerHost } from './viewer-host.ts';
+
+export interface VizstreamStats {
+  /** Finished frames over the last second. */
+  fps: number;
+  /** Frames rendered since the current molecule was loaded. */
+  frames: number;
+  atomsDrawn: number;
+  atomCount: number;
+  renderer: RendererKind | null;
+  color: ColorScheme | null;
+  pre: Preprocess;
+  structure: string | null;
+  assembly: string | null;
+  /** Last frame: draw call + GPU finish (1-pixel readPixels) when synced, else the Viewer's CPU time. */
+  frameMs: number;
+  /** Request to first finished frame of the current molecule. */
+  loadMs: number | null;
+  downloadMs: number | null;
+  bytes: number | null;
+  parseMs: number | null;
+  preprocessMs: number | null;
+  decodeMs: number | null;
+  clientGridMs: number | null;
+  gridSource: 'none' | 'server' | 'client' | null;
+  spinning: number;
+  loading: boolean;
+}
+
+export interface VizstreamApi {
+  readonly loaded: Promise<LoadOutcome>;
+  whenLoaded(): Promise<LoadOutcome>;
+  stats(): VizstreamStats;
+  spin(degreesPerSecond: number): void;
+  setRenderer(kind: RendererKind): Promise<LoadOutcome>;
+  setColor(scheme: ColorScheme): Promise<LoadOutcome>;
+  setPreprocess(pre: Preprocess): Promise<LoadOutcome>;
+  load(opts: { structure: string; assembly?: string | number }): Promise<LoadOutcome>;
+  camera(): string | null;
+  setCamera(text: string): Promise<FrameInfo>;
+  fit(): Promise<FrameInfo>;
+  /** Draw one frame now and wait for the GPU to finish it. */
+  frame(): Promise<FrameInfo>;
+  lastError(): string | null;
+  /** The shareable URL of the current view (pending address-bar update flushed). */
+  url(): string;
+}
+
+declare global {
+  interface Window {
+    vizstream: VizstreamApi;
+  }
+}
+
+export interface GlobalDeps {
+  app: App;
+  host: ViewerHost;
+  loop: RenderLoop;
+  atomsDrawn(): number;
+  spin(dps: number): void;
+  cameraChanged(): void;
+  flushUrl(): void;
+}
+
+function rejectWith(message: string): Promise<never> {
+  return Promise.reject(new Error(message));
+}
+
+export function installGlobal(d: GlobalDeps): VizstreamApi {
+  const { app, host, loop } = d;
+  const api: VizstreamApi = {
+    get loaded() {
+      return app.loaded;
+    },
+    whenLoaded: () => app.loaded,
+    stats(): VizstreamStats {
+      const s = app.shown;
+      const t = s?.timings;
+      return {
+        fps: loop.fps(),
+        frames: loop.frames,
+        atomsDrawn: d.atomsDrawn(),
+        atomCount: s?.scene.atomCount ?? 0,
+        renderer: host.kind,
+        color: s?.color ?? null,
+        pre: app.view.pre,
+        structure: s?.structure ?? null,
+        assembly: s?.assembly ?? null,
+        frameMs: loop.lastFrameMs,
+        loadMs: s?.loadMs ?? null,
+        downloadMs: t?.downloadMs ?? null,
+        bytes: t?.bytes ?? null,
+        parseMs: t?.parseMs ?? null,
+        preprocessMs: t?.preprocessMs ?? null,
+        decodeMs: t?.decodeMs ?? null,
+        clientGridMs: t?.clientGridMs ?? null,
+        gridSource: s?.gridSource ?? null,
+        spinning: loop.spinning,
+        loading: app.loading,
+      };
+    },
+    spin(dps: number) {
+      d.spin(Number(dps) || 0);
+    },
+    setRenderer(kind) {
+      if (!isRenderer(kind)) return rejectWith(`unknown renderer "${String(kind)}"`);
+      return app.setRenderer(kind);
+    },
+    setColor(scheme) {
+      if (!isColorScheme(scheme)) return rejectWith(`unknown colour scheme "${String(scheme)}"`);
+      return app.setColor(scheme);
+    },
+    setPreprocess(pre) {
+      if (!isPreprocess(pre)) return rejectWith(`unknown preprocessing "${String(pre)}" (server or client)`);
+      return app.setPreprocess(pre);
+    },
+    load(opts) {
+      if (!opts || typeof opts.structure !== 'string' || !opts.structure) return rejectWith('load({ structure }) needs a structure id');
+      const a = parseAssembly(opts.assembly ?? app.view.assembly);
+      if (!a) return rejectWith(`unknown assembly "${String(opts.assembly)}" (0 or 1)`);
+      return app.load(opts.structure, a);
+    },
+    camera: () => host.cameraString(),
+    setCamera(text: string) {
+      try {
+        host.setCamera(text);
+      } catch (e) {
+        return rejectWith((e as Error).message);
+      }
+      d.cameraChanged();
+      return loop.nextFrame();
+    },
+    fit() {
+      host.fit();
+      d.cameraChanged();
+      return loop.nextFrame();
+    },
+    frame: () => loop.nextFrame(),
+    lastError: () => app.lastError(),
+    url() {
+      d.flushUrl();
+      return location.href;
+    },
+  };
+  window.vizstream = api;
+  return api;
+}

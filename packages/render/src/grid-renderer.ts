@@ -1,0 +1,173 @@
+/**
+ * Grid ray casting on WebGL2 (thesis ch. 4, with WebGL2's 3D and integer textures): the back
+ * faces of the grid's box are rasterized and each fragment walks the grid (Amanatides-Woo),
+ * intersecting the spheres listed in each non-empty cell. Needs `scene.grid` built over the
+ * scene's atoms as stored (materialized; one identity operator).
+ */
+import gridVert from '../../../shaders/grid.vert?raw';
+import gridFrag from '../../../shaders/grid.frag?raw';
+import type { DrawResult, GridData, RendererKind, SceneData, SceneRenderer, ViewState } from './scene-renderer.ts';
+import { ProgramCache } from './shader-source.ts';
+import { createCanvas, createWebGL2Context, DEFAULT_BACKGROUND, type RendererOptions } from './gl-context.ts';
+import { validateColors, validateScene } from './scene-validate.ts';
+import { createGridTextures, deleteGridTextures, textureShift, uploadColors, type GridTextures } from './grid-textures.ts';
+import { mat4Multiply } from './math/mat4.ts';
+import { normalize3 } from './math/vec3.ts';
+
+const WHO = 'grid renderer';
+
+/** Unit cube, 12 triangles, counter-clockwise seen from outside. */
+function unitCube(): Float32Array {
+  const faces = [
+    [[0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]], // +z
+    [[1, 0, 0], [0, 0, 0], [0, 1, 0], [1, 1, 0]], // -z
+    [[1, 0, 1], [1, 0, 0], [1, 1, 0], [1, 1, 1]], // +x
+    [[0, 0, 0], [0, 0, 1], [0, 1, 1], [0, 1, 0]], // -x
+    [[0, 1, 1], [1, 1, 1], [1, 1, 0], [0, 1, 0]], // +y
+    [[0, 0, 0], [1, 0, 0], [1, 0, 1], [0, 0, 1]], // -y
+  ];
+  const v: number[] = [];
+  for (const [a, b, c, d] of faces) v.push(...a!, ...b!, ...c!, ...a!, ...c!, ...d!);
+  return new Float32Array(v);
+}
+
+function isIdentityOperator(ops: Float32Array): boolean {
+  const id = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0];
+  return ops.length === 12 && id.every((v, i) => Math.abs(ops[i]! - v) < 1e-6);
+}
+
+export class GridRenderer implements SceneRenderer {
+  readonly kind: RendererKind = 'grid';
+  readonly canvas: HTMLCanvasElement;
+  private readonly gl: WebGL2RenderingContext;
+  private readonly programs: ProgramCache;
+  private readonly vao: WebGLVertexArrayObject;
+  private readonly cube: WebGLBuffer;
+  private readonly background: [number, number, number, number];
+  private readonly shift: number;
+  private scene: SceneData | null = null;
+  private grid: GridData | null = null;
+  private textures: GridTextures | null = null;
+
+  constructor(opts: RendererOptions = {}) {
+    this.canvas = createCanvas(opts);
+    const gl = createWebGL2Context(this.canvas, opts, WHO);
+    this.gl = gl;
+    this.background = opts.background ?? DEFAULT_BACKGROUND;
+    this.shift = textureShift(gl);
+    this.programs = new ProgramCache(gl);
+    this.vao = gl.createVertexArray()!;
+    this.cube = gl.createBuffer()!;
+    gl.bindVertexArray(this.vao);
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.cube);
+    gl.bufferData(gl.ARRAY_BUFFER, unitCube(), gl.STATIC_DRAW);
+    gl.enableVertexAttribArray(0);
+    gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 12, 0);
+    gl.bindVertexArray(null);
+    gl.bindBuffer(gl.ARRAY_BUFFER, null);
+    this.program(true);
+    this.program(false);
+  }
+
+  private program(perspective: boolean) {
+    return this.programs.get('grid.vert', gridVert, 'grid.frag', gridFrag, { PERSPECTIVE: perspective, TEX_SHIFT: `${this.shift}u` });
+  }
+
+  setScene(scene: SceneData): void {
+    validateScene(scene, WHO);
+    const grid = scene.grid;
+    if (!grid) throw new Error(`${WHO}: the scene has no grid (load it with grid=1, or build one with @vizstream/grid's buildGrid)`);
+    const instanced = scene.groups.find((g) => g.count > 0 && !isIdentityOperator(g.operators));
+    if (instanced) {
+      throw new Error(`${WHO}: the scene has an instanced group (${instanced.operators.length / 12} operators); the grid needs materialized atoms (one identity operator)`);
+    }
+    const gl = this.gl;
+    const textures = createGridTextures(gl, scene, grid, this.shift); // throws before anything is replaced
+    if (this.textures) deleteGridTextures(gl, this.textures);
+    this.textures = textures;
+    this.scene = scene;
+    this.grid = grid;
+  }
+
+  setColors(colors: Uint8Array): void {
+    if (!this.scene || !this.textures) throw new Error(`${WHO}: setColors before setScene`);
+    validateColors(this.scene, colors, WHO);
+    uploadColors(this.gl, this.textures, this.shift, colors, this.scene.atomCount);
+    this.gl.bindTexture(this.gl.TEXTURE_2D, null);
+    this.scene = { ...this.scene, colors };
+  }
+
+  draw(view: ViewState): DrawResult {
+    const gl = this.gl;
+    gl.viewport(0, 0, this.canvas.width, this.canvas.height);
+    gl.clearColor(...this.background);
+    gl.clearDepth(1);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LESS);
+    gl.depthMask(true);
+    gl.disable(gl.BLEND);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    const scene = this.scene, grid = this.grid, tex = this.textures;
+    if (!scene || !grid || !tex || scene.atomCount === 0) return { atomsDrawn: 0 };
+
+    const p = this.program(view.perspective);
+    gl.useProgram(p.program);
+    const units: [string, number, WebGLTexture][] = [
+      ['uCells', gl.TEXTURE_3D, tex.cells],
+      ['uAtomList', gl.TEXTURE_2D, tex.atomList],
+      ['uAtoms', gl.TEXTURE_2D, tex.atoms],
+      ['uColors', gl.TEXTURE_2D, tex.colors],
+    ];
+    units.forEach(([name, target, t], i) => {
+      gl.activeTexture(gl.TEXTURE0 + i);
+      gl.bindTexture(target, t);
+      gl.uniform1i(p.u(name), i);
+    });
+    const [nx, ny, nz] = grid.dims;
+    const size: [number, number, number] = [nx * grid.cellSize[0], ny * grid.cellSize[1], nz * grid.cellSize[2]];
+    const viewProj = mat4Multiply(view.projection, view.view);
+    const vi = view.viewInverse;
+    const l = view.lightDirView;
+    // View-to-world rotation of the light (columns of viewInverse).
+    const lightWorld = normalize3([
+      vi[0]! * l[0] + vi[4]! * l[1] + vi[8]! * l[2],
+      vi[1]! * l[0] + vi[5]! * l[1] + vi[9]! * l[2],
+      vi[2]! * l[0] + vi[6]! * l[1] + vi[10]! * l[2],
+    ]);
+    gl.uniform3fv(p.u('uBoxMin'), grid.origin);
+    gl.uniform3fv(p.u('uBoxSize'), size);
+    gl.uniformMatrix4fv(p.u('uViewProj'), false, viewProj);
+    gl.uniform3i(p.u('uDims'), nx, ny, nz);
+    gl.uniform3fv(p.u('uOrigin'), grid.origin);
+    gl.uniform3fv(p.u('uCellSize'), grid.cellSize);
+    gl.uniform1i(p.u('uMaxSteps'), nx + ny + nz + 3);
+    gl.uniform3fv(p.u('uEye'), view.eye);
+    gl.uniform3f(p.u('uForward'), -vi[8]!, -vi[9]!, -vi[10]!);
+    gl.uniform1f(p.u('uNear'), view.near);
+    gl.uniform3fv(p.u('uLightDirWorld'), lightWorld);
+
+    gl.enable(gl.CULL_FACE);
+    gl.cullFace(gl.FRONT);
+    gl.bindVertexArray(this.vao);
+    gl.drawArrays(gl.TRIANGLES, 0, 36);
+    gl.bindVertexArray(null);
+    gl.disable(gl.CULL_FACE);
+    return { atomsDrawn: scene.atomCount };
+  }
+
+  resize(width: number, height: number): void {
+    this.canvas.width = Math.max(1, Math.round(width));
+    this.canvas.height = Math.max(1, Math.round(height));
+  }
+
+  dispose(): void {
+    const gl = this.gl;
+    if (this.textures) deleteGridTextures(gl, this.textures);
+    this.textures = null;
+    this.programs.dispose();
+    gl.deleteVertexArray(this.vao);
+    gl.deleteBuffer(this.cube);
+    this.scene = null;
+    this.grid = null;
+  }
+}

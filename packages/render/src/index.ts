@@ -1,0 +1,15 @@
+export type { RendererKind, InstanceGroupData, GridData, SceneData, ViewState, DrawResult, SceneRenderer } from './scene-renderer.ts';
+export { OrbitCamera, CameraParseError } from './camera.ts';
+export { Viewer, type ViewerOptions, type RenderStats } from './viewer.ts';
+export { ImpostorRenderer, type ImpostorOptions } from './impostor-renderer.ts';
+export { GridRenderer } from './grid-renderer.ts';
+export { PolygonRenderer, type PolygonOptions } from './polygon-renderer.ts';
+export { createRenderer, registerRenderer, isRendererKind, RENDERER_KINDS, type RendererFactory } from './renderer-registry.ts';
+export { type RendererOptions, DEFAULT_BACKGROUND, createWebGL2Context } from './gl-context.ts';
+export { buildShaderSource, resolveIncludes, compileProgram, ProgramCache, ShaderError, type Defines, type ProgramInfo } from './shader-source.ts';
+export { computeInstanceBounds, groupLocalSphere, groupLocalBox, sceneWorldBounds, type InstanceBounds } from './instance-bounds.ts';
+export { frustumPlanes, sphereInFrustum } from './frustum.ts';
+export { validateScene, drawnAtomCount } from './scene-validate.ts';
+export * from './math/mat4.ts';
+export * from './math/quat.ts';
+export * from './math/vec3.ts';

@@ -1,0 +1,217 @@
+/**
+ * Viewer: the OrbitCamera, the current scene and one SceneRenderer whose canvas sits inside
+ * `container`. Switching renderers swaps canvases (a canvas holds one context type) and
+ * re-uploads the scene. Emits `error` (ErrorEvent) on WebGL context loss and `restored` (Event)
+ * once the context is back and the scene re-uploaded.
+ */
+import { OrbitCamera } from './camera.ts';
+import type { RendererKind, SceneData, SceneRenderer } from './scene-renderer.ts';
+import type { RendererOptions } from './gl-context.ts';
+import { createRenderer } from './renderer-registry.ts';
+import { sceneWorldBounds } from './instance-bounds.ts';
+
+export interface ViewerOptions {
+  renderer: RendererKind;
+  /** Fixed CSS size; when omitted the viewer follows the container's size. */
+  width?: number;
+  height?: number;
+  /** Device pixels per CSS pixel; default window.devicePixelRatio. */
+  pixelRatio?: number;
+  /** Keep drawing buffers after compositing (needed to read pixels outside `render`). */
+  preserveDrawingBuffer?: boolean;
+  background?: [number, number, number, number];
+}
+
+export interface RenderStats {
+  /** Milliseconds spent in the draw call(s); with `sync`, including a 1-pixel read-back that waits for the GPU. */
+  frameMs: number;
+  atomsDrawn: number;
+}
+
+export class Viewer extends EventTarget {
+  readonly camera = new OrbitCamera();
+  private readonly container: HTMLElement;
+  private readonly opts: ViewerOptions;
+  private renderer: SceneRenderer;
+  private scene: SceneData | null = null;
+  private contextLost = false;
+  private resizeObserver: ResizeObserver | null = null;
+  private cssSize: [number, number] = [512, 512];
+  private disposed = false;
+  private readonly onLost = (e: Event) => {
+    e.preventDefault(); // allows the browser to restore the context
+    this.contextLost = true;
+    this.dispatchEvent(new ErrorEvent('error', { message: `WebGL context lost (${this.renderer.kind} renderer)`, error: new Error('WebGL context lost') }));
+  };
+  private readonly onRestored = () => {
+    try {
+      this.replaceRenderer(this.renderer.kind);
+      this.contextLost = false;
+      this.dispatchEvent(new Event('restored'));
+    } catch (err) {
+      this.dispatchEvent(new ErrorEvent('error', { message: `WebGL context restore failed: ${(err as Error).message}`, error: err }));
+    }
+  };
+
+  constructor(container: HTMLElement, opts: ViewerOptions) {
+    super();
+    this.container = container;
+    this.opts = { ...opts };
+    this.renderer = this.makeRenderer(opts.renderer);
+    this.attach(this.renderer);
+    if (opts.width !== undefined && opts.height !== undefined) {
+      this.cssSize = [opts.width, opts.height];
+    } else {
+      this.cssSize = this.containerSize();
+      if (typeof ResizeObserver !== 'undefined') {
+        this.resizeObserver = new ResizeObserver(() => this.resize());
+        this.resizeObserver.observe(container);
+      }
+    }
+    this.applySize();
+  }
+
+  get canvas(): HTMLCanvasElement {
+    return this.renderer.canvas;
+  }
+
+  /** The current renderer (e.g. to read renderer-specific state such as ImpostorRenderer.primitiveUsed). */
+  get sceneRenderer(): SceneRenderer {
+    return this.renderer;
+  }
+
+  get rendererKind(): RendererKind {
+    return this.renderer.kind;
+  }
+
+  get currentScene(): SceneData | null {
+    return this.scene;
+  }
+
+  get pixelRatio(): number {
+    return this.opts.pixelRatio ?? (typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? devicePixelRatio : 1);
+  }
+
+  /** Upload a scene (once; nothing per atom happens on the draw path). `fit` (default true) frames it. */
+  setScene(scene: SceneData, opts: { fit?: boolean } = {}): void {
+    this.renderer.setScene(scene);
+    this.scene = scene;
+    const { min, max } = sceneWorldBounds(scene);
+    if (opts.fit ?? true) this.camera.fit(min, max, this.cssSize[0] / Math.max(1, this.cssSize[1]));
+    else this.camera.setSceneBounds(min, max);
+  }
+
+  setColors(colors: Uint8Array): void {
+    if (!this.scene) throw new Error('Viewer.setColors: no scene');
+    this.renderer.setColors(colors);
+    this.scene = { ...this.scene, colors };
+  }
+
+  /**
+   * Switch renderer kind: the new renderer gets its own canvas and the current scene. If it cannot
+   * show the scene (e.g. no grid), it throws and the previous renderer stays in place.
+   */
+  setRenderer(kind: RendererKind): void {
+    if (kind === this.renderer.kind && !this.contextLost) return;
+    this.replaceRenderer(kind);
+  }
+
+  private replaceRenderer(kind: RendererKind): void {
+    const next = this.makeRenderer(kind);
+    try {
+      next.resize(...this.bufferSize());
+      if (this.scene) next.setScene(this.scene);
+    } catch (err) {
+      next.dispose();
+      throw err;
+    }
+    const prev = this.renderer;
+    this.detach(prev);
+    prev.dispose();
+    this.renderer = next;
+    this.attach(next);
+    this.applySize();
+  }
+
+  /** Draw one frame with the current camera. Does not wait for the GPU unless `sync` is set. */
+  render(opts: { sync?: boolean } = {}): RenderStats {
+    if (this.contextLost || this.disposed) return { frameMs: 0, atomsDrawn: 0 };
+    const [w, h] = this.bufferSize();
+    const view = this.camera.viewState(w, h);
+    const t0 = performance.now();
+    const { atomsDrawn } = this.renderer.draw(view);
+    if (opts.sync) this.readPixel(0, 0);
+    return { frameMs: performance.now() - t0, atomsDrawn };
+  }
+
+  /**
+   * RGBA of one drawing-buffer pixel, (0, 0) = top left. Reliable right after `render` in the same
+   * task, or at any time with `preserveDrawingBuffer`. Waits for the GPU.
+   */
+  readPixel(x: number, y: number): Uint8Array {
+    const canvas = this.renderer.canvas;
+    const gl = (canvas.getContext('webgl2') ?? canvas.getContext('webgl')) as WebGLRenderingContext | WebGL2RenderingContext | null;
+    const out = new Uint8Array(4);
+    if (!gl) return out;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.readPixels(Math.floor(x), canvas.height - 1 - Math.floor(y), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
+    return out;
+  }
+
+  /** Set a fixed CSS size, or (no arguments) re-read the container's size. */
+  resize(width?: number, height?: number): void {
+    if (width !== undefined && height !== undefined) {
+      this.cssSize = [width, height];
+    } else if (this.opts.width === undefined || this.opts.height === undefined) {
+      this.cssSize = this.containerSize();
+    }
+    this.applySize();
+  }
+
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    this.resizeObserver?.disconnect();
+    this.detach(this.renderer);
+    this.renderer.dispose();
+    this.scene = null;
+  }
+
+  private makeRenderer(kind: RendererKind): SceneRenderer {
+    const ro: RendererOptions = {};
+    if (this.opts.preserveDrawingBuffer !== undefined) ro.preserveDrawingBuffer = this.opts.preserveDrawingBuffer;
+    if (this.opts.background !== undefined) ro.background = this.opts.background;
+    return createRenderer(kind, ro);
+  }
+
+  private containerSize(): [number, number] {
+    const r = this.container.getBoundingClientRect();
+    return [r.width > 0 ? Math.round(r.width) : 512, r.height > 0 ? Math.round(r.height) : 512];
+  }
+
+  private bufferSize(): [number, number] {
+    const pr = this.pixelRatio;
+    return [Math.max(1, Math.round(this.cssSize[0] * pr)), Math.max(1, Math.round(this.cssSize[1] * pr))];
+  }
+
+  private applySize(): void {
+    const c = this.renderer.canvas;
+    c.style.width = `${this.cssSize[0]}px`;
+    c.style.height = `${this.cssSize[1]}px`;
+    const [w, h] = this.bufferSize();
+    if (c.width !== w || c.height !== h) this.renderer.resize(w, h);
+  }
+
+  private attach(r: SceneRenderer): void {
+    r.canvas.style.display = 'block';
+    r.canvas.addEventListener('webglcontextlost', this.onLost);
+    r.canvas.addEventListener('webglcontextrestored', this.onRestored);
+    this.container.appendChild(r.canvas);
+  }
+
+  private detach(r: SceneRenderer): void {
+    r.canvas.removeEventListener('webglcontextlost', this.onLost);
+    r.canvas.removeEventListener('webglcontextrestored', this.onRestored);
+    r.canvas.remove();
+  }
+}
