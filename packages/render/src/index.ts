@@ -1,7 +1,7 @@
 export type { RendererKind, InstanceGroupData, GridData, SceneData, ViewState, DrawResult, SceneRenderer } from './scene-renderer.ts';
 export { OrbitCamera, CameraParseError } from './camera.ts';
 export { Viewer, type ViewerOptions, type RenderStats } from './viewer.ts';
-export { ImpostorRenderer, type ImpostorOptions } from './impostor-renderer.ts';
+export { ImpostorRenderer, isSoftwareRenderer, type ImpostorOptions, type ImpostorPrimitive } from './impostor-renderer.ts';
 export { GridRenderer } from './grid-renderer.ts';
 export { PolygonRenderer, type PolygonOptions } from './polygon-renderer.ts';
 export { createRenderer, registerRenderer, isRendererKind, RENDERER_KINDS, type RendererFactory } from './renderer-registry.ts';
