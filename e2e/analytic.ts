@@ -10,7 +10,8 @@ export interface Camera {
   height: number;
 }
 
-export interface Sphere { x: number; y: number; z: number; r: number }
+/** Sphere centres and radii as parallel typed arrays (16 M spheres must not become 16 M objects). */
+export interface Spheres { x: Float32Array; y: Float32Array; z: Float32Array; r: Float32Array; count: number }
 
 type Vec3 = [number, number, number];
 
@@ -45,19 +46,20 @@ function viewRay(cam: Camera, px: number, py: number): { origin: Vec3; dir: Vec3
  * For every pixel, the index of the nearest sphere hit by the pixel's centre ray, or -1.
  * Row 0 is the top row (as in a screenshot).
  */
-export function nearestSphereLabels(cam: Camera, spheres: Sphere[]): Int32Array {
-  const centres = spheres.map((s) => mulPoint(cam.view, [s.x, s.y, s.z]));
+export function nearestSphereLabels(cam: Camera, spheres: Spheres): Int32Array {
+  const centres: number[][] = [];
+  for (let i = 0; i < spheres.count; i++) centres.push(mulPoint(cam.view, [spheres.x[i]!, spheres.y[i]!, spheres.z[i]!]));
   const out = new Int32Array(cam.width * cam.height).fill(-1);
   for (let py = 0; py < cam.height; py++) {
     for (let px = 0; px < cam.width; px++) {
       const { origin, dir } = viewRay(cam, px, py);
       let best = Infinity;
       let label = -1;
-      for (let i = 0; i < spheres.length; i++) {
+      for (let i = 0; i < spheres.count; i++) {
         const c = centres[i]!;
-        const ox = origin[0] - c[0], oy = origin[1] - c[1], oz = origin[2] - c[2];
+        const ox = origin[0] - c[0]!, oy = origin[1] - c[1]!, oz = origin[2] - c[2]!;
         const b = ox * dir[0] + oy * dir[1] + oz * dir[2];
-        const cc = ox * ox + oy * oy + oz * oz - spheres[i]!.r * spheres[i]!.r;
+        const cc = ox * ox + oy * oy + oz * oz - spheres.r[i]! * spheres.r[i]!;
         const disc = b * b - cc;
         if (disc < 0) continue;
         const t = -b - Math.sqrt(disc);
@@ -70,13 +72,12 @@ export function nearestSphereLabels(cam: Camera, spheres: Sphere[]): Int32Array 
 }
 
 /** Pixels covered by the projected spheres (a disc per sphere, exact under perspective via ray tests on a coarse pass). */
-export function coverageMask(cam: Camera, spheres: Sphere[]): Uint8Array {
+export function coverageMask(cam: Camera, spheres: Spheres): Uint8Array {
   const mask = new Uint8Array(cam.width * cam.height);
-  const centres = spheres.map((s) => mulPoint(cam.view, [s.x, s.y, s.z]));
   // Bound each sphere in screen space through its projected centre and a generous radius, then test rays inside.
-  for (let i = 0; i < spheres.length; i++) {
-    const c = centres[i]!;
-    const r = spheres[i]!.r;
+  for (let i = 0; i < spheres.count; i++) {
+    const c = mulPoint(cam.view, [spheres.x[i]!, spheres.y[i]!, spheres.z[i]!]);
+    const r = spheres.r[i]!;
     if (-c[2] <= r) continue; // camera inside or behind
     const clip = mulPoint(cam.projection, [c[0], c[1], c[2]]);
     const sx = ((clip[0] / clip[3]) * 0.5 + 0.5) * cam.width;

@@ -40,7 +40,7 @@ test('two overlapping spheres meet along the analytic intersection curve', async
   const img = await canvasImage(page);
   const cam = await pageCamera(page, img);
   const spheres = await serverSpheres((await page.evaluate(() => window.vizstream.stats())).structure!, '0');
-  expect(spheres).toHaveLength(2);
+  expect(spheres.count).toBe(2);
   const labels = nearestSphereLabels(cam, spheres);
 
   // The two chain colours, sampled where each sphere is certainly alone and facing the viewer.
