@@ -43,3 +43,4 @@ export { summarize, boundingBox, type StructureSummary, type AssemblySummary } f
 export { decodeHybrid36 } from './hybrid36.ts';
 export { parseOperatorExpression, operatorCombinations } from './operator-expression.ts';
 export { composeOperators, identityOperator, isIdentityOperator } from './operators.ts';
+export * from './trajectory/index.ts';

@@ -1,0 +1,10 @@
+export * from './types.ts';
+export { memoryByteSource, type ByteSource } from './byte-source.ts';
+export { openTrajectory, trajectoryFormatFromName, trajectoryFormatFromContent, type OpenTrajectoryOptions } from './open.ts';
+export { openDcd, DcdReader, dcdCellToBox, AKMA_PS, type DcdInfo, type DcdVariant } from './dcd.ts';
+export { openXtc, XtcReader, parseXtcHeader, XTC_MAGIC, XTC_MAGIC_LARGE, type XtcFrameHeader } from './xtc.ts';
+export { decodeXtcInts, BitReader, XtcBitsError, MAGIC_INTS, FIRST_IDX, LAST_IDX, sizeOfInt, sizeOfInts, type XtcCompressedHeader } from './xtc-bits.ts';
+export { openTrr, TrrReader, parseTrrHeader, TRR_MAGIC, type TrrFrameHeader } from './trr.ts';
+export { openPdbModels, PdbModelsReader, pdbCrystBox } from './pdb-models.ts';
+export { openGroFrames, GroFramesReader, parseGroBox, groTitleTimes } from './gro-frames.ts';
+export { boxFromLengthsAngles, boxFromLengthsCosines } from './binary-reader.ts';
