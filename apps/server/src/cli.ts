@@ -5,6 +5,8 @@
  *   grid FILE [--density 5] [--assembly 1] [--assign bbox|sphere] [--max-atoms N] [--json]
  *   serve --port P --data DIR [--data DIR2] [--host 127.0.0.1] [--web DIR]
  *   dev [--port 5173] [--host 127.0.0.1] [--data DIR ...]
+ *   bricks pack FILE --out DIR [--brick 64] [--encoding thesis|u8|u16|native] [--snappy] [--json]
+ *   bricks info FILE [--brick 64] [--json]
  *
  * Errors print one line on stderr (`vizstream <command>: <file>:<line>: <what>`), never a stack,
  * and exit non-zero: 2 for usage errors, 1 for everything else.
@@ -21,6 +23,10 @@ const USAGE = `usage: vizstream <command>
                                               API + built web app (apps/web/dist)
   dev [--port 5173] [--host 127.0.0.1] [--data DIR ...]
                                               API + web app through Vite
+  bricks pack FILE --out DIR [--brick 32|64|128] [--encoding thesis|u8|u16|native] [--snappy]
+        [--dims XxYxZ --type uint8|int8|uint16|int16|float32 --endian little|big --spacing SX,SY,SZ] [--json]
+                                              static brick pyramid of a volume (as /api/volumes serves it)
+  bricks info FILE [--brick 64] [--json]      volume dims, levels, bricks, build times
 environment: VIZSTREAM_PDB_MIRROR (default https://files.rcsb.org/download)
 `;
 
@@ -32,6 +38,7 @@ const COMMANDS: Record<string, () => Promise<Command>> = {
   grid: async () => (await import('./cli/grid.ts')).gridCommand,
   serve: async () => (await import('./cli/serve.ts')).serveCommand,
   dev: async () => (await import('./cli/dev.ts')).devCommand,
+  bricks: async () => (await import('./volumes/bricks-command.ts')).bricksCommand,
 };
 
 async function main(argv: readonly string[]): Promise<number> {

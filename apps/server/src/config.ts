@@ -3,6 +3,7 @@ import os from 'node:os';
 import path from 'node:path';
 import type { RequestHandler } from 'express';
 import { DEFAULT_PDB_MIRROR } from './pdb-mirror.ts';
+import type { TrajectoryOptions } from './trajectories/service.ts';
 
 export interface AppConfig {
   /** Directories whose structure files are listed and served (the jail). */
@@ -29,6 +30,8 @@ export interface AppConfig {
   pdbTimeoutMs?: number;
   /** Largest PDB download, bytes (default 512 MiB). */
   maxDownloadBytes?: number;
+  /** Trajectory streaming limits (frame cache, read-ahead, backpressure; see trajectories/service.ts). */
+  trajectories?: Partial<TrajectoryOptions>;
   /** Where 5xx errors are logged (default console.error). */
   log?: (line: string) => void;
 }

@@ -44,3 +44,4 @@ export { decodeHybrid36 } from './hybrid36.ts';
 export { parseOperatorExpression, operatorCombinations } from './operator-expression.ts';
 export { composeOperators, identityOperator, isIdentityOperator } from './operators.ts';
 export * from './trajectory/index.ts';
+export { parsePSF, elementFromMass, type PSFStructure } from './psf.ts';

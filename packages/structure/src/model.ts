@@ -6,7 +6,7 @@
  * Only the atoms of the first model are stored here; further models of a multi-model file are
  * counted in `modelCount` (trajectory readers read them frame by frame).
  */
-export type StructureFormat = 'pdb' | 'mmcif' | 'gro';
+export type StructureFormat = 'pdb' | 'mmcif' | 'gro' | 'psf';
 
 /** A 3×4 affine operator, row-major: [r00 r01 r02 t0, r10 r11 r12 t1, r20 r21 r22 t2]. */
 export type Operator = Float64Array;

@@ -8,6 +8,7 @@ import { createServer } from 'node:http';
 import path from 'node:path';
 import type { RequestHandler } from 'express';
 import { createApp } from '../app.ts';
+import { attachTrajectorySockets } from '../trajectories/socket.ts';
 import { FIXTURE_STRUCTURES, REPO_ROOT, SHARED_DATA, WEB_VITE_CONFIG } from '../paths.ts';
 import { UsageError, parseArgs } from './args.ts';
 import { closeOnSignals, listen } from './listen.ts';
@@ -44,6 +45,7 @@ export async function devCommand(argv: readonly string[], write: (s: string) => 
   });
   const app = createApp({ ...appConfig(args, dataRoots), frontend: devServer.middlewares as unknown as RequestHandler });
   server.on('request', app);
+  attachTrajectorySockets(server, app.locals.trajectories);
   const bound = await listen(server, port, host);
   closeOnSignals(server, () => devServer.close());
   write(`vizstream dev: data roots ${dataRoots.length > 0 ? dataRoots.join(', ') : '(none)'}\n`);

@@ -6,6 +6,7 @@ import { existsSync } from 'node:fs';
 import { createServer } from 'node:http';
 import path from 'node:path';
 import { createApp } from '../app.ts';
+import { attachTrajectorySockets } from '../trajectories/socket.ts';
 import { WEB_DIST } from '../paths.ts';
 import { UsageError, parseArgs } from './args.ts';
 import { closeOnSignals, listen } from './listen.ts';
@@ -25,6 +26,7 @@ export async function serveCommand(argv: readonly string[], write: (s: string) =
   }
   const app = createApp({ ...appConfig(args, dataRoots), webDist });
   const server = createServer(app);
+  attachTrajectorySockets(server, app.locals.trajectories);
   const bound = await listen(server, port, host);
   closeOnSignals(server);
   write(`vizstream listening on ${urlOf(host, bound)}\n`);
