@@ -3,7 +3,7 @@
  * The URL reaches the tests through VIZSTREAM_E2E_URL.
  */
 import { join } from 'node:path';
-import { mkdtempSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { hasSharedData, repoRoot, sharedData, startMirror, startServer } from './server-process.ts';
 import { MIRROR_CIF, MIRROR_ID } from './fixtures-inline.ts';
@@ -15,6 +15,8 @@ export default async function globalSetup(): Promise<() => Promise<void>> {
   const roots = [join(repoRoot, 'fixtures', 'structures')];
   if (hasSharedData) roots.push(join(sharedData, 'structures'));
   else console.warn(`e2e: ${sharedData} is absent; tests that need the shared structures are skipped`);
+  if (existsSync(join(sharedData, 'trajectories'))) roots.push(join(sharedData, 'trajectories'));
+  else console.warn(`e2e: ${join(sharedData, 'trajectories')} is absent; the trajectory tests are skipped`);
   const server = await startServer(roots, { VIZSTREAM_PDB_MIRROR: mirror.url });
   process.env.VIZSTREAM_E2E_URL = server.url;
   return async () => {

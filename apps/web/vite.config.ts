@@ -12,6 +12,14 @@ const webRoot = fileURLToPath(new URL('.', import.meta.url));
 const repoRoot = resolve(webRoot, '../..');
 const apiTarget = process.env.VIZSTREAM_API;
 
+/** /api, and the trajectory WebSocket, forwarded to a running server. */
+function apiProxy(target: string) {
+  return {
+    '/api': { target, changeOrigin: true },
+    '/ws/trajectory': { target, changeOrigin: true, ws: true },
+  };
+}
+
 export default defineConfig({
   root: webRoot,
   base: './',
@@ -28,7 +36,7 @@ export default defineConfig({
   server: {
     // packages/render imports /shaders/*.frag?raw from the repository root.
     fs: { allow: [repoRoot] },
-    ...(apiTarget ? { proxy: { '/api': { target: apiTarget, changeOrigin: true } } } : {}),
+    ...(apiTarget ? { proxy: apiProxy(apiTarget) } : {}),
   },
-  preview: apiTarget ? { proxy: { '/api': { target: apiTarget, changeOrigin: true } } } : {},
+  preview: apiTarget ? { proxy: apiProxy(apiTarget) } : {},
 });

@@ -85,3 +85,40 @@ export function uploadFile(
   });
   return { promise, abort: () => xhr.abort() };
 }
+
+/** One topology + trajectory pair the server can stream (`GET /api/trajectories`). */
+export interface TrajectoryEntry {
+  id: string;
+  topology: string;
+  trajectory: string;
+  atoms: number;
+  frames: number;
+}
+
+export async function listTrajectories(signal?: AbortSignal): Promise<TrajectoryEntry[]> {
+  let res: Response;
+  try {
+    res = await fetch('/api/trajectories', { signal, headers: { accept: 'application/json' } });
+  } catch (e) {
+    throw new ApiError(`Could not reach the server to list trajectories: ${(e as Error).message}`);
+  }
+  if (!res.ok) throw errorFromBody(res.status, res.statusText, await res.text());
+  const list = (await res.json()) as unknown;
+  if (!Array.isArray(list)) throw new ApiError('GET /api/trajectories did not return a list');
+  return list
+    .filter((e): e is TrajectoryEntry => !!e && typeof e === 'object' && typeof (e as TrajectoryEntry).id === 'string')
+    .map((e) => ({
+      id: e.id,
+      topology: String(e.topology ?? ''),
+      trajectory: String(e.trajectory ?? e.id),
+      atoms: Number(e.atoms ?? 0),
+      frames: Number(e.frames ?? 0),
+    }));
+}
+
+/** The trajectory WebSocket of the server that served this page. */
+export function trajectorySocketUrl(): string {
+  const u = new URL('/ws/trajectory', location.href);
+  u.protocol = u.protocol === 'https:' ? 'wss:' : 'ws:';
+  return u.href;
+}

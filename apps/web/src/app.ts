@@ -331,6 +331,22 @@ export class App {
   }
 
   /**
+   * Something else (a trajectory) took over the viewer: forget the molecule on screen and any
+   * load in flight, so the next request loads its structure again. An unsettled `loaded`
+   * promise rejects.
+   */
+  releaseScreen(reason: string): void {
+    ++this.gen;
+    if (this.inflight) this.loader.cancel(this.inflight.seq);
+    this.inflight = null;
+    this.pendingCamera = null;
+    this.shown = null;
+    this.loader.commit(-1);
+    this.events.progressDone();
+    this.deferred.reject(new Error(reason));
+  }
+
+  /**
    * A load whose structure id is not known yet (a file being uploaded): the `loaded` promise is
    * replaced now, and an upload failure is reported like a load failure.
    */

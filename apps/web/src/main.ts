@@ -17,6 +17,8 @@ import { readViewFromUrl, UrlSync } from './url-state.ts';
 import { ViewerHost } from './viewer-host.ts';
 import { installGlobal } from './vizstream-global.ts';
 import { pickDefaultStructure, resolveStructureParam } from './default-structure.ts';
+import { TrajectoryMode } from './trajectory-mode.ts';
+import { needsGrid } from './view-state.ts';
 
 const initial = readViewFromUrl();
 const banner = new Banner();
@@ -42,14 +44,21 @@ const loop = new RenderLoop(
     draw(sync) {
       statsOverlay.begin();
       try {
-        return host.draw(sync);
+        // A trajectory frame that arrived is uploaded before the draw call; the next one is
+        // requested right after it (trajectory-player.ts).
+        trajectories.beforeDraw();
+        const info = host.draw(sync);
+        trajectories.afterDraw();
+        return info;
       } finally {
         statsOverlay.end();
       }
     },
     drawn(info) {
       atomsDrawn = info.atomsDrawn;
-      presenter.live(app.shown, { renderer: host.kind ?? app.view.renderer, atomsDrawn, fps: loop.spinning ? loop.fps() : null, frameMs: info.frameMs });
+      const live = { renderer: host.kind ?? app.view.renderer, atomsDrawn, fps: loop.spinning ? loop.fps() : null, frameMs: info.frameMs };
+      if (trajectories.active) presenter.liveTrajectory(trajectories.player.view(), live);
+      else presenter.live(app.shown, live);
     },
   },
   (e) => app.reportError(`Rendering failed: ${e.message}`),
@@ -70,6 +79,43 @@ const app = new App(initial, host, new LoaderClient(), loop, {
     presenter.live(s, { renderer: host.kind ?? app.view.renderer, atomsDrawn, fps: null, frameMs: loop.lastFrameMs }, true);
   },
 });
+
+const trajectories = new TrajectoryMode({
+  host,
+  loop,
+  app,
+  error: (message) => app.reportError(message),
+  installed() {
+    banner.hide();
+    presenter.timings(null, null);
+    if (pendingTrajectoryCamera !== null) {
+      try {
+        host.setCamera(pendingTrajectoryCamera);
+      } catch (e) {
+        app.reportError(`Camera in the link ignored: ${(e as Error).message}`);
+      }
+      pendingTrajectoryCamera = null;
+    }
+    if (host.kind && host.kind !== app.view.renderer) {
+      app.view.renderer = host.kind;
+      controls.setView(app.view);
+    }
+    cameraChanged();
+  },
+  status(v) {
+    presenter.liveTrajectory(v, { renderer: host.kind ?? app.view.renderer, atomsDrawn, fps: loop.spinning ? loop.fps() : null, frameMs: loop.lastFrameMs }, true);
+  },
+  left() {
+    const structure = app.view.structure ?? pickDefaultStructure(entries);
+    if (structure) void app.load(structure);
+  },
+});
+let pendingTrajectoryCamera: string | null = null;
+
+/** Structure requests leave trajectory mode first. */
+function structureMode(): void {
+  trajectories.exit();
+}
 
 function cameraChanged(): void {
   const c = host.cameraString();
@@ -105,13 +151,56 @@ async function refreshList(): Promise<StructureEntry[]> {
 }
 
 const controls = new Controls({
-  structure: (id) => void app.load(id),
-  pdbId: (id) => void app.load(id),
-  file: openFile,
-  assembly: (a) => void app.setAssembly(a),
-  color: (c) => void app.setColor(c),
-  renderer: (r) => void app.setRenderer(r),
-  pre: (p) => void app.setPreprocess(p),
+  structure: (id) => {
+    structureMode();
+    void app.load(id);
+  },
+  pdbId: (id) => {
+    structureMode();
+    void app.load(id);
+  },
+  file: (f) => {
+    structureMode();
+    openFile(f);
+  },
+  assembly: (a) => {
+    structureMode();
+    void app.setAssembly(a);
+  },
+  color: (c) => {
+    if (!trajectories.active) {
+      void app.setColor(c);
+      return;
+    }
+    // The server colours the atom table: reopen at the frame on screen.
+    app.view.color = c;
+    urlSync.write(app.view);
+    void trajectories.player.reopen({ color: c }).catch(() => undefined);
+  },
+  renderer: (r) => {
+    if (!trajectories.active) {
+      void app.setRenderer(r);
+      return;
+    }
+    if (needsGrid(r)) {
+      app.reportError('Trajectories need the impostor or polygon renderer (the grid ray casters index static atoms)');
+      controls.setView(app.view);
+      return;
+    }
+    try {
+      host.setRenderer(r);
+      app.view.renderer = r;
+    } catch (e) {
+      app.reportError((e as Error).message);
+    }
+    controls.setView(app.view);
+    urlSync.write(app.view);
+    loop.request();
+  },
+  pre: (p) => {
+    structureMode();
+    void app.setPreprocess(p);
+  },
   fit() {
     host.fit();
     cameraChanged();
@@ -136,7 +225,11 @@ installGlobal({
   atomsDrawn: () => atomsDrawn,
   spin: setSpin,
   cameraChanged,
-  flushUrl: () => urlSync.flush(),
+  flushUrl: () => {
+    urlSync.flush();
+    trajectories.flushUrl();
+  },
+  trajectories,
 });
 
 async function start(): Promise<void> {
@@ -146,11 +239,21 @@ async function start(): Promise<void> {
   } catch (e) {
     app.reportError(`Cannot start the ${initial.renderer} renderer: ${(e as Error).message}`);
   }
+  const link = trajectories.linked();
+  void trajectories.refreshList().catch((e: unknown) => {
+    if (link) app.reportError((e as Error).message);
+  });
   let list: StructureEntry[] = [];
   try {
     list = await refreshList();
   } catch (e) {
     app.reportError((e as Error).message);
+  }
+  if (link) {
+    // The link names a trajectory: play that instead of a structure.
+    pendingTrajectoryCamera = initial.camera;
+    void trajectories.open({ trajectory: link.trajectory, format: link.format }, link.frame).catch(() => undefined);
+    return;
   }
   const structure = initial.structure ? resolveStructureParam(initial.structure, list) : pickDefaultStructure(list);
   if (!structure) {

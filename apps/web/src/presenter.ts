@@ -1,6 +1,7 @@
 /** Renders what is on screen into the status line and the timing table. */
 import type { Shown } from './app.ts';
 import { formatBytes, formatCount, formatMs } from './dom.ts';
+import type { PlayerView } from './trajectory-player.ts';
 import type { StatusLine, TimingTable } from './ui-feedback.ts';
 
 export interface LiveNumbers {
@@ -31,6 +32,22 @@ export class Presenter {
       name: shown.name,
       atomsDrawn: n.atomsDrawn,
       atomCount: shown.scene.atomCount,
+      renderer: n.renderer,
+      fps: n.fps,
+      frameMs: n.frameMs,
+    });
+  }
+
+  /** Status line while a trajectory plays (same throttle). */
+  liveTrajectory(v: PlayerView, n: LiveNumbers, force = false): void {
+    const now = performance.now();
+    if (!force && now - this.lastStatus < 250) return;
+    this.lastStatus = now;
+    const frame = v.frame >= 0 ? `frame ${formatCount(v.frame)} / ${formatCount(Math.max(0, v.frames - 1))}` : 'opening…';
+    this.status.set({
+      name: `${v.name || v.options?.trajectory || 'trajectory'} — ${frame}${v.playing ? ' ▶' : ''}`,
+      atomsDrawn: n.atomsDrawn,
+      atomCount: v.atoms,
       renderer: n.renderer,
       fps: n.fps,
       frameMs: n.frameMs,

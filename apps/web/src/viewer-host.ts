@@ -68,6 +68,17 @@ export class ViewerHost {
     this.viewer?.setColors(colors);
   }
 
+  /** A trajectory frame: new positions and quantization box for the scene on screen (throws for the grid renderers). */
+  updatePositions(positions: Uint16Array, bboxMin: [number, number, number], bboxMax: [number, number, number]): void {
+    if (!this.viewer) throw new Error('no viewer to update');
+    this.viewer.updatePositions(positions, bboxMin, bboxMax);
+  }
+
+  /** True when the current renderer can play trajectories. */
+  get canUpdatePositions(): boolean {
+    return this.viewer?.canUpdatePositions ?? false;
+  }
+
   /** Swap renderers; when the new one cannot take the scene the Viewer keeps the previous one and this rethrows. */
   setRenderer(kind: RendererKind): void {
     this.wantedKind = kind;

@@ -7,6 +7,8 @@ import type { App, LoadOutcome } from './app.ts';
 import type { FrameInfo, RenderLoop } from './render-loop.ts';
 import { isColorScheme, isPreprocess, isRenderer, parseAssembly, type ColorScheme, type Preprocess } from './view-state.ts';
 import type { ViewerHost } from './viewer-host.ts';
+import type { OpenTrajectoryOptions, TrajectoryMode } from './trajectory-mode.ts';
+import type { TrajectoryStats } from './trajectory-stats.ts';
 
 export interface VizstreamStats {
   /** Finished frames over the last second. */
@@ -52,6 +54,18 @@ export interface VizstreamApi {
   lastError(): string | null;
   /** The shareable URL of the current view (pending address-bar update flushed). */
   url(): string;
+  /** Open a server trajectory (`GET /api/trajectories` id); resolves once frame 0 is drawn. Format 2, no delta, no Snappy unless asked. */
+  openTrajectory(opts: OpenTrajectoryOptions): Promise<void>;
+  /** Play the open trajectory (frame k+1 is requested once frame k's draw call is issued). */
+  play(): void;
+  /** Stop requesting frames. */
+  pause(): void;
+  /** Show frame k; resolves once it is drawn. */
+  seek(frame: number): Promise<void>;
+  /** Upper bound on the playback rate (0 = as fast as frames arrive); `realtime` passes over late frames. */
+  setPlaybackRate(fps: number, realtime?: boolean): void;
+  setLoop(on: boolean): void;
+  trajectoryStats(): TrajectoryStats;
 }
 
 declare global {
@@ -68,6 +82,7 @@ export interface GlobalDeps {
   spin(dps: number): void;
   cameraChanged(): void;
   flushUrl(): void;
+  trajectories: TrajectoryMode;
 }
 
 function rejectWith(message: string): Promise<never> {
@@ -75,7 +90,8 @@ function rejectWith(message: string): Promise<never> {
 }
 
 export function installGlobal(d: GlobalDeps): VizstreamApi {
-  const { app, host, loop } = d;
+  const { app, host, loop, trajectories } = d;
+  const player = trajectories.player;
   const api: VizstreamApi = {
     get loaded() {
       return app.loaded;
@@ -88,7 +104,7 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
         fps: loop.fps(),
         frames: loop.frames,
         atomsDrawn: d.atomsDrawn(),
-        atomCount: s?.scene.atomCount ?? 0,
+        atomCount: s?.scene.atomCount ?? host.scene?.atomCount ?? 0,
         renderer: host.kind,
         color: s?.color ?? null,
         pre: app.view.pre,
@@ -149,6 +165,22 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       d.flushUrl();
       return location.href;
     },
+    openTrajectory(opts) {
+      if (!opts || typeof opts.trajectory !== 'string' || !opts.trajectory) return rejectWith('openTrajectory({ trajectory }) needs a trajectory id');
+      if (opts.format !== undefined && opts.format !== 1 && opts.format !== 2) return rejectWith(`format must be 1 or 2, got ${String(opts.format)}`);
+      return trajectories.open(opts);
+    },
+    play: () => player.play(),
+    pause: () => player.pause(),
+    seek(frame: number) {
+      if (typeof frame !== 'number' || !Number.isInteger(frame) || frame < 0) return rejectWith(`seek(frame): frame must be an integer >= 0, got ${String(frame)}`);
+      return player.seek(frame);
+    },
+    setPlaybackRate(fps: number, realtime = false) {
+      player.setRate(Number(fps), !!realtime);
+    },
+    setLoop: (on: boolean) => player.setLoop(!!on),
+    trajectoryStats: () => player.stats(),
   };
   window.vizstream = api;
   return api;

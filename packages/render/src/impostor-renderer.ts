@@ -19,8 +19,8 @@ import impostorFrag from '../../../shaders/impostor.frag?raw';
 import type { DrawResult, RendererKind, SceneData, SceneRenderer, ViewState } from './scene-renderer.ts';
 import { ProgramCache } from './shader-source.ts';
 import { createCanvas, createWebGL2Context, DEFAULT_BACKGROUND, type RendererOptions } from './gl-context.ts';
-import { validateColors, validateScene } from './scene-validate.ts';
-import { computeInstanceBounds, type InstanceBounds } from './instance-bounds.ts';
+import { validateColors, validatePositions, validateScene } from './scene-validate.ts';
+import { boxInstanceBounds, computeInstanceBounds, maxAtomRadius, type InstanceBounds } from './instance-bounds.ts';
 import { frustumPlanes, sphereInFrustum } from './frustum.ts';
 import { mat4FromOperator, mat4Multiply } from './math/mat4.ts';
 
@@ -116,9 +116,24 @@ export class ImpostorRenderer implements SceneRenderer {
     gl.bindBuffer(gl.ARRAY_BUFFER, null);
     this.scene = scene;
     this.bounds = computeInstanceBounds(scene);
-    let rMax = 0;
-    for (let i = 0; i < n; i++) if (scene.radii[i]! > rMax) rMax = scene.radii[i]!;
-    this.maxRadius = rMax;
+    this.maxRadius = maxAtomRadius(scene);
+  }
+
+  /**
+   * A new frame of the same atoms: re-uploads only the position buffer (`bufferSubData`, the
+   * buffer keeps its size) and takes the new quantization box, which the vertex shader uses to
+   * dequantize. Culling switches to spheres around the quantization box (no per-atom pass).
+   */
+  updatePositions(positions: Uint16Array, bboxMin: [number, number, number], bboxMax: [number, number, number]): void {
+    if (!this.scene) throw new Error(`${WHO}: updatePositions before setScene`);
+    validatePositions(this.scene, positions, bboxMin, bboxMax, WHO);
+    const gl = this.gl;
+    const n = this.scene.atomCount;
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.buffers.position);
+    gl.bufferSubData(gl.ARRAY_BUFFER, 0, positions, 0, 3 * n);
+    gl.bindBuffer(gl.ARRAY_BUFFER, null);
+    this.scene = { ...this.scene, positions, bboxMin: [...bboxMin], bboxMax: [...bboxMax] };
+    this.bounds = boxInstanceBounds(this.scene, this.maxRadius);
   }
 
   setColors(colors: Uint8Array): void {

@@ -117,3 +117,71 @@ export function sceneWorldBounds(scene: SceneData): { min: [number, number, numb
   if (!(min[0] <= max[0])) return { min: [...scene.bboxMin], max: [...scene.bboxMax] };
   return { min, max };
 }
+
+/** Largest radius of the scene's atoms (0 for an empty scene). */
+export function maxAtomRadius(scene: SceneData): number {
+  let r = 0;
+  for (let i = 0; i < scene.atomCount; i++) if (scene.radii[i]! > r) r = scene.radii[i]!;
+  return r;
+}
+
+/**
+ * Bounding spheres of every (group, operator) instance from the quantization box alone (every
+ * atom lies inside it by construction), grown by `maxRadius`: no per-atom work, so trajectory
+ * frames can move atoms without a pass over them. Looser than `computeInstanceBounds`.
+ */
+export function boxInstanceBounds(scene: SceneData, maxRadius: number): InstanceBounds {
+  let total = 0;
+  for (const g of scene.groups) total += g.operators.length / 12;
+  const spheres = new Float32Array(4 * total);
+  const group = new Uint32Array(total);
+  const operator = new Uint32Array(total);
+  const lo = scene.bboxMin, hi = scene.bboxMax;
+  const cx = (lo[0] + hi[0]) / 2, cy = (lo[1] + hi[1]) / 2, cz = (lo[2] + hi[2]) / 2;
+  const r = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2 + maxRadius;
+  let k = 0;
+  scene.groups.forEach((g, gi) => {
+    const ops = g.operators;
+    for (let o = 0; o < ops.length / 12; o++) {
+      const m = ops.subarray(12 * o, 12 * o + 12);
+      const sc = Math.max(Math.hypot(m[0]!, m[4]!, m[8]!), Math.hypot(m[1]!, m[5]!, m[9]!), Math.hypot(m[2]!, m[6]!, m[10]!));
+      spheres[4 * k] = m[0]! * cx + m[1]! * cy + m[2]! * cz + m[3]!;
+      spheres[4 * k + 1] = m[4]! * cx + m[5]! * cy + m[6]! * cz + m[7]!;
+      spheres[4 * k + 2] = m[8]! * cx + m[9]! * cy + m[10]! * cz + m[11]!;
+      spheres[4 * k + 3] = g.count > 0 ? r * sc : 0;
+      group[k] = gi;
+      operator[k] = o;
+      k++;
+    }
+  });
+  return { spheres, group, operator };
+}
+
+/** World box of the quantization box under every operator, grown by `maxRadius` (no per-atom work). */
+export function boxWorldBounds(scene: SceneData, maxRadius: number): { min: [number, number, number]; max: [number, number, number] } {
+  const min: [number, number, number] = [Infinity, Infinity, Infinity];
+  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  const lo = scene.bboxMin, hi = scene.bboxMax;
+  for (const g of scene.groups) {
+    if (g.count === 0) continue;
+    const ops = g.operators;
+    for (let o = 0; o < ops.length; o += 12) {
+      for (let c = 0; c < 8; c++) {
+        const x = c & 1 ? hi[0] : lo[0];
+        const y = c & 2 ? hi[1] : lo[1];
+        const z = c & 4 ? hi[2] : lo[2];
+        for (let a = 0; a < 3; a++) {
+          const w = ops[o + 4 * a]! * x + ops[o + 4 * a + 1]! * y + ops[o + 4 * a + 2]! * z + ops[o + 4 * a + 3]!;
+          if (w < min[a]!) min[a] = w;
+          if (w > max[a]!) max[a] = w;
+        }
+      }
+    }
+  }
+  if (!(min[0] <= max[0])) return { min: [...scene.bboxMin], max: [...scene.bboxMax] };
+  for (let a = 0; a < 3; a++) {
+    min[a] = min[a]! - maxRadius;
+    max[a] = max[a]! + maxRadius;
+  }
+  return { min, max };
+}

@@ -10,7 +10,7 @@ import polygonFrag from '../../../shaders/polygon.frag?raw';
 import type { DrawResult, RendererKind, SceneData, SceneRenderer, ViewState } from './scene-renderer.ts';
 import { buildShaderSource } from './shader-source.ts';
 import { createCanvas, DEFAULT_BACKGROUND, type RendererOptions } from './gl-context.ts';
-import { drawnAtomCount, validateColors, validateScene } from './scene-validate.ts';
+import { drawnAtomCount, validateColors, validatePositions, validateScene } from './scene-validate.ts';
 
 const WHO = 'polygon renderer';
 
@@ -70,30 +70,7 @@ export class PolygonRenderer implements SceneRenderer {
     if (total > this.maxInstances) {
       throw new Error(`${WHO}: the scene draws ${total} atoms, above the polygon baseline's limit of ${this.maxInstances} instances`);
     }
-    const matrices = new Float32Array(16 * total);
-    const [mx, my, mz] = scene.bboxMin;
-    const sx = (scene.bboxMax[0] - mx) / 65535, sy = (scene.bboxMax[1] - my) / 65535, sz = (scene.bboxMax[2] - mz) / 65535;
-    const q = scene.positions;
-    let k = 0;
-    for (const g of scene.groups) {
-      const ops = g.operators;
-      for (let o = 0; o < ops.length; o += 12) {
-        const [a, b, c, tx, d, e, f, ty, h, i, j, tz] = ops.subarray(o, o + 12) as unknown as number[];
-        for (let at = g.start; at < g.start + g.count; at++) {
-          const x = mx + q[3 * at]! * sx, y = my + q[3 * at + 1]! * sy, z = mz + q[3 * at + 2]! * sz;
-          const r = scene.radii[at]!;
-          const m = 16 * k++;
-          // Column-major operator · translate(x, y, z) · scale(r).
-          matrices[m] = a! * r; matrices[m + 1] = d! * r; matrices[m + 2] = h! * r;
-          matrices[m + 4] = b! * r; matrices[m + 5] = e! * r; matrices[m + 6] = i! * r;
-          matrices[m + 8] = c! * r; matrices[m + 9] = f! * r; matrices[m + 10] = j! * r;
-          matrices[m + 12] = a! * x + b! * y + c! * z + tx!;
-          matrices[m + 13] = d! * x + e! * y + f! * z + ty!;
-          matrices[m + 14] = h! * x + i! * y + j! * z + tz!;
-          matrices[m + 15] = 1;
-        }
-      }
-    }
+    const matrices = instanceMatrices(scene, new Float32Array(16 * total));
     this.disposeMesh();
     // A fresh geometry per scene: disposing the old one frees its per-instance colour buffer.
     this.geometry.dispose();
@@ -132,6 +109,16 @@ export class PolygonRenderer implements SceneRenderer {
     this.scene = { ...this.scene, colors };
   }
 
+  /** A new trajectory frame: rewrites the instance matrices in place (same instance count, no new buffer). */
+  updatePositions(positions: Uint16Array, bboxMin: [number, number, number], bboxMax: [number, number, number]): void {
+    if (!this.scene || !this.mesh) throw new Error(`${WHO}: updatePositions before setScene`);
+    validatePositions(this.scene, positions, bboxMin, bboxMax, WHO);
+    this.scene = { ...this.scene, positions, bboxMin: [...bboxMin], bboxMax: [...bboxMax] };
+    const attr = this.mesh.instanceMatrix;
+    instanceMatrices(this.scene, attr.array as Float32Array);
+    attr.needsUpdate = true;
+  }
+
   draw(view: ViewState): DrawResult {
     const cam = this.camera;
     cam.matrix.fromArray(view.viewInverse);
@@ -164,4 +151,32 @@ export class PolygonRenderer implements SceneRenderer {
     this.renderer.dispose();
     this.scene = null;
   }
+}
+
+/** Column-major operator · translate(position) · scale(radius) of every drawn atom, written into `matrices`. */
+function instanceMatrices(scene: SceneData, matrices: Float32Array): Float32Array {
+  const [mx, my, mz] = scene.bboxMin;
+  const sx = (scene.bboxMax[0] - mx) / 65535, sy = (scene.bboxMax[1] - my) / 65535, sz = (scene.bboxMax[2] - mz) / 65535;
+  const q = scene.positions;
+  let k = 0;
+  for (const g of scene.groups) {
+    const ops = g.operators;
+    for (let o = 0; o < ops.length; o += 12) {
+      const [a, b, c, tx, d, e, f, ty, h, i, j, tz] = ops.subarray(o, o + 12) as unknown as number[];
+      for (let at = g.start; at < g.start + g.count; at++) {
+        const x = mx + q[3 * at]! * sx, y = my + q[3 * at + 1]! * sy, z = mz + q[3 * at + 2]! * sz;
+        const r = scene.radii[at]!;
+        const m = 16 * k++;
+        // Column-major operator · translate(x, y, z) · scale(r).
+        matrices[m] = a! * r; matrices[m + 1] = d! * r; matrices[m + 2] = h! * r;
+        matrices[m + 4] = b! * r; matrices[m + 5] = e! * r; matrices[m + 6] = i! * r;
+        matrices[m + 8] = c! * r; matrices[m + 9] = f! * r; matrices[m + 10] = j! * r;
+        matrices[m + 12] = a! * x + b! * y + c! * z + tx!;
+        matrices[m + 13] = d! * x + e! * y + f! * z + ty!;
+        matrices[m + 14] = h! * x + i! * y + j! * z + tz!;
+        matrices[m + 15] = 1;
+      }
+    }
+  }
+  return matrices;
 }

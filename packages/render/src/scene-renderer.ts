@@ -67,6 +67,13 @@ export interface SceneRenderer {
   /** Upload the scene once; throws an Error with a clear message if the scene cannot be shown (too large for this renderer, missing grid...). */
   setScene(scene: SceneData): void;
   setColors(colors: Uint8Array): void;
+  /**
+   * Optional: a new trajectory frame of the same atoms (3 × u16 per atom, quantized to the new
+   * box). Re-uploads only the positions and updates the dequantization box; radii, colours and
+   * groups stay. Renderers without it (the grid ray casters, whose grid indexes static atoms)
+   * cannot play trajectories.
+   */
+  updatePositions?(positions: Uint16Array, bboxMin: [number, number, number], bboxMax: [number, number, number]): void;
   draw(view: ViewState): DrawResult;
   /** Resize the drawing buffer (CSS pixels × devicePixelRatio handled by the Viewer). */
   resize(width: number, height: number): void;

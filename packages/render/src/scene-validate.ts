@@ -13,6 +13,17 @@ export function validateScene(scene: SceneData, who: string): void {
   }
 }
 
+/** A new frame's positions for the scene's atoms and a finite, non-inverted quantization box. */
+export function validatePositions(scene: SceneData, positions: Uint16Array, bboxMin: ArrayLike<number>, bboxMax: ArrayLike<number>, who: string): void {
+  if (positions.length < 3 * scene.atomCount) {
+    throw new Error(`${who}: updatePositions got ${positions.length} values for ${scene.atomCount} atoms (need ${3 * scene.atomCount}, 3 per atom)`);
+  }
+  for (let a = 0; a < 3; a++) {
+    const lo = bboxMin[a]!, hi = bboxMax[a]!;
+    if (!Number.isFinite(lo) || !Number.isFinite(hi) || hi < lo) throw new Error(`${who}: quantization box axis ${a} [${lo}, ${hi}] is not a finite interval`);
+  }
+}
+
 export function validateColors(scene: SceneData, colors: Uint8Array, who: string): void {
   if (colors.length < 4 * scene.atomCount) throw new Error(`${who}: colors has ${colors.length} bytes, need ${4 * scene.atomCount} (RGBA per atom)`);
 }

@@ -8,7 +8,7 @@ import { OrbitCamera } from './camera.ts';
 import type { RendererKind, SceneData, SceneRenderer } from './scene-renderer.ts';
 import type { RendererOptions } from './gl-context.ts';
 import { createRenderer } from './renderer-registry.ts';
-import { sceneWorldBounds } from './instance-bounds.ts';
+import { boxWorldBounds, maxAtomRadius, sceneWorldBounds } from './instance-bounds.ts';
 
 export interface ViewerOptions {
   renderer: RendererKind;
@@ -34,6 +34,8 @@ export class Viewer extends EventTarget {
   private readonly opts: ViewerOptions;
   private renderer: SceneRenderer;
   private scene: SceneData | null = null;
+  /** Largest atom radius of the scene, for the camera bounds of trajectory frames. */
+  private sceneMaxRadius = 0;
   private contextLost = false;
   private resizeObserver: ResizeObserver | null = null;
   private cssSize: [number, number] = [512, 512];
@@ -96,6 +98,7 @@ export class Viewer extends EventTarget {
   setScene(scene: SceneData, opts: { fit?: boolean } = {}): void {
     this.renderer.setScene(scene);
     this.scene = scene;
+    this.sceneMaxRadius = maxAtomRadius(scene);
     const { min, max } = sceneWorldBounds(scene);
     if (opts.fit ?? true) this.camera.fit(min, max, this.cssSize[0] / Math.max(1, this.cssSize[1]));
     else this.camera.setSceneBounds(min, max);
@@ -105,6 +108,28 @@ export class Viewer extends EventTarget {
     if (!this.scene) throw new Error('Viewer.setColors: no scene');
     this.renderer.setColors(colors);
     this.scene = { ...this.scene, colors };
+  }
+
+  /**
+   * A new trajectory frame of the current scene's atoms: only the positions (3 × u16 per atom)
+   * and their quantization box change. The renderer re-uploads the position buffer in place and
+   * dequantizes on the GPU; the camera's near/far bounds follow the box. Throws for renderers
+   * without a positions path (the grid ray casters index static atoms): trajectories need the
+   * impostor or polygon renderer. The scene a later renderer swap re-uploads holds these positions.
+   */
+  updatePositions(positions: Uint16Array, bboxMin: [number, number, number], bboxMax: [number, number, number]): void {
+    if (!this.scene) throw new Error('Viewer.updatePositions: no scene');
+    const r = this.renderer;
+    if (!r.updatePositions) throw new Error(`trajectories need the impostor or polygon renderer (the ${r.kind} renderer cannot update positions)`);
+    r.updatePositions(positions, bboxMin, bboxMax);
+    this.scene = { ...this.scene, positions, bboxMin: [...bboxMin], bboxMax: [...bboxMax] };
+    const { min, max } = boxWorldBounds(this.scene, this.sceneMaxRadius);
+    this.camera.setSceneBounds(min, max);
+  }
+
+  /** True when the current renderer can play trajectories (has `updatePositions`). */
+  get canUpdatePositions(): boolean {
+    return typeof this.renderer.updatePositions === 'function';
   }
 
   /**

@@ -1,0 +1,114 @@
+/**
+ * Messages between the main thread (trajectory-client.ts) and the trajectory worker
+ * (trajectory-worker.ts). Every message carries the `session` it belongs to, so replies of a
+ * closed session are recognized and dropped.
+ */
+import type { ColorScheme } from './view-state.ts';
+
+/** Frame wire format: 1 = thesis layout (Figure 5.2), 2 = positions only. */
+export type TrajectoryFormat = 1 | 2;
+
+export interface TrajectoryCodecOptions {
+  /** Format 2: temporal delta + zigzag-varint against the previous frame. */
+  delta: boolean;
+  /** Snappy-compress the payload (format 1: the body). */
+  snappy: boolean;
+  /** Format 2 with delta: a key frame at least every N frames. */
+  keyInterval?: number;
+  /** Format 2: max quantization error per coordinate, Å. */
+  errorBound?: number;
+}
+
+export interface OpenRequest {
+  type: 'open';
+  session: number;
+  /** ws:// URL of the trajectory socket. */
+  url: string;
+  trajectory: string;
+  format: TrajectoryFormat;
+  codec: TrajectoryCodecOptions;
+  color: ColorScheme;
+}
+
+/** Ask for one frame (`{"op":"frame","index"}`; the answer is one frame message, a key frame after a jump). */
+export interface FrameRequest {
+  type: 'frame';
+  session: number;
+  index: number;
+}
+
+export interface RateRequest {
+  type: 'rate';
+  session: number;
+  fps: number;
+  realtime: boolean;
+}
+
+export interface CloseRequest {
+  type: 'close';
+  session: number;
+}
+
+export type TrajectoryWorkerRequest = OpenRequest | FrameRequest | RateRequest | CloseRequest;
+
+/** The server's `opened` answer. */
+export interface OpenedReply {
+  type: 'opened';
+  session: number;
+  atoms: number;
+  frames: number;
+  /** ps between frames; null when the file does not say. */
+  timestep: number | null;
+  /** Periodic box of frame 0 as the server sent it (3×3 rows, Å), or null. */
+  box: number[] | null;
+}
+
+/** Static per-atom data (the atom table), sent once per session. */
+export interface AtomsReply {
+  type: 'atoms';
+  session: number;
+  name: string;
+  atomCount: number;
+  frameCount: number;
+  bboxMin: [number, number, number];
+  bboxMax: [number, number, number];
+  radii: Float32Array;
+  /** RGBA, 4 per atom. */
+  colors: Uint8Array;
+  bytes: number;
+}
+
+export interface FrameReply {
+  type: 'frame';
+  session: number;
+  index: number;
+  /** 3 × u16 per atom, quantized to [bboxMin, bboxMax]; its buffer was transferred. */
+  positions: Uint16Array;
+  bboxMin: [number, number, number];
+  bboxMax: [number, number, number];
+  /** ps, NaN when unknown. */
+  time: number;
+  /** Size of the WebSocket message. */
+  bytes: number;
+  /** Decode time in the worker, ms. */
+  decodeMs: number;
+  /** Codec chain of a format 2 frame (e.g. ['quantize-u16']); ['thesis'] for format 1. */
+  chain: string[];
+  /** True when the positions are a view into the received message (no decode copy). */
+  view: boolean;
+}
+
+export interface TrajectoryErrorReply {
+  type: 'error';
+  session: number;
+  message: string;
+}
+
+/** The socket closed (by the server, the network, or a close request). */
+export interface ClosedReply {
+  type: 'closed';
+  session: number;
+  reason: string;
+}
+
+export type TrajectoryWorkerReply = OpenedReply | AtomsReply | FrameReply | TrajectoryErrorReply | ClosedReply;

@@ -1,0 +1,250 @@
+/// <reference lib="webworker" />
+/**
+ * Module worker that owns the trajectory WebSocket (thesis §5.2: the data fetching runs in a
+ * worker, the main thread only renders). It opens the session, forwards the main thread's frame
+ * requests, decodes the atom table and every frame with @vizstream/codec and posts the positions
+ * as transferables.
+ *
+ * No per-atom JavaScript on the raw path: a format 2 frame with the raw chain decodes to a
+ * Uint16Array view into the received message, whose buffer is transferred as it is. Only when
+ * the session is delta-coded does the worker copy, because its FrameDecoder keeps the decoded
+ * frame as the reference of the next one (a transferred buffer would be detached). Format 1 (the
+ * thesis layout) is unaligned and always decodes into fresh arrays.
+ */
+import { CodecError, FrameDecoder, MessageKind, decodeAtomTable, ensureSnappy, peekHeader } from '@vizstream/codec';
+import type {
+  FrameRequest,
+  OpenRequest,
+  TrajectoryWorkerReply,
+  TrajectoryWorkerRequest,
+} from './trajectory-protocol.ts';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+interface Session {
+  id: number;
+  ws: WebSocket;
+  open: OpenRequest;
+  decoder: FrameDecoder;
+  /** Frame indices requested and not answered yet, oldest first. */
+  expected: number[];
+  /** Format 1 frames carry no index: the server announces each one in a JSON `frame` message. */
+  announced: { index: number; time: number } | null;
+  /** Requests made before the socket opened. */
+  queued: string[];
+  /** Binary messages are decoded in arrival order, after Snappy is loaded when needed. */
+  chain: Promise<void>;
+  closed: boolean;
+}
+
+let current: Session | null = null;
+
+function post(msg: TrajectoryWorkerReply, transfer: Transferable[] = []): void {
+  self.postMessage(msg, transfer);
+}
+
+function fail(s: Session, message: string): void {
+  if (s.closed) return;
+  post({ type: 'error', session: s.id, message });
+}
+
+function send(s: Session, msg: Record<string, unknown>): void {
+  const text = JSON.stringify(msg);
+  if (s.ws.readyState === WebSocket.OPEN) s.ws.send(text);
+  else if (s.ws.readyState === WebSocket.CONNECTING) s.queued.push(text);
+}
+
+function vec3(v: unknown): [number, number, number] {
+  const a = v as ArrayLike<number>;
+  return [Number(a[0]), Number(a[1]), Number(a[2])];
+}
+
+function onText(s: Session, text: string): void {
+  let m: Record<string, unknown>;
+  try {
+    m = JSON.parse(text) as Record<string, unknown>;
+  } catch {
+    fail(s, `The trajectory server sent invalid JSON: ${text.slice(0, 80)}`);
+    return;
+  }
+  switch (m.op) {
+    case 'opened': {
+      const box = Array.isArray(m.box) ? (m.box as unknown[]).flat(2).map(Number) : null;
+      post({
+        type: 'opened',
+        session: s.id,
+        atoms: Number(m.atoms),
+        frames: Number(m.frames),
+        timestep: typeof m.timestep === 'number' ? m.timestep : null,
+        box,
+      });
+      break;
+    }
+    case 'frame':
+      // Announces the next (format 1) binary frame.
+      s.announced = { index: Number(m.index), time: typeof m.time === 'number' ? m.time : NaN };
+      break;
+    case 'error': {
+      // An error answering a frame request takes that request's place in the queue.
+      const req = typeof m.request === 'string' ? m.request : '';
+      if (req === 'frame' || req === 'next') s.expected.shift();
+      fail(s, `Trajectory server: ${String(m.message ?? 'unknown error')}`);
+      break;
+    }
+    default:
+      // Other control replies (e.g. acknowledgements) carry nothing the player needs.
+      break;
+  }
+}
+
+async function onBinary(s: Session, data: ArrayBuffer): Promise<void> {
+  const bytes = new Uint8Array(data);
+  const h = peekHeader(bytes);
+  if (h.kind === MessageKind.atoms) {
+    const t = decodeAtomTable(data);
+    // radii and colors are views into `data`: one buffer, transferred once.
+    post(
+      {
+        type: 'atoms',
+        session: s.id,
+        name: t.name,
+        atomCount: t.atomCount,
+        frameCount: t.frameCount,
+        bboxMin: vec3(t.bboxMin),
+        bboxMax: vec3(t.bboxMax),
+        radii: t.radii,
+        colors: t.colors,
+        bytes: data.byteLength,
+      },
+      [data],
+    );
+    return;
+  }
+  if (h.kind !== MessageKind.frame) throw new CodecError('wrong-kind', 4, `expected a frame or atom table, got message kind ${h.kind}`);
+  const asked = s.expected.shift();
+  const t0 = performance.now();
+  // Snappy is loaded once, on the first message that needs it.
+  if (s.open.codec.snappy) await ensureSnappy();
+  const f = s.decoder.decode(data);
+  const decodeMs = performance.now() - t0;
+  let index: number;
+  let chain: string[];
+  let time = NaN;
+  if (f.format === 2) {
+    index = f.frameIndex;
+    time = f.time;
+    chain = f.chain;
+    if (asked !== undefined && asked !== index) throw new Error(`asked for frame ${asked}, the server sent frame ${index}`);
+  } else {
+    const a = s.announced;
+    s.announced = null;
+    if (a === null && asked === undefined) throw new Error('the server sent a frame nobody asked for');
+    index = a?.index ?? asked!;
+    time = a?.time ?? NaN;
+    chain = ['thesis'];
+  }
+  const view = f.positions.buffer === data;
+  // A delta-coded session decodes the next frame against this one: hand over a copy.
+  const positions = s.open.codec.delta && f.format === 2 ? f.positions.slice() : f.positions;
+  post(
+    {
+      type: 'frame',
+      session: s.id,
+      index,
+      positions,
+      bboxMin: vec3(f.bboxMin),
+      bboxMax: vec3(f.bboxMax),
+      time,
+      bytes: data.byteLength,
+      decodeMs,
+      chain,
+      view: view && positions === f.positions,
+    },
+    [positions.buffer as ArrayBuffer],
+  );
+}
+
+function open(req: OpenRequest): void {
+  closeCurrent('replaced by a new trajectory');
+  let ws: WebSocket;
+  try {
+    ws = new WebSocket(req.url);
+  } catch (e) {
+    post({ type: 'error', session: req.session, message: `Cannot open ${req.url}: ${(e as Error).message}` });
+    return;
+  }
+  ws.binaryType = 'arraybuffer';
+  const s: Session = { id: req.session, ws, open: req, decoder: new FrameDecoder(), expected: [], announced: null, queued: [], chain: Promise.resolve(), closed: false };
+  current = s;
+  if (req.codec.snappy) void ensureSnappy().catch((e: unknown) => fail(s, `Cannot load the Snappy decoder: ${(e as Error).message}`));
+  ws.onopen = () => {
+    const codec: Record<string, unknown> = { delta: req.codec.delta, snappy: req.codec.snappy };
+    if (req.codec.keyInterval !== undefined) codec.keyInterval = req.codec.keyInterval;
+    if (req.codec.errorBound !== undefined) codec.errorBound = req.codec.errorBound;
+    ws.send(JSON.stringify({ op: 'open', trajectory: req.trajectory, format: req.format, codec, color: req.color }));
+    for (const q of s.queued.splice(0)) ws.send(q);
+  };
+  ws.onmessage = (ev: MessageEvent<ArrayBuffer | string>) => {
+    if (s.closed) return;
+    const data = ev.data;
+    if (typeof data === 'string') {
+      // Keep the order with binary messages still being decoded.
+      s.chain = s.chain.then(() => onText(s, data));
+      return;
+    }
+    s.chain = s.chain.then(() => onBinary(s, data)).catch((e: unknown) => {
+      const what = e instanceof CodecError ? `${e.code} at byte ${e.offset}: ${e.message}` : (e as Error).message;
+      fail(s, `Could not decode a trajectory message (${data.byteLength} bytes): ${what}`);
+    });
+  };
+  ws.onerror = () => fail(s, `The trajectory socket ${req.url} failed`);
+  ws.onclose = (ev: CloseEvent) => {
+    if (s.closed) return;
+    s.closed = true;
+    if (current === s) current = null;
+    post({ type: 'closed', session: s.id, reason: ev.reason || `socket closed (code ${ev.code})` });
+  };
+}
+
+function request(req: FrameRequest): void {
+  const s = current;
+  if (!s || s.id !== req.session || s.closed) return;
+  // No decoder reset on a jump: the server answers a jump with a key frame, which replaces the reference.
+  s.expected.push(req.index);
+  send(s, { op: 'frame', index: req.index });
+}
+
+function closeCurrent(reason: string): void {
+  const s = current;
+  if (!s) return;
+  current = null;
+  s.closed = true;
+  try {
+    if (s.ws.readyState === WebSocket.OPEN) s.ws.send(JSON.stringify({ op: 'close' }));
+    s.ws.close(1000, reason.slice(0, 100));
+  } catch {
+    /* already closing */
+  }
+}
+
+self.onmessage = (ev: MessageEvent<TrajectoryWorkerRequest>) => {
+  const req = ev.data;
+  switch (req.type) {
+    case 'open':
+      open(req);
+      break;
+    case 'frame':
+      request(req);
+      break;
+    case 'rate':
+      if (current && current.id === req.session) send(current, { op: 'rate', fps: req.fps, realtime: req.realtime });
+      break;
+    case 'close':
+      if (current && current.id === req.session) {
+        const id = current.id;
+        closeCurrent('closed by the client');
+        post({ type: 'closed', session: id, reason: 'closed by the client' });
+      }
+      break;
+  }
+};
