@@ -3,99 +3,165 @@
 // non-empty cell. A hit is accepted only when its t lies in the current cell's t-range (a sphere
 // reaching into later cells must not hide a nearer sphere there); the first cell with an accepted
 // hit ends the ray. Lighting as the impostor renderer (world space here, view space there).
-// Defines: PERSPECTIVE (otherwise orthographic), TEX_SHIFT (log2 width of the 2D atom textures, uint literal).
+//
+// Empty-space skipping: an empty cell (count 0) carries in its start field the chessboard
+// distance k to the nearest non-empty cell, so the (2k-1)^3 cells centred on it are all empty
+// and the ray jumps straight to where it leaves that cube (then the DDA restarts there).
+//
+// Everything is in grid-local coordinates (world minus the grid origin), so the numbers stay
+// small and float rounding low however far the structure lies from the world origin.
+// Defines: PERSPECTIVE (otherwise orthographic), PACKED_SPHERES (per-cell sphere lists, two
+// spheres per texel; otherwise per-atom spheres indexed through the atom list), TEX_SHIFT (log2
+// width of the 2D textures, uint literal).
 precision highp float;
 precision highp int;
 precision highp usampler3D;
 precision highp usampler2D;
 
 #include "lighting.glsl"
-#include "ray-sphere.glsl"
 
-uniform highp usampler3D uCells;    // RG32UI: start into the atom list, count
-uniform highp usampler2D uAtomList; // R32UI: atom indices
-uniform highp sampler2D uAtoms;     // RGBA32F: world xyz, radius
+uniform highp usampler3D uCells;    // RG32UI: start into the atom list, count (empty: distance, 0)
+uniform highp usampler2D uAtomList; // R32UI: atom index per sphere-list entry (PACKED_SPHERES) or atom-list entry
+#ifdef PACKED_SPHERES
+uniform highp usampler2D uSpheres;  // RGBA32UI: two spheres (qx | qy << 16, qz | qr << 16) per texel
+uniform vec3 uQuantOffset;          // grid-local position = uQuantOffset + q * uQuantScale
+uniform vec3 uQuantScale;
+uniform float uRadiusScale;         // radius = qr * uRadiusScale
+#else
+uniform highp sampler2D uSpheres;   // RGBA32F: grid-local xyz, radius, per atom
+#endif
 uniform lowp sampler2D uColors;     // RGBA8
 uniform ivec3 uDims;
-uniform vec3 uOrigin;
 uniform vec3 uCellSize;
+uniform vec3 uInvCellSize;
 uniform int uMaxSteps;
-uniform vec3 uEye;           // world
-uniform vec3 uForward;       // world viewing direction (orthographic rays)
+uniform vec3 uEye;           // grid-local
+uniform vec3 uForward;       // world (= grid-local) viewing direction (orthographic rays)
 uniform float uNear;
-uniform mat4 uViewProj;
+uniform mat4 uViewProj;      // grid-local to clip
 uniform vec3 uLightDirWorld; // towards the light
 
-in vec3 vWorld;
+in vec3 vLocal;
 out vec4 fragColor;
 
 ivec2 texAddr(uint i) {
   return ivec2(int(i & ((1u << TEX_SHIFT) - 1u)), int(i >> TEX_SHIFT));
 }
 
+// Near root of the ray o + t·d with the sphere s (xyz, radius), or -1.0 on a miss; as
+// raySphere (ray-sphere.glsl) but without branches, which cost more than arithmetic on SwiftShader.
+float hitT(vec3 o, vec3 d, vec4 s) {
+  vec3 oc = s.xyz - o;
+  float tc = dot(oc, d);
+  vec3 perp = oc - tc * d;
+  float h2 = s.w * s.w - dot(perp, perp);
+  return mix(-1.0, tc - sqrt(max(h2, 0.0)), h2 >= 0.0);
+}
+
+uint select(uint a, uint b, bool takeB) {
+  return a ^ ((a ^ b) & (0u - uint(takeB)));
+}
+
+// The axis of the smallest component (x on ties, then y), as the DDA steps.
+bvec3 firstAxis(vec3 t) {
+  bool x = t.x <= min(t.y, t.z);
+  bool y = all(bvec2(!x, t.y <= t.z));
+  return bvec3(x, y, !any(bvec2(x, y)));
+}
+
+bool outside(ivec3 cell) {
+  return any(greaterThanEqual(uvec3(cell), uvec3(uDims)));
+}
+
+#ifdef PACKED_SPHERES
+vec4 unpackSphere(uvec2 w) {
+  vec3 q = vec3(uvec3(w.x & 0xffffu, w.x >> 16, w.y & 0xffffu));
+  return vec4(uQuantOffset + q * uQuantScale, float(w.y >> 16) * uRadiusScale);
+}
+#endif
+
 void main() {
 #ifdef PERSPECTIVE
   vec3 o = uEye;
-  vec3 d = normalize(vWorld - uEye);
+  vec3 d = normalize(vLocal - uEye);
 #else
   vec3 d = uForward;
-  vec3 o = vWorld - d * (dot(vWorld - uEye, d) - uNear); // on the near plane
+  vec3 o = vLocal - d * (dot(vLocal - uEye, d) - uNear); // on the near plane
 #endif
   // Avoid infinities for axis-parallel rays.
   vec3 dSafe = mix(d, vec3(1e-12), lessThan(abs(d), vec3(1e-12)));
   vec3 inv = 1.0 / dSafe;
-  vec3 boxMax = uOrigin + vec3(uDims) * uCellSize;
-  vec3 ta = (uOrigin - o) * inv;
+  vec3 boxMax = vec3(uDims) * uCellSize;
+  vec3 ta = -o * inv;
   vec3 tb = (boxMax - o) * inv;
   vec3 tn = min(ta, tb);
   vec3 tf = max(ta, tb);
   float tEnter = max(max(tn.x, tn.y), max(tn.z, 0.0));
   float tExit = min(min(tf.x, tf.y), tf.z);
-  if (tEnter >= tExit) discard;
-
-  ivec3 cell = clamp(ivec3(floor((o + d * tEnter - uOrigin) / uCellSize)), ivec3(0), uDims - 1);
-  ivec3 stp = ivec3(greaterThanEqual(dSafe, vec3(0.0))) * 2 - 1;
-  vec3 tMax = (uOrigin + (vec3(cell) + vec3(greaterThan(vec3(stp), vec3(0.0)))) * uCellSize - o) * inv;
-  vec3 tDelta = abs(uCellSize * inv);
-
 #ifdef PERSPECTIVE
   float tCell = max(tEnter, uNear / max(dot(d, uForward), 1e-6)); // hits before the near plane are clipped
 #else
   float tCell = tEnter;
 #endif
+  if (tCell >= tExit) discard;
+
+  ivec3 cell = clamp(ivec3(floor((o + d * tCell) * uInvCellSize)), ivec3(0), uDims - 1);
+  ivec3 stp = ivec3(greaterThanEqual(dSafe, vec3(0.0))) * 2 - 1;
+  vec3 upper = vec3(greaterThan(stp, ivec3(0))); // 1 where the ray leaves a cell through its upper face
+
   float bestT = 1e30;
-  vec4 best = vec4(0.0);
-  uint bestAtom = 0u;
+  uint bestEntry = 0u; // PACKED_SPHERES: sphere-list entry; otherwise atom index
   for (int i = 0; i < uMaxSteps; ++i) {
-    float tNext = min(min(tMax.x, tMax.y), tMax.z);
-    float tEnd = min(tNext, tExit);
     uvec2 sc = texelFetch(uCells, cell, 0).rg;
-    for (uint j = 0u; j < sc.y; ++j) {
-      uint a = texelFetch(uAtomList, texAddr(sc.x + j), 0).r;
-      vec4 s = texelFetch(uAtoms, texAddr(a), 0);
-      float t = raySphere(o, d, s.xyz, s.w);
-      if (t >= tCell && t <= tEnd && t < bestT) {
-        bestT = t;
-        best = s;
-        bestAtom = a;
+    // The ray leaves the cube of cells cell - k .. cell + k at tJump: k = 0 for a non-empty
+    // cell (the cell itself: one DDA step), k = distance - 1 for an empty one (all empty).
+    int k = sc.y == 0u ? max(int(sc.x) - 1, 0) : 0;
+    vec3 tFace = ((vec3(cell + stp * k) + upper) * uCellSize - o) * inv;
+    float tJump = min(min(tFace.x, tFace.y), tFace.z);
+    if (sc.y > 0u) {
+      float tEnd = min(tJump, tExit);
+#ifdef PACKED_SPHERES
+      // sc.x: first texel of this cell's sphere pairs; the second sphere of the last pair is
+      // padding when the count is odd.
+      uint pairs = (sc.y + 1u) >> 1;
+      for (uint j = 0u; j < pairs; ++j) {
+        uint e = sc.x + j;
+        uvec4 w = texelFetch(uSpheres, texAddr(e), 0);
+        float t0 = hitT(o, d, unpackSphere(w.xy));
+        float t1 = hitT(o, d, unpackSphere(w.zw));
+        bool take0 = all(bvec3(t0 >= tCell, t0 <= tEnd, t0 < bestT));
+        bestT = mix(bestT, t0, take0);
+        bestEntry = select(bestEntry, 2u * e, take0);
+        bool take1 = all(bvec4(t1 >= tCell, t1 <= tEnd, t1 < bestT, 2u * j + 1u < sc.y));
+        bestT = mix(bestT, t1, take1);
+        bestEntry = select(bestEntry, 2u * e + 1u, take1);
       }
+#else
+      for (uint j = 0u; j < sc.y; ++j) {
+        uint a = texelFetch(uAtomList, texAddr(sc.x + j), 0).r;
+        float t = hitT(o, d, texelFetch(uSpheres, texAddr(a), 0));
+        bool take = all(bvec3(t >= tCell, t <= tEnd, t < bestT));
+        bestT = mix(bestT, t, take);
+        bestEntry = select(bestEntry, a, take);
+      }
+#endif
     }
-    if (bestT < 1e29 || tNext >= tExit) break;
-    if (tMax.x <= tMax.y && tMax.x <= tMax.z) {
-      cell.x += stp.x;
-      tMax.x += tDelta.x;
-    } else if (tMax.y <= tMax.z) {
-      cell.y += stp.y;
-      tMax.y += tDelta.y;
-    } else {
-      cell.z += stp.z;
-      tMax.z += tDelta.z;
-    }
-    if (any(lessThan(cell, ivec3(0))) || any(greaterThanEqual(cell, uDims))) break;
-    tCell = tNext;
+    ivec3 next = clamp(ivec3(floor((o + d * tJump) * uInvCellSize)), cell - k, cell + k);
+    cell = next + ivec3(firstAxis(tFace)) * (cell + stp * (k + 1) - next);
+    // Done: a hit in this cell, or the ray leaves the grid.
+    if (any(bvec3(bestT < 1e29, tJump >= tExit, outside(cell)))) break;
+    tCell = tJump;
   }
   if (bestT >= 1e29) discard;
 
+#ifdef PACKED_SPHERES
+  uvec4 w = texelFetch(uSpheres, texAddr(bestEntry >> 1), 0);
+  vec4 best = unpackSphere((bestEntry & 1u) == 0u ? w.xy : w.zw);
+  uint bestAtom = texelFetch(uAtomList, texAddr(bestEntry), 0).r; // entry -> atom
+#else
+  vec4 best = texelFetch(uSpheres, texAddr(bestEntry), 0);
+  uint bestAtom = bestEntry;
+#endif
   vec3 p = o + bestT * d;
   vec3 n = (p - best.xyz) / best.w;
   vec3 base = texelFetch(uColors, texAddr(bestAtom), 0).rgb;

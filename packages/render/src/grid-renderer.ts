@@ -1,7 +1,8 @@
 /**
  * Grid ray casting on WebGL2 (thesis ch. 4, with WebGL2's 3D and integer textures): the back
  * faces of the grid's box are rasterized and each fragment walks the grid (Amanatides-Woo),
- * intersecting the spheres listed in each non-empty cell. Needs `scene.grid` built over the
+ * intersecting the spheres listed in each non-empty cell and jumping over empty regions with the
+ * empty-space distances stored in the cell texture (grid-textures.ts). Needs `scene.grid` built over the
  * scene's atoms as stored (materialized; one identity operator).
  */
 import gridVert from '../../../shaders/grid.vert?raw';
@@ -65,12 +66,16 @@ export class GridRenderer implements SceneRenderer {
     gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 12, 0);
     gl.bindVertexArray(null);
     gl.bindBuffer(gl.ARRAY_BUFFER, null);
-    this.program(true);
-    this.program(false);
+    this.program(true, true);
+    this.program(false, true);
   }
 
-  private program(perspective: boolean) {
-    return this.programs.get('grid.vert', gridVert, 'grid.frag', gridFrag, { PERSPECTIVE: perspective, TEX_SHIFT: `${this.shift}u` });
+  private program(perspective: boolean, packed: boolean) {
+    return this.programs.get('grid.vert', gridVert, 'grid.frag', gridFrag, {
+      PERSPECTIVE: perspective,
+      PACKED_SPHERES: packed,
+      TEX_SHIFT: `${this.shift}u`,
+    });
   }
 
   setScene(scene: SceneData): void {
@@ -110,12 +115,12 @@ export class GridRenderer implements SceneRenderer {
     const scene = this.scene, grid = this.grid, tex = this.textures;
     if (!scene || !grid || !tex || scene.atomCount === 0) return { atomsDrawn: 0 };
 
-    const p = this.program(view.perspective);
+    const p = this.program(view.perspective, tex.packed);
     gl.useProgram(p.program);
     const units: [string, number, WebGLTexture][] = [
       ['uCells', gl.TEXTURE_3D, tex.cells],
       ['uAtomList', gl.TEXTURE_2D, tex.atomList],
-      ['uAtoms', gl.TEXTURE_2D, tex.atoms],
+      ['uSpheres', gl.TEXTURE_2D, tex.spheres],
       ['uColors', gl.TEXTURE_2D, tex.colors],
     ];
     units.forEach(([name, target, t], i) => {
@@ -125,7 +130,13 @@ export class GridRenderer implements SceneRenderer {
     });
     const [nx, ny, nz] = grid.dims;
     const size: [number, number, number] = [nx * grid.cellSize[0], ny * grid.cellSize[1], nz * grid.cellSize[2]];
-    const viewProj = mat4Multiply(view.projection, view.view);
+    // The shaders work in grid-local coordinates (world minus the grid origin): fold the
+    // translation into the view matrix here, in double precision.
+    const [gx, gy, gz] = grid.origin;
+    const v = view.view;
+    const viewLocal = Array.from(v);
+    for (let r = 0; r < 4; r++) viewLocal[12 + r] = v[r]! * gx + v[4 + r]! * gy + v[8 + r]! * gz + v[12 + r]!;
+    const viewProj = mat4Multiply(view.projection, viewLocal);
     const vi = view.viewInverse;
     const l = view.lightDirView;
     // View-to-world rotation of the light (columns of viewInverse).
@@ -134,17 +145,22 @@ export class GridRenderer implements SceneRenderer {
       vi[1]! * l[0] + vi[5]! * l[1] + vi[9]! * l[2],
       vi[2]! * l[0] + vi[6]! * l[1] + vi[10]! * l[2],
     ]);
-    gl.uniform3fv(p.u('uBoxMin'), grid.origin);
+    const [cx, cy, cz] = grid.cellSize;
     gl.uniform3fv(p.u('uBoxSize'), size);
     gl.uniformMatrix4fv(p.u('uViewProj'), false, viewProj);
     gl.uniform3i(p.u('uDims'), nx, ny, nz);
-    gl.uniform3fv(p.u('uOrigin'), grid.origin);
     gl.uniform3fv(p.u('uCellSize'), grid.cellSize);
+    gl.uniform3f(p.u('uInvCellSize'), 1 / cx, 1 / cy, 1 / cz);
     gl.uniform1i(p.u('uMaxSteps'), nx + ny + nz + 3);
-    gl.uniform3fv(p.u('uEye'), view.eye);
+    gl.uniform3f(p.u('uEye'), view.eye[0] - gx, view.eye[1] - gy, view.eye[2] - gz);
     gl.uniform3f(p.u('uForward'), -vi[8]!, -vi[9]!, -vi[10]!);
     gl.uniform1f(p.u('uNear'), view.near);
     gl.uniform3fv(p.u('uLightDirWorld'), lightWorld);
+    // Packed spheres: grid-local position = uQuantOffset + q × uQuantScale (as dequantizeAtoms).
+    const b0 = scene.bboxMin, b1 = scene.bboxMax;
+    gl.uniform3f(p.u('uQuantOffset'), b0[0] - gx, b0[1] - gy, b0[2] - gz);
+    gl.uniform3f(p.u('uQuantScale'), (b1[0] - b0[0]) / 65535, (b1[1] - b0[1]) / 65535, (b1[2] - b0[2]) / 65535);
+    gl.uniform1f(p.u('uRadiusScale'), tex.radiusScale);
 
     gl.enable(gl.CULL_FACE);
     gl.cullFace(gl.FRONT);

@@ -1,18 +1,41 @@
 /**
- * WebGL2 textures of the uniform grid, read with texelFetch and integer addresses:
- *   cells     3D RG32UI (nx, ny, nz): start, count
- *   atomList  2D R32UI, width 2^shift: atom indices
- *   atoms     2D RGBA32F, width 2^shift: world xyz + radius (dequantized once, here)
- *   colors    2D RGBA8, width 2^shift
+ * WebGL2 textures of the uniform grid, read with texelFetch and integer addresses. Two layouts:
+ *
+ * packed (the default): every non-empty cell's atom list is copied into a sphere list of its own,
+ * padded to an even length, two spheres per texel, so that the inner loop of the shader reads two
+ * spheres with one fetch and no indirection (texel fetches dominate the cost on software
+ * rasterizers such as SwiftShader):
+ *   cells     3D RG32UI (nx, ny, nz): non-empty cell: first texel of its pairs in `spheres`, atom count
+ *   spheres   2D RGBA32UI, width 2^shift: two spheres per texel, each in two words:
+ *             (qx | qy << 16, qz | qr << 16) with the scene's u16 quantized position q (the shader
+ *             dequantizes exactly as dequantizeAtoms does, relative to the grid origin) and the
+ *             radius quantized to 16 bits of the largest radius (error ≤ maxRadius / 131070)
+ *   atomList  2D R32UI, width 2^shift: the atom index of every (padded) sphere-list entry, read
+ *             once per pixel for the colour of the nearest hit
+ *
+ * indirect (fallback when the padded list needs more rows than MAX_TEXTURE_SIZE):
+ *   cells     3D RG32UI: start into the atom list, count
+ *   atomList  2D R32UI, width 2^shift: grid.atomIndices
+ *   spheres   2D RGBA32F, width 2^shift: per atom, xyz relative to the grid origin + radius
+ *
+ * Both: for an empty cell (count 0) the start field holds its empty-space distance: the
+ * chessboard distance in cells to the nearest non-empty cell (≥ 1, see @vizstream/grid
+ * emptySpaceDistance), so the shader skips empty regions without another fetch.
+ *   colors    2D RGBA8, width 2^shift, per atom
  * Index i lives at texel (i & (width - 1), i >> shift).
  */
+import { emptySpaceDistance } from '@vizstream/grid';
 import type { GridData, SceneData } from './scene-renderer.ts';
 
 export interface GridTextures {
   cells: WebGLTexture;
   atomList: WebGLTexture;
-  atoms: WebGLTexture;
+  spheres: WebGLTexture;
   colors: WebGLTexture;
+  /** Layout of `spheres` (see the file comment). */
+  packed: boolean;
+  /** packed: radius = stored u16 × radiusScale. */
+  radiusScale: number;
 }
 
 /** log2 of the 2D texture width: a power of two, at most 4096 and at most MAX_TEXTURE_SIZE. */
@@ -31,9 +54,13 @@ function newTexture(gl: WebGL2RenderingContext, target: number): WebGLTexture {
   return tex;
 }
 
+function rowCount(count: number, shift: number): number {
+  return Math.max(1, Math.ceil(count / (1 << shift)));
+}
+
 /** Height of a 2D texture of `count` texels at width 2^shift; throws past MAX_TEXTURE_SIZE. */
 function rowsFor(gl: WebGL2RenderingContext, count: number, shift: number, what: string): number {
-  const rows = Math.max(1, Math.ceil(count / (1 << shift)));
+  const rows = rowCount(count, shift);
   const max = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
   if (rows > max) throw new Error(`grid renderer: ${what} needs a ${1 << shift}×${rows} texture, above MAX_TEXTURE_SIZE ${max}`);
   return rows;
@@ -54,13 +81,17 @@ function upload2D(
   if (rest > 0) gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, full, rest, 1, format, type, typed.subarray(full * w * comps, count * comps));
 }
 
-/** World-space xyz + radius per atom, dequantized from the u16 positions. */
-export function dequantizeAtoms(scene: SceneData): Float32Array {
+/**
+ * xyz + radius per atom, dequantized from the u16 positions: world coordinates minus `origin`
+ * (default none; the grid renderer passes the grid origin).
+ */
+export function dequantizeAtoms(scene: SceneData, origin: readonly [number, number, number] = [0, 0, 0]): Float32Array {
   const n = scene.atomCount;
   const out = new Float32Array(4 * n);
   const q = scene.positions;
-  const [mx, my, mz] = scene.bboxMin;
-  const sx = (scene.bboxMax[0] - mx) / 65535, sy = (scene.bboxMax[1] - my) / 65535, sz = (scene.bboxMax[2] - mz) / 65535;
+  const [bx, by, bz] = scene.bboxMin;
+  const sx = (scene.bboxMax[0] - bx) / 65535, sy = (scene.bboxMax[1] - by) / 65535, sz = (scene.bboxMax[2] - bz) / 65535;
+  const mx = bx - origin[0], my = by - origin[1], mz = bz - origin[2];
   for (let i = 0; i < n; i++) {
     out[4 * i] = mx + q[3 * i]! * sx;
     out[4 * i + 1] = my + q[3 * i + 1]! * sy;
@@ -70,29 +101,114 @@ export function dequantizeAtoms(scene: SceneData): Float32Array {
   return out;
 }
 
+/** grid.cells with each empty cell's start replaced by its empty-space distance (the indirect layout). */
+export function cellsWithDistances(grid: GridData): Uint32Array {
+  const [nx, ny, nz] = grid.dims;
+  const n = nx * ny * nz;
+  const dist = emptySpaceDistance(grid.dims, grid.cells);
+  const out = grid.cells.slice(0, 2 * n);
+  for (let c = 0; c < n; c++) if (out[2 * c + 1] === 0) out[2 * c] = dist[c]!;
+  return out;
+}
+
+/** Number of texels (sphere pairs) of the packed layout: Σ over non-empty cells of ⌈count / 2⌉. */
+export function packedPairCount(grid: GridData): number {
+  const n = grid.dims[0] * grid.dims[1] * grid.dims[2];
+  let pairs = 0;
+  for (let c = 0; c < n; c++) pairs += (grid.cells[2 * c + 1]! + 1) >>> 1;
+  return pairs;
+}
+
+export interface PackedSpheres {
+  /** 2 per cell: non-empty: first pair (texel) in `spheres`, count; empty: distance, 0. */
+  cells: Uint32Array;
+  /** 4 words per pair (two spheres of two words each). */
+  spheres: Uint32Array;
+  /** Atom index per entry (2 per pair; a padding entry holds 0). */
+  atomList: Uint32Array;
+  pairs: number;
+  /** Radius = stored u16 × radiusScale. */
+  radiusScale: number;
+}
+
+/** The packed layout's data (see the file comment). */
+export function packSpheres(scene: SceneData, grid: GridData, pairs = packedPairCount(grid)): PackedSpheres {
+  const [nx, ny, nz] = grid.dims;
+  const nCells = nx * ny * nz;
+  const n = scene.atomCount;
+  const radii = scene.radii, q = scene.positions;
+  let maxR = 0;
+  for (let i = 0; i < n; i++) if (radii[i]! > maxR) maxR = radii[i]!;
+  const radiusScale = maxR > 0 ? maxR / 65535 : 0;
+  // Per atom, its two words (qx | qy << 16, qz | qr << 16), built once and copied per entry.
+  const words = new Uint32Array(2 * n);
+  for (let i = 0; i < n; i++) {
+    const qr = maxR > 0 ? Math.round((radii[i]! / maxR) * 65535) : 0;
+    words[2 * i] = (q[3 * i]! | (q[3 * i + 1]! << 16)) >>> 0;
+    words[2 * i + 1] = (q[3 * i + 2]! | (qr << 16)) >>> 0;
+  }
+  const dist = emptySpaceDistance(grid.dims, grid.cells);
+  const cells = new Uint32Array(2 * nCells);
+  const spheres = new Uint32Array(4 * pairs);
+  const atomList = new Uint32Array(2 * pairs);
+  const src = grid.cells, indices = grid.atomIndices;
+  let pair = 0;
+  for (let c = 0; c < nCells; c++) {
+    const count = src[2 * c + 1]!;
+    if (count === 0) {
+      cells[2 * c] = dist[c]!;
+      continue;
+    }
+    const start = src[2 * c]!;
+    cells[2 * c] = pair;
+    cells[2 * c + 1] = count;
+    const e0 = 2 * pair;
+    for (let k = 0; k < count; k++) {
+      const a = indices[start + k]!;
+      atomList[e0 + k] = a;
+      spheres[2 * (e0 + k)] = words[2 * a]!;
+      spheres[2 * (e0 + k) + 1] = words[2 * a + 1]!;
+    }
+    pair += (count + 1) >>> 1;
+  }
+  return { cells, spheres, atomList, pairs, radiusScale };
+}
+
 export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData, grid: GridData, shift: number): GridTextures {
   const [nx, ny, nz] = grid.dims;
   const max3D = gl.getParameter(gl.MAX_3D_TEXTURE_SIZE) as number;
   if (Math.max(nx, ny, nz) > max3D) throw new Error(`grid renderer: grid ${nx}×${ny}×${nz} exceeds MAX_3D_TEXTURE_SIZE ${max3D}`);
   if (grid.cells.length < 2 * nx * ny * nz) throw new Error(`grid renderer: grid.cells has ${grid.cells.length} values, need ${2 * nx * ny * nz}`);
   const n = scene.atomCount;
-  const listRows = rowsFor(gl, grid.atomIndices.length, shift, 'the atom index list');
+  const maxRows = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
   const atomRows = rowsFor(gl, n, shift, 'the atom data');
+  const pairs = packedPairCount(grid);
+  const packed = rowCount(2 * pairs, shift) <= maxRows;
 
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
   const cells = newTexture(gl, gl.TEXTURE_3D);
   gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_WRAP_R, gl.CLAMP_TO_EDGE);
-  gl.texImage3D(gl.TEXTURE_3D, 0, gl.RG32UI, nx, ny, nz, 0, gl.RG_INTEGER, gl.UNSIGNED_INT, grid.cells.subarray(0, 2 * nx * ny * nz));
-
   const atomList = newTexture(gl, gl.TEXTURE_2D);
-  upload2D(gl, atomList, shift, listRows, gl.R32UI, gl.RED_INTEGER, gl.UNSIGNED_INT, grid.atomIndices, 1, grid.atomIndices.length);
-
-  const atoms = newTexture(gl, gl.TEXTURE_2D);
-  upload2D(gl, atoms, shift, atomRows, gl.RGBA32F, gl.RGBA, gl.FLOAT, dequantizeAtoms(scene), 4, n);
+  const spheres = newTexture(gl, gl.TEXTURE_2D);
+  let radiusScale = 0;
+  if (packed) {
+    const p = packSpheres(scene, grid, pairs);
+    radiusScale = p.radiusScale;
+    gl.bindTexture(gl.TEXTURE_3D, cells);
+    gl.texImage3D(gl.TEXTURE_3D, 0, gl.RG32UI, nx, ny, nz, 0, gl.RG_INTEGER, gl.UNSIGNED_INT, p.cells);
+    upload2D(gl, atomList, shift, rowCount(2 * pairs, shift), gl.R32UI, gl.RED_INTEGER, gl.UNSIGNED_INT, p.atomList, 1, 2 * pairs);
+    upload2D(gl, spheres, shift, rowCount(pairs, shift), gl.RGBA32UI, gl.RGBA_INTEGER, gl.UNSIGNED_INT, p.spheres, 4, pairs);
+  } else {
+    const listRows = rowsFor(gl, grid.atomIndices.length, shift, 'the atom index list');
+    gl.bindTexture(gl.TEXTURE_3D, cells);
+    gl.texImage3D(gl.TEXTURE_3D, 0, gl.RG32UI, nx, ny, nz, 0, gl.RG_INTEGER, gl.UNSIGNED_INT, cellsWithDistances(grid));
+    upload2D(gl, atomList, shift, listRows, gl.R32UI, gl.RED_INTEGER, gl.UNSIGNED_INT, grid.atomIndices, 1, grid.atomIndices.length);
+    upload2D(gl, spheres, shift, atomRows, gl.RGBA32F, gl.RGBA, gl.FLOAT, dequantizeAtoms(scene, grid.origin), 4, n);
+  }
 
   const colors = newTexture(gl, gl.TEXTURE_2D);
   gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, 1 << shift, atomRows);
-  const tex = { cells, atomList, atoms, colors };
+  const tex: GridTextures = { cells, atomList, spheres, colors, packed, radiusScale };
   uploadColors(gl, tex, shift, scene.colors, n);
   gl.bindTexture(gl.TEXTURE_2D, null);
   gl.bindTexture(gl.TEXTURE_3D, null);
@@ -110,5 +226,5 @@ export function uploadColors(gl: WebGL2RenderingContext, tex: GridTextures, shif
 }
 
 export function deleteGridTextures(gl: WebGL2RenderingContext, tex: GridTextures): void {
-  for (const t of Object.values(tex)) gl.deleteTexture(t);
+  for (const t of [tex.cells, tex.atomList, tex.spheres, tex.colors]) gl.deleteTexture(t);
 }
