@@ -7,6 +7,7 @@ import { existsSync, mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { hasSharedData, repoRoot, sharedData, startMirror, startServer } from './server-process.ts';
 import { MIRROR_CIF, MIRROR_ID } from './fixtures-inline.ts';
+import { writeVolumeFixtures } from './volume-fixtures.ts';
 
 export default async function globalSetup(): Promise<() => Promise<void>> {
   const mirrorDir = mkdtempSync(join(tmpdir(), 'vz-mirror-'));
@@ -17,6 +18,11 @@ export default async function globalSetup(): Promise<() => Promise<void>> {
   else console.warn(`e2e: ${sharedData} is absent; tests that need the shared structures are skipped`);
   if (existsSync(join(sharedData, 'trajectories'))) roots.push(join(sharedData, 'trajectories'));
   else console.warn(`e2e: ${join(sharedData, 'trajectories')} is absent; the trajectory tests are skipped`);
+  if (existsSync(join(sharedData, 'volumes'))) roots.push(join(sharedData, 'volumes'));
+  else console.warn(`e2e: ${join(sharedData, 'volumes')} is absent; the shared-volume tests are skipped`);
+  const volumeDir = mkdtempSync(join(tmpdir(), 'vz-volumes-'));
+  writeVolumeFixtures(volumeDir);
+  roots.push(volumeDir);
   const server = await startServer(roots, { VIZSTREAM_PDB_MIRROR: mirror.url });
   process.env.VIZSTREAM_E2E_URL = server.url;
   return async () => {

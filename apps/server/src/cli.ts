@@ -7,6 +7,8 @@
  *   dev [--port 5173] [--host 127.0.0.1] [--data DIR ...]
  *   bricks pack FILE --out DIR [--brick 64] [--encoding thesis|u8|u16|native] [--snappy] [--json]
  *   bricks info FILE [--brick 64] [--json]
+ *   bricks FILE [--brick 64] [--encoding thesis] [--importance entropy|variance|gradient] [--json]
+ *   volume FILE [--json]
  *
  * Errors print one line on stderr (`vizstream <command>: <file>:<line>: <what>`), never a stack,
  * and exit non-zero: 2 for usage errors, 1 for everything else.
@@ -27,6 +29,10 @@ const USAGE = `usage: vizstream <command>
         [--dims XxYxZ --type uint8|int8|uint16|int16|float32 --endian little|big --spacing SX,SY,SZ] [--json]
                                               static brick pyramid of a volume (as /api/volumes serves it)
   bricks info FILE [--brick 64] [--json]      volume dims, levels, bricks, build times
+  bricks FILE [--brick 32|64|128] [--encoding thesis|u8|u16|native] [--importance entropy|variance|gradient] [--json]
+                                              levels, bricks per level, raw/Snappy bytes, first 10 by importance
+  volume FILE [--dims XxYxZ --type T --endian E --spacing SX,SY,SZ] [--json]
+                                              format, dims, type, spacing, origin, min/max/mean
 environment: VIZSTREAM_PDB_MIRROR (default https://files.rcsb.org/download)
 `;
 
@@ -39,6 +45,7 @@ const COMMANDS: Record<string, () => Promise<Command>> = {
   serve: async () => (await import('./cli/serve.ts')).serveCommand,
   dev: async () => (await import('./cli/dev.ts')).devCommand,
   bricks: async () => (await import('./volumes/bricks-command.ts')).bricksCommand,
+  volume: async () => (await import('./volumes/volume-command.ts')).volumeCommand,
 };
 
 async function main(argv: readonly string[]): Promise<number> {

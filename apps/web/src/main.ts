@@ -9,7 +9,7 @@ import { installDropTarget } from './drop-target.ts';
 import { installInteraction } from './interaction.ts';
 import { LoaderClient } from './loader-client.ts';
 import { Presenter } from './presenter.ts';
-import { RenderLoop } from './render-loop.ts';
+import { RenderLoop, type FrameInfo } from './render-loop.ts';
 import { StatsOverlay } from './stats-overlay.ts';
 import { Banner, ProgressBar, StatusLine, TimingTable } from './ui-feedback.ts';
 import { Controls } from './ui-controls.ts';
@@ -18,6 +18,7 @@ import { ViewerHost } from './viewer-host.ts';
 import { installGlobal } from './vizstream-global.ts';
 import { pickDefaultStructure, resolveStructureParam } from './default-structure.ts';
 import { TrajectoryMode } from './trajectory-mode.ts';
+import { VolumeMode } from './volume-mode.ts';
 import { needsGrid } from './view-state.ts';
 
 const initial = readViewFromUrl();
@@ -39,11 +40,13 @@ const host = new ViewerHost(viewport, {
 const loop = new RenderLoop(
   {
     advance(dt, dps) {
-      host.spin((dps * dt * Math.PI) / 180);
+      if (volumes.active) volumes.spin((dps * dt * Math.PI) / 180);
+      else host.spin((dps * dt * Math.PI) / 180);
     },
-    draw(sync) {
+    draw(sync): FrameInfo | null {
       statsOverlay.begin();
       try {
+        if (volumes.active) return volumes.draw(sync);
         // A trajectory frame that arrived is uploaded before the draw call; the next one is
         // requested right after it (trajectory-player.ts).
         trajectories.beforeDraw();
@@ -55,6 +58,7 @@ const loop = new RenderLoop(
       }
     },
     drawn(info) {
+      if (volumes.active) return;
       atomsDrawn = info.atomsDrawn;
       const live = { renderer: host.kind ?? app.view.renderer, atomsDrawn, fps: loop.spinning ? loop.fps() : null, frameMs: info.frameMs };
       if (trajectories.active) presenter.liveTrajectory(trajectories.player.view(), live);
@@ -86,6 +90,7 @@ const trajectories = new TrajectoryMode({
   app,
   error: (message) => app.reportError(message),
   installed() {
+    volumes.exit();
     banner.hide();
     presenter.timings(null, null);
     if (pendingTrajectoryCamera !== null) {
@@ -112,10 +117,28 @@ const trajectories = new TrajectoryMode({
 });
 let pendingTrajectoryCamera: string | null = null;
 
-/** Structure requests leave trajectory mode first. */
+/** Structure requests leave trajectory and volume mode first. */
 function structureMode(): void {
   trajectories.exit();
+  volumes.exit();
 }
+
+const volumes: VolumeMode = new VolumeMode({
+  container: viewport,
+  loop,
+  error: (message) => app.reportError(message),
+  ok: () => banner.hide(),
+  entered() {
+    trajectories.exit();
+    app.releaseScreen('a volume replaced the structure');
+    presenter.timings(null, null);
+    byId('status').textContent = '';
+  },
+  left() {
+    const structure = app.view.structure ?? pickDefaultStructure(entries);
+    if (structure) void app.load(structure);
+  },
+});
 
 function cameraChanged(): void {
   const c = host.cameraString();
@@ -202,7 +225,8 @@ const controls = new Controls({
     void app.setPreprocess(p);
   },
   fit() {
-    host.fit();
+    if (volumes.active) volumes.fit();
+    else host.fit();
     cameraChanged();
   },
   spin: (on) => setSpin(on ? 30 : 0),
@@ -211,11 +235,11 @@ const controls = new Controls({
 controls.setView(initial);
 
 installInteraction(viewport, {
-  rotate: (dx, dy) => host.rotate(dx, dy),
-  pan: (dx, dy) => host.pan(dx, dy),
-  zoom: (f) => host.zoom(f),
-  fit: () => host.fit(),
-  changed: cameraChanged,
+  rotate: (dx, dy) => (volumes.active ? volumes.rotate(dx, dy) : host.rotate(dx, dy)),
+  pan: (dx, dy) => (volumes.active ? volumes.pan(dx, dy) : host.pan(dx, dy)),
+  zoom: (f) => (volumes.active ? volumes.zoom(f) : host.zoom(f)),
+  fit: () => (volumes.active ? volumes.fit() : host.fit()),
+  changed: () => (volumes.active ? loop.request() : cameraChanged()),
 });
 installDropTarget(openFile, (msg) => app.reportError(msg));
 installGlobal({
@@ -230,9 +254,22 @@ installGlobal({
     trajectories.flushUrl();
   },
   trajectories,
+  volumes,
 });
 
 async function start(): Promise<void> {
+  const volumeLink = volumes.linked();
+  void volumes.refreshList().catch((e: unknown) => {
+    if (volumeLink) app.reportError((e as Error).message);
+  });
+  if (volumeLink) {
+    // The link names a volume: show it instead of a structure (the molecule viewer is created
+    // when a structure is picked).
+    if (volumeLink.tf) volumes.setPreset(volumeLink.tf);
+    void volumes.open(volumeLink).catch(() => undefined);
+    void refreshList().catch(() => undefined);
+    return;
+  }
   try {
     host.ensure(initial.renderer);
     loop.request();

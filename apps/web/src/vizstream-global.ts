@@ -3,12 +3,15 @@
  * same code paths as the controls.
  */
 import type { RendererKind } from '@vizstream/render';
+import { isTransferFunctionPreset } from '@vizstream/render/volume-core';
 import type { App, LoadOutcome } from './app.ts';
 import type { FrameInfo, RenderLoop } from './render-loop.ts';
 import { isColorScheme, isPreprocess, isRenderer, parseAssembly, type ColorScheme, type Preprocess } from './view-state.ts';
 import type { ViewerHost } from './viewer-host.ts';
 import type { OpenTrajectoryOptions, TrajectoryMode } from './trajectory-mode.ts';
 import type { TrajectoryStats } from './trajectory-stats.ts';
+import type { OpenVolumeOptions, RenderingChange, VolumeMode } from './volume-mode.ts';
+import type { VolumeStats } from './volume-stats.ts';
 
 export interface VizstreamStats {
   /** Finished frames over the last second. */
@@ -66,6 +69,18 @@ export interface VizstreamApi {
   setPlaybackRate(fps: number, realtime?: boolean): void;
   setLoop(on: boolean): void;
   trajectoryStats(): TrajectoryStats;
+  /** The volume on screen (`/?volume=ID`): bricks, bytes, first-image ms, share at full resolution, mode… */
+  volume(): VolumeStats;
+  /** Volume rendering settings (mode 'mip'|'tf', step in voxels, importance measure, and the acceleration flags); resolves once drawn. */
+  setRendering(change: RenderingChange): Promise<FrameInfo>;
+  /** Open a server volume (`GET /api/volumes` id); resolves once its first image is drawn. `holdAfter` (tests) stops fetching after that many bricks. */
+  openVolume(opts: OpenVolumeOptions): Promise<void>;
+  /** Resolves once every brick of the volume is uploaded and drawn. */
+  volumeRefined(): Promise<void>;
+  /** Fetch the bricks held back by `holdAfter`. */
+  releaseVolume(): void;
+  /** Transfer-function preset by name (grey, hot, cryo-em, ct-bone, ct-soft, rainbow); resolves once drawn. */
+  setTransferPreset(name: string): Promise<FrameInfo>;
 }
 
 declare global {
@@ -83,6 +98,7 @@ export interface GlobalDeps {
   cameraChanged(): void;
   flushUrl(): void;
   trajectories: TrajectoryMode;
+  volumes: VolumeMode;
 }
 
 function rejectWith(message: string): Promise<never> {
@@ -144,10 +160,11 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       if (!a) return rejectWith(`unknown assembly "${String(opts.assembly)}" (0 or 1)`);
       return app.load(opts.structure, a);
     },
-    camera: () => host.cameraString(),
+    camera: () => (d.volumes.active ? d.volumes.camera.toString() : host.cameraString()),
     setCamera(text: string) {
       try {
-        host.setCamera(text);
+        if (d.volumes.active) d.volumes.camera.setFromString(text);
+        else host.setCamera(text);
       } catch (e) {
         return rejectWith((e as Error).message);
       }
@@ -155,7 +172,8 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       return loop.nextFrame();
     },
     fit() {
-      host.fit();
+      if (d.volumes.active) d.volumes.fit();
+      else host.fit();
       d.cameraChanged();
       return loop.nextFrame();
     },
@@ -181,6 +199,23 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
     },
     setLoop: (on: boolean) => player.setLoop(!!on),
     trajectoryStats: () => player.stats(),
+    volume: () => d.volumes.stats(),
+    setRendering(change) {
+      if (!change || typeof change !== 'object') return rejectWith('setRendering({ mode, step, importance }) needs an object');
+      if (change.mode !== undefined && change.mode !== 'mip' && change.mode !== 'tf') return rejectWith(`mode must be mip or tf, got "${String(change.mode)}"`);
+      return d.volumes.setRendering(change);
+    },
+    openVolume(opts) {
+      if (!opts || typeof opts.volume !== 'string' || !opts.volume) return rejectWith('openVolume({ volume }) needs a volume id');
+      return d.volumes.open(opts);
+    },
+    volumeRefined: () => d.volumes.whenRefined(),
+    releaseVolume: () => d.volumes.releaseHold(),
+    setTransferPreset(name) {
+      if (!isTransferFunctionPreset(name)) return rejectWith(`unknown transfer function preset "${String(name)}"`);
+      d.volumes.setPreset(name);
+      return loop.nextFrame();
+    },
   };
   window.vizstream = api;
   return api;

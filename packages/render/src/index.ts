@@ -13,3 +13,4 @@ export { validateScene, validatePositions, drawnAtomCount } from './scene-valida
 export * from './math/mat4.ts';
 export * from './math/quat.ts';
 export * from './math/vec3.ts';
+export * from './volume/index.ts';

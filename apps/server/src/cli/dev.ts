@@ -1,7 +1,8 @@
 /**
  * `vizstream dev [--port 5173] [--host 127.0.0.1] [--data DIR ...]`: the API plus the web app
  * through Vite in middleware mode (HMR on the same port). Data roots default to
- * fixtures/structures and, when present, ../shared/data/structures and ../shared/data/trajectories.
+ * fixtures/structures and, when present, ../shared/data/structures, ../shared/data/trajectories
+ * and ../shared/data/volumes.
  */
 import { existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -20,7 +21,7 @@ function isDir(p: string): boolean {
 }
 
 export function defaultDevRoots(): string[] {
-  const candidates = [FIXTURE_STRUCTURES, path.join(SHARED_DATA, 'structures'), path.join(SHARED_DATA, 'trajectories')];
+  const candidates = [FIXTURE_STRUCTURES, path.join(SHARED_DATA, 'structures'), path.join(SHARED_DATA, 'trajectories'), path.join(SHARED_DATA, 'volumes')];
   return candidates.filter(isDir);
 }
 

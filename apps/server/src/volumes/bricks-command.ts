@@ -4,6 +4,7 @@
  *   bricks pack FILE --out DIR [--brick 32|64|128] [--encoding thesis|u8|u16|native] [--snappy]
  *                    [--dims XxYxZ --type uint8|int8|uint16|int16|float32 --endian little|big --spacing SX,SY,SZ] [--json]
  *   bricks info FILE [--brick 64] [--dims ... --type ... --endian ...] [--json]
+ *   bricks FILE [--brick 64] [--encoding ...] [--importance entropy|variance|gradient] [--json]   (bricks-summary.ts)
  *
  * `pack` writes the variant's static layout (pack.ts of @vizstream/volume): DIR/meta.json,
  * DIR/importance.json, DIR/bricks/<level>/<x>_<y>_<z>.bin — byte for byte what the server answers
@@ -22,7 +23,7 @@ import { VOLUME_DEFAULTS } from './volume-config.ts';
 
 const FLAGS = { out: 'string', brick: 'string', encoding: 'string', snappy: 'boolean', dims: 'string', type: 'string', endian: 'string', spacing: 'string', json: 'boolean' } as const;
 
-function rawOptions(args: ParsedArgs): RawOptions | undefined {
+export function rawOptions(args: ParsedArgs): RawOptions | undefined {
   const o: RawOptions = {};
   const dims = args.strings.get('dims');
   if (dims !== undefined) {
@@ -49,7 +50,7 @@ function rawOptions(args: ParsedArgs): RawOptions | undefined {
   return Object.keys(o).length > 0 ? o : undefined;
 }
 
-function variantOf(args: ParsedArgs): Variant {
+export function variantOf(args: ParsedArgs): Variant {
   const size = Number(args.strings.get('brick') ?? 64);
   if (!BRICK_SIZES.includes(size)) throw new UsageError(`option --brick must be one of ${BRICK_SIZES.join(', ')}, got "${args.strings.get('brick')}"`);
   const encoding = args.strings.get('encoding') ?? 'thesis';
@@ -57,7 +58,7 @@ function variantOf(args: ParsedArgs): Variant {
   return { brickSize: size, encoding: encoding as BrickEncoding, snappy: args.booleans.has('snappy') };
 }
 
-async function load(file: string, args: ParsedArgs): Promise<BuiltVolume> {
+export async function load(file: string, args: ParsedArgs): Promise<BuiltVolume> {
   if (!existsSync(file)) throw new CliError(`${file}: cannot read (no such file)`);
   try {
     return new BuiltVolume(await loadVolumeFile(path.resolve(file), { maxVoxels: VOLUME_DEFAULTS.maxVolumeVoxels, maxFileBytes: VOLUME_DEFAULTS.maxVolumeFileBytes, raw: rawOptions(args) }));
@@ -80,7 +81,11 @@ async function prepareOut(dir: string): Promise<void> {
 
 export async function bricksCommand(argv: readonly string[], write: (s: string) => void): Promise<void> {
   const [sub, ...rest] = argv;
-  if (sub !== 'pack' && sub !== 'info') throw new UsageError(`bricks needs a subcommand: pack FILE --out DIR, or info FILE${sub === undefined ? '' : ` (got "${sub}")`}`);
+  if (sub === undefined) throw new UsageError('bricks needs a subcommand: pack FILE --out DIR, or info FILE (or a FILE for the brick summary)');
+  if (sub !== 'pack' && sub !== 'info') {
+    if (sub.startsWith('-')) throw new UsageError(`bricks needs a FILE before its options (got "${sub}")`);
+    return (await import('./bricks-summary.ts')).bricksSummaryCommand(argv, write);
+  }
   const args = parseArgs(rest, FLAGS, `bricks ${sub}`);
   const file = exactlyOnePositional(args, 'a volume FILE', `bricks ${sub}`);
   const v = variantOf(args);

@@ -1,0 +1,54 @@
+/**
+ * Messages between the page and the brick-fetch worker (volume-worker.ts). Every reply carries
+ * the `seq` of the open request it belongs to; replies of an older request are dropped.
+ */
+import type { ResidencyScheme, UploadPlan } from '@vizstream/render/volume-core';
+import type { BrickRef, ImportanceMeasure, VolumeMetaDoc } from './volume-meta.ts';
+
+export interface VolumeOpenRequest {
+  type: 'open';
+  seq: number;
+  /** Absolute URL of the variant base (ends with /): meta.json, importance.json, bricks/… below it. */
+  base: string;
+  scheme: ResidencyScheme;
+  measure: ImportanceMeasure;
+  /** Bricks in flight at most (default 6). */
+  maxInFlight: number;
+  /** Stop starting fetches after this many bricks (test hook; null = all). */
+  holdAfter: number | null;
+}
+
+export type VolumeWorkerRequest =
+  | VolumeOpenRequest
+  /** Re-sort the bricks not requested yet. */
+  | { type: 'measure'; seq: number; measure: ImportanceMeasure }
+  /** Change the hold (null = fetch everything). */
+  | { type: 'hold'; seq: number; holdAfter: number | null }
+  | { type: 'close' };
+
+export interface VolumeMetaReply {
+  type: 'meta';
+  seq: number;
+  meta: VolumeMetaDoc;
+  bricksTotal: number;
+  occupancyCell: number;
+  order: BrickRef[];
+}
+
+export interface VolumeBrickReply {
+  type: 'brick';
+  seq: number;
+  plan: UploadPlan;
+  /** Bytes of the brick message as received. */
+  bytes: number;
+  fetchMs: number;
+  decodeMs: number;
+  /** Bricks delivered so far in this request, this one included. */
+  delivered: number;
+}
+
+export type VolumeWorkerReply =
+  | VolumeMetaReply
+  | VolumeBrickReply
+  | { type: 'done'; seq: number; ms: number }
+  | { type: 'error'; seq: number; message: string };

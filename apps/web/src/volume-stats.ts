@@ -1,0 +1,31 @@
+/** What `window.vizstream.volume()` reports (and the panel shows) about the volume on screen. */
+import type { ResidencyScheme } from '@vizstream/render/volume-core';
+import type { ImportanceMeasure } from './volume-meta.ts';
+
+export interface VolumeStats {
+  volume: string | null;
+  variant: string | null;
+  scheme: ResidencyScheme;
+  importance: ImportanceMeasure;
+  mode: 'mip' | 'tf';
+  step: number;
+  bricksLoaded: number;
+  bricksTotal: number;
+  /** Brick message bytes received for the volume on screen. */
+  bytesReceived: number;
+  /** From the page's request (open) to the first drawn image (GPU finished), ms. */
+  firstImageMs: number | null;
+  /** From the request to the first brick's arrival on the main thread (before upload and draw), ms. */
+  firstBrickMs: number | null;
+  /** From the request until every brick was uploaded, ms. */
+  refinementMs: number | null;
+  /** Share of the volume's voxels resident at level 0. */
+  fullResolutionFraction: number;
+  /** Bricks that arrived after finer data covered all their cells (nothing uploaded). */
+  bricksRedundant: number;
+  frameMs: number;
+  dims: [number, number, number] | null;
+  levels: number;
+  loading: boolean;
+  error: string | null;
+}

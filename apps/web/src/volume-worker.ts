@@ -1,0 +1,181 @@
+/**
+ * Brick-fetch worker (thesis §6.2.3): reads meta.json and importance.json of a variant, then
+ * fetches the bricks in importance order (coarsest first) with a bounded number in flight,
+ * decodes them (`decodeBrickAsync`: Snappy when flagged), converts them to u8, runs the level map
+ * (coarse never overwrites fine) and — for the thesis scheme — the upsampling, and posts each
+ * UploadPlan with its buffers as transferables. Any failure (HTTP status, a brick that does not
+ * decode or does not match the layout) ends the request with one error reply.
+ */
+/// <reference lib="webworker" />
+import { decodeBrickAsync } from '@vizstream/codec';
+import { BrickResidency, brickBox, occupancyCellSize, totalBricks, type UploadPlan, type VolumeLayout } from '@vizstream/render/volume-core';
+import { brickToU8 } from './volume-convert.ts';
+import { brickOrder, brickUrl, parseMeta, type BrickRef, type VolumeMetaDoc } from './volume-meta.ts';
+import type { VolumeOpenRequest, VolumeWorkerReply, VolumeWorkerRequest } from './volume-protocol.ts';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+interface Session {
+  req: VolumeOpenRequest;
+  abort: AbortController;
+  meta: VolumeMetaDoc;
+  layout: VolumeLayout;
+  residency: BrickResidency;
+  /** importance.json as parsed (every measure), for re-sorting. */
+  importance: unknown;
+  queue: BrickRef[];
+  inFlight: number;
+  started: number;
+  delivered: number;
+  t0: number;
+  failed: boolean;
+}
+
+let current: Session | null = null;
+const key = (r: BrickRef) => `${r.level}/${r.brick.join('_')}`;
+let currentSeq = -1;
+
+function post(msg: VolumeWorkerReply, transfer: Transferable[] = []): void {
+  self.postMessage(msg, transfer);
+}
+
+async function getJson(url: string, signal: AbortSignal, what: string): Promise<unknown> {
+  const res = await fetch(url, { signal, headers: { accept: 'application/json' } });
+  const text = await res.text();
+  if (!res.ok) {
+    let msg = text.trim().slice(0, 300);
+    try {
+      const j = JSON.parse(text) as { error?: unknown };
+      if (typeof j.error === 'string') msg = j.error;
+    } catch {
+      /* not JSON */
+    }
+    throw new Error(`${what}: ${msg || res.statusText} (HTTP ${res.status})`);
+  }
+  try {
+    return JSON.parse(text) as unknown;
+  } catch {
+    throw new Error(`${what} is not JSON`);
+  }
+}
+
+function fail(s: Session, message: string): void {
+  if (s.failed || currentSeq !== s.req.seq) return;
+  s.failed = true;
+  s.abort.abort();
+  post({ type: 'error', seq: s.req.seq, message });
+}
+
+function transferables(plan: UploadPlan): Transferable[] {
+  const set = new Set<ArrayBufferLike>();
+  for (const f of plan.full) set.add(f.data.buffer);
+  if (plan.mip) set.add(plan.mip.data.buffer);
+  if (plan.residency) set.add(plan.residency.data.buffer);
+  if (plan.occupancy) set.add(plan.occupancy.data.buffer);
+  return [...set].filter((b): b is ArrayBuffer => b instanceof ArrayBuffer);
+}
+
+async function fetchBrick(s: Session, ref: BrickRef): Promise<void> {
+  const label = `brick ${ref.level}/${ref.brick.join('_')}`;
+  const t0 = performance.now();
+  const res = await fetch(brickUrl(s.meta, s.req.base, ref.level, ref.brick), { signal: s.abort.signal });
+  if (!res.ok) {
+    let msg = '';
+    try {
+      msg = ((await res.json()) as { error?: string }).error ?? '';
+    } catch {
+      /* not JSON */
+    }
+    throw new Error(`${label}: ${msg || res.statusText} (HTTP ${res.status})`);
+  }
+  const bytes = new Uint8Array(await res.arrayBuffer());
+  const t1 = performance.now();
+  let data: Uint8Array;
+  try {
+    const b = await decodeBrickAsync(bytes);
+    if (b.level !== ref.level || b.brick.some((v, a) => v !== ref.brick[a])) throw new Error(`it says it is brick ${b.level}/${b.brick.join('_')}`);
+    const box = brickBox(s.layout, ref.level, ref.brick)!;
+    if (b.format === 2 && b.dims.some((d, a) => d !== box.size[a])) throw new Error(`it is ${b.dims.join('x')} voxels, the layout says ${box.size.join('x')}`);
+    if (b.data.length !== box.size[0] * box.size[1] * box.size[2]) throw new Error(`it has ${b.data.length} voxels, the layout says ${box.size.join('x')}`);
+    data = brickToU8(b, s.meta);
+  } catch (e) {
+    throw new Error(`${label} does not decode: ${(e as Error).message}`);
+  }
+  if (currentSeq !== s.req.seq || s.failed) return;
+  const plan = s.residency.ingest(ref.level, ref.brick, data);
+  s.delivered++;
+  post({ type: 'brick', seq: s.req.seq, plan, bytes: bytes.byteLength, fetchMs: t1 - t0, decodeMs: performance.now() - t1, delivered: s.delivered }, transferables(plan));
+}
+
+function pump(s: Session): void {
+  if (s.failed || currentSeq !== s.req.seq) return;
+  while (s.queue.length > 0 && s.inFlight < s.req.maxInFlight && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
+    const ref = s.queue.shift()!;
+    s.inFlight++;
+    s.started++;
+    fetchBrick(s, ref).then(
+      () => {
+        s.inFlight--;
+        if (s.queue.length === 0 && s.inFlight === 0 && !s.failed && currentSeq === s.req.seq) post({ type: 'done', seq: s.req.seq, ms: performance.now() - s.t0 });
+        pump(s);
+      },
+      (e: unknown) => {
+        s.inFlight--;
+        if ((e as Error).name === 'AbortError') return;
+        fail(s, (e as Error).message);
+      },
+    );
+  }
+}
+
+async function open(req: VolumeOpenRequest): Promise<void> {
+  current?.abort.abort();
+  current = null;
+  currentSeq = req.seq;
+  const abort = new AbortController();
+  const t0 = performance.now();
+  try {
+    const { meta, layout } = parseMeta(await getJson(new URL('meta.json', req.base).href, abort.signal, 'meta.json'));
+    const importance = await getJson(new URL('importance.json', req.base).href, abort.signal, 'importance.json');
+    const order = brickOrder(importance, layout, req.measure);
+    if (currentSeq !== req.seq) return;
+    const cell = occupancyCellSize(layout);
+    const s: Session = { req, abort, meta, layout, residency: new BrickResidency(layout, req.scheme, cell), importance, queue: order.slice(), inFlight: 0, started: 0, delivered: 0, t0, failed: false };
+    current = s;
+    post({ type: 'meta', seq: req.seq, meta, bricksTotal: totalBricks(layout), occupancyCell: cell, order: order.slice(0, 10) });
+    pump(s);
+  } catch (e) {
+    if ((e as Error).name === 'AbortError' || currentSeq !== req.seq) return;
+    post({ type: 'error', seq: req.seq, message: (e as Error).message });
+  }
+}
+
+self.onmessage = (ev: MessageEvent<VolumeWorkerRequest>) => {
+  const m = ev.data;
+  switch (m.type) {
+    case 'open':
+      void open(m);
+      break;
+    case 'measure': {
+      const s = current;
+      if (!s || s.req.seq !== m.seq) return;
+      // Re-sort what has not been requested yet (the coarsest brick first if it is still queued).
+      const queued = new Set(s.queue.map(key));
+      s.queue = brickOrder(s.importance, s.layout, m.measure).filter((r) => queued.has(key(r)));
+      s.req = { ...s.req, measure: m.measure };
+      break;
+    }
+    case 'hold': {
+      const s = current;
+      if (!s || s.req.seq !== m.seq) return;
+      s.req = { ...s.req, holdAfter: m.holdAfter };
+      pump(s);
+      break;
+    }
+    case 'close':
+      current?.abort.abort();
+      current = null;
+      currentSeq = -1;
+      break;
+  }
+};

@@ -1,0 +1,39 @@
+/**
+ * Small volumes the e2e server serves from a temporary root: a smooth synthetic field (two
+ * Gaussian blobs inside a thin shell, 48×40×36 u8, x fastest) and a corrupt raw file whose size
+ * does not match the dims in its name (the server answers 422).
+ */
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+
+export const SYNTHETIC_VOLUME = 'blobs_48x40x36_uint8.raw';
+export const CORRUPT_VOLUME = 'corrupt_32x32x32_uint8.raw';
+
+export function syntheticBlobs(nx = 48, ny = 40, nz = 36): Uint8Array {
+  const out = new Uint8Array(nx * ny * nz);
+  const blobs = [
+    { c: [0.35, 0.45, 0.5], s: 0.12, a: 230 },
+    { c: [0.68, 0.55, 0.45], s: 0.09, a: 160 },
+  ];
+  for (let z = 0; z < nz; z++)
+    for (let y = 0; y < ny; y++)
+      for (let x = 0; x < nx; x++) {
+        const p = [(x + 0.5) / nx, (y + 0.5) / ny, (z + 0.5) / nz];
+        let v = 0;
+        for (const b of blobs) {
+          const d2 = (p[0]! - b.c[0]!) ** 2 + (p[1]! - b.c[1]!) ** 2 + (p[2]! - b.c[2]!) ** 2;
+          v += b.a * Math.exp(-d2 / (2 * b.s * b.s));
+        }
+        const r = Math.hypot(p[0]! - 0.5, p[1]! - 0.5, p[2]! - 0.5);
+        v += 90 * Math.exp(-(((r - 0.42) / 0.025) ** 2));
+        out[x + nx * (y + ny * z)] = Math.min(255, Math.round(v));
+      }
+  return out;
+}
+
+/** Writes both volumes into `dir` (created). */
+export function writeVolumeFixtures(dir: string): void {
+  mkdirSync(dir, { recursive: true });
+  writeFileSync(join(dir, SYNTHETIC_VOLUME), syntheticBlobs());
+  writeFileSync(join(dir, CORRUPT_VOLUME), new Uint8Array(1000));
+}

@@ -1,0 +1,185 @@
+/**
+ * Bricked volumes end to end: the real server bricks the volumes, the page's worker fetches them
+ * in importance order and the VolumeRenderer ray-marches what is resident. Checks what a user
+ * sees: an image after the first (coarsest) brick, a final image equal to a render of the
+ * full-resolution volume fed as one brick (both residency schemes), MIP vs transfer function, a
+ * transfer function loaded from a PNG through the file input, and an error banner — with the
+ * previous image kept — for a volume the server cannot read and for a brick that does not decode.
+ */
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { expect, test, type Page } from '@playwright/test';
+import { baseUrl, canvasImage, foreground, fraction, imageDifference } from './page-helpers.ts';
+import { encodePng, type Image } from './png.ts';
+import { sharedData } from './server-process.ts';
+import { CORRUPT_VOLUME, SYNTHETIC_VOLUME } from './volume-fixtures.ts';
+
+const sharedVolumes = join(sharedData, 'volumes');
+const has = (name: string) => existsSync(join(sharedVolumes, name));
+const SKIP_SHARED = `${sharedVolumes} lacks the file: shared-volume check skipped`;
+
+async function volumeId(name: string): Promise<string> {
+  const res = await fetch(`${baseUrl()}/api/volumes`);
+  expect(res.status).toBe(200);
+  const list = (await res.json()) as { id: string; name: string }[];
+  const hit = list.find((v) => v.name === name);
+  if (!hit) throw new Error(`${name} is not listed by the server (listed: ${list.map((v) => v.name).join(', ')})`);
+  return hit.id;
+}
+
+function stats(page: Page) {
+  return page.evaluate(() => window.vizstream.volume());
+}
+
+/** Opens `/?volume=...` and waits until every brick is drawn. */
+async function openLink(page: Page, params: Record<string, string>): Promise<void> {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(`${baseUrl()}/?${new URLSearchParams(params).toString()}`);
+  await page.waitForFunction(() => typeof window.vizstream !== 'undefined' && (window.vizstream.volume().firstImageMs !== null || window.vizstream.volume().error !== null), undefined, { timeout: 30_000 });
+  expect((await stats(page)).error).toBeNull();
+  await page.evaluate(() => window.vizstream.volumeRefined());
+  expect(errors, 'uncaught page errors').toEqual([]);
+}
+
+function reopen(page: Page, opts: Parameters<typeof window.vizstream.openVolume>[0]): Promise<string | null> {
+  return page.evaluate(async (o) => {
+    try {
+      await window.vizstream.openVolume(o);
+      return null;
+    } catch (e) {
+      return String((e as Error).message);
+    }
+  }, opts);
+}
+
+async function refined(page: Page): Promise<void> {
+  await page.evaluate(() => window.vizstream.volumeRefined());
+}
+
+function meanRgb(img: Image): [number, number, number] {
+  const s = [0, 0, 0];
+  const n = img.width * img.height;
+  for (let i = 0; i < n; i++) for (let c = 0; c < 3; c++) s[c]! += img.data[4 * i + c]!;
+  return [s[0]! / n, s[1]! / n, s[2]! / n];
+}
+
+test.describe('volumes', () => {
+  test('first image after one brick, refinement, final image = full-resolution reference, both schemes', async ({ page }) => {
+    const id = await volumeId(SYNTHETIC_VOLUME);
+    // 48×40×36 in 32³ bricks: level 0 has 2×2×2 bricks, level 1 is one brick (9 in all).
+    await openLink(page, { volume: id, variant: '32-thesis', vmode: 'tf', tf: 'rainbow' });
+    const streamed = await stats(page);
+    expect(streamed).toMatchObject({ bricksLoaded: 9, bricksTotal: 9, fullResolutionFraction: 1, mode: 'tf', scheme: 'thesis', levels: 2 });
+    expect(streamed.firstImageMs).toBeGreaterThan(0);
+    expect(streamed.bytesReceived).toBeGreaterThan(48 * 40 * 36);
+    const final = await canvasImage(page);
+    expect(fraction(foreground(final))).toBeGreaterThan(0.05);
+
+    // Only the coarsest brick: an image at once, nothing at full resolution yet.
+    expect(await reopen(page, { volume: id, variant: '32-thesis', holdAfter: 1 })).toBeNull();
+    const coarse = await stats(page);
+    expect(coarse.bricksLoaded).toBe(1);
+    expect(coarse.fullResolutionFraction).toBe(0);
+    const coarseImg = await canvasImage(page);
+    expect(fraction(foreground(coarseImg)), 'the coarse image is not blank').toBeGreaterThan(0.05);
+    expect((await stats(page)).bricksLoaded).toBe(1);
+    expect(imageDifference(coarseImg, final).mean, 'coarse differs from full resolution').toBeGreaterThan(0.3);
+    await page.evaluate(() => window.vizstream.releaseVolume());
+    await refined(page);
+    expect(await stats(page)).toMatchObject({ bricksLoaded: 9, fullResolutionFraction: 1 });
+    const again = await canvasImage(page);
+    expect(imageDifference(again, final).mean).toBeLessThan(0.5);
+
+    // Reference: the same volume as one 64³ brick (one level = the full-resolution volume directly).
+    expect(await reopen(page, { volume: id, variant: '64-thesis' })).toBeNull();
+    await refined(page);
+    expect(await stats(page)).toMatchObject({ bricksLoaded: 1, bricksTotal: 1, levels: 1, fullResolutionFraction: 1 });
+    const reference = await canvasImage(page);
+    const d = imageDifference(final, reference, 24);
+    expect(d.mean, 'streamed vs reference, mean |Δ| per channel').toBeLessThan(1.5);
+    expect(d.bigShare).toBeLessThan(0.01);
+
+    // The no-upsampling scheme (mip levels + indirection) converges to the same image.
+    expect(await reopen(page, { volume: id, variant: '32-thesis', scheme: 'mip' })).toBeNull();
+    await refined(page);
+    expect(await stats(page)).toMatchObject({ scheme: 'mip', bricksLoaded: 9, fullResolutionFraction: 1 });
+    const mipScheme = await canvasImage(page);
+    const dm = imageDifference(mipScheme, reference, 24);
+    expect(dm.mean, 'mip scheme vs reference').toBeLessThan(1.5);
+    expect(dm.bigShare).toBeLessThan(0.01);
+  });
+
+  test('MIP vs transfer function, settings, and a transfer function from a PNG file', async ({ page }) => {
+    const id = await volumeId(SYNTHETIC_VOLUME);
+    await openLink(page, { volume: id, variant: '32-thesis', vmode: 'tf', tf: 'grey' });
+    const tf = await canvasImage(page);
+    await page.evaluate(() => window.vizstream.setRendering({ mode: 'mip' }));
+    expect((await stats(page)).mode).toBe('mip');
+    const mip = await canvasImage(page);
+    expect(imageDifference(mip, tf).mean, 'MIP and TF images differ').toBeGreaterThan(3);
+    expect(page.url()).toContain('vmode=mip');
+    await page.evaluate(() => window.vizstream.setRendering({ mode: 'tf', step: 1, importance: 'variance' }));
+    expect(await stats(page)).toMatchObject({ mode: 'tf', step: 1, importance: 'variance' });
+    expect(await page.evaluate(() => window.vizstream.setRendering({ mode: 'xray' as 'mip' }).then(() => null, (e: Error) => e.message))).toMatch(/mode must be mip or tf/);
+    const before = await canvasImage(page);
+    // A red ramp: transparent at 0, opaque red at 255.
+    const row: Image = { width: 256, height: 1, data: new Uint8Array(1024) };
+    for (let i = 0; i < 256; i++) row.data.set([255, 30, 20, i < 30 ? 0 : Math.min(255, (i - 30) * 2)], 4 * i);
+    await page.getByTestId('tf-file').setInputFiles({ name: 'red.png', mimeType: 'image/png', buffer: encodePng(row) });
+    await expect.poll(async () => imageDifference(await canvasImage(page), before).mean, { timeout: 10_000 }).toBeGreaterThan(3);
+    const red = meanRgb(await canvasImage(page));
+    expect(red[0], 'the PNG transfer function paints red').toBeGreaterThan(red[1] + 5);
+    expect(await page.evaluate(() => window.vizstream.lastError())).toBeNull();
+  });
+
+  test('a corrupt volume and a brick that does not decode show the error banner; the image stays', async ({ page }) => {
+    const id = await volumeId(SYNTHETIC_VOLUME);
+    await openLink(page, { volume: id, variant: '32-thesis', vmode: 'tf', tf: 'hot' });
+    const good = await canvasImage(page);
+    const banner = page.getByTestId('error-banner');
+    await expect(banner).toBeHidden();
+    const msg = await reopen(page, { volume: await volumeId(CORRUPT_VOLUME) });
+    expect(msg).toMatch(/size mismatch/);
+    await expect(banner).toBeVisible();
+    await expect(banner).toContainText('size mismatch');
+    expect(imageDifference(await canvasImage(page), good).mean, 'previous image kept').toBeLessThan(0.5);
+
+    // Every full-resolution brick answered with garbage: the coarse image stays, the banner says why.
+    await page.route('**/bricks/0/**', (route) => route.fulfill({ status: 200, contentType: 'application/octet-stream', body: Buffer.from('definitely not a brick message') }));
+    expect(await reopen(page, { volume: id, variant: '32-u8', holdAfter: 1 })).toBeNull();
+    const coarse = await canvasImage(page);
+    await page.evaluate(() => window.vizstream.releaseVolume());
+    await expect(banner).toContainText(/brick 0\/\d_\d_\d does not decode/);
+    const st = await stats(page);
+    expect(st.error).toMatch(/does not decode/);
+    expect(st.bricksLoaded).toBe(1);
+    const after = await canvasImage(page);
+    expect(fraction(foreground(after))).toBeGreaterThan(0.05);
+    expect(imageDifference(after, coarse).mean).toBeLessThan(0.5);
+  });
+
+  test('shared volumes: betaGal MIP and TF, 3pqr, lidc CT with a CT preset (mip scheme)', async ({ page }) => {
+    test.skip(!has('betaGal.mrc') || !has('3pqr.ccp4.gz') || !has('lidc2_256x256x133_uint8.raw.gz'), SKIP_SHARED);
+    await openLink(page, { volume: await volumeId('betaGal.mrc'), vmode: 'mip' });
+    expect(await stats(page)).toMatchObject({ bricksLoaded: 9, bricksTotal: 9, dims: [100, 100, 100], fullResolutionFraction: 1 });
+    const mip = await canvasImage(page);
+    await page.evaluate(() => window.vizstream.setRendering({ mode: 'tf' }));
+    await page.evaluate(() => window.vizstream.setTransferPreset('cryo-em'));
+    const tf = await canvasImage(page);
+    expect(fraction(foreground(tf))).toBeGreaterThan(0.01);
+    expect(imageDifference(mip, tf).mean).toBeGreaterThan(3);
+
+    expect(await reopen(page, { volume: await volumeId('3pqr.ccp4.gz') })).toBeNull();
+    await refined(page);
+    expect(await stats(page)).toMatchObject({ dims: [100, 69, 59], fullResolutionFraction: 1 });
+    expect(fraction(foreground(await canvasImage(page)))).toBeGreaterThan(0.02);
+
+    await page.evaluate(() => window.vizstream.setTransferPreset('ct-bone'));
+    expect(await reopen(page, { volume: await volumeId('lidc2_256x256x133_uint8.raw.gz'), scheme: 'mip' })).toBeNull();
+    await refined(page);
+    const ct = await stats(page);
+    expect(ct).toMatchObject({ dims: [256, 256, 133], bricksLoaded: 57, bricksTotal: 57, scheme: 'mip', fullResolutionFraction: 1 });
+    expect(fraction(foreground(await canvasImage(page)))).toBeGreaterThan(0.02);
+  });
+});

@@ -1,0 +1,316 @@
+/**
+ * VolumeRenderer (WebGL2): ray marching of a bricked, progressively resident volume in one pass
+ * over the back faces of its box (shaders/volume.{vert,frag}), with either residency scheme
+ * (volume-textures.ts) fed by UploadPlans (residency.ts) as bricks arrive.
+ *
+ * It draws into its own canvas, or — given `gl` — into a context it shares with other renderers:
+ * `draw(view, { clear: false, depth })` then composites over what is already in the framebuffer
+ * and stops each ray at the depth of opaque geometry drawn first (a DEPTH_COMPONENT texture of
+ * the viewport's size). The molecule renderers draw into the default framebuffer of their own
+ * contexts, so a combined scene needs them to render into a framebuffer with a depth texture in
+ * this renderer's context; that wiring is not part of the Viewer yet (see README).
+ */
+import volumeVert from '../../../../shaders/volume.vert?raw';
+import volumeFrag from '../../../../shaders/volume.frag?raw';
+import type { ViewState } from '../scene-renderer.ts';
+import { ProgramCache, type ProgramInfo } from '../shader-source.ts';
+import { createCanvas, createWebGL2Context, DEFAULT_BACKGROUND, type RendererOptions } from '../gl-context.ts';
+import { mat4Multiply } from '../math/mat4.ts';
+import { mat4Invert, transformDirection, transformPoint, voxelToWorldMatrix } from './affine.ts';
+import type { Vec3i, VolumeLayout } from './layout.ts';
+import { occupancyCellSize, rangeOpacityTable } from './occupancy.ts';
+import type { ResidencyScheme, UploadPlan } from './residency.ts';
+import { transferFunctionPreset } from './transfer-function.ts';
+import { UNIT, VolumeTextures } from './volume-textures.ts';
+
+const WHO = 'volume renderer';
+
+export type VolumeMode = 'mip' | 'tf';
+
+export interface VolumeRenderSettings {
+  mode: VolumeMode;
+  /** Sample spacing in level-0 voxels (0.05 … 8). */
+  step: number;
+  shading: boolean;
+  jitter: boolean;
+  /** Empty-space skipping from the occupancy grid. */
+  skipping: boolean;
+  earlyTermination: boolean;
+}
+
+export const DEFAULT_VOLUME_SETTINGS: VolumeRenderSettings = { mode: 'tf', step: 0.5, shading: true, jitter: true, skipping: true, earlyTermination: true };
+
+export interface VolumePlacement {
+  /** World units per voxel along x, y, z. */
+  spacing: [number, number, number];
+  /** World position of voxel (0, 0, 0)'s centre. */
+  origin: [number, number, number];
+  /** Optional column-major voxel → world matrix (e.g. a non-orthogonal crystallographic cell); replaces spacing/origin. */
+  voxelToWorld?: ArrayLike<number>;
+}
+
+export interface VolumeSetup {
+  layout: VolumeLayout;
+  scheme: ResidencyScheme;
+  placement: VolumePlacement;
+  /** Occupancy cell edge (level-0 voxels); default occupancyCellSize(layout). Must match the residency's. */
+  occupancyCell?: number;
+}
+
+export interface VolumeDrawOptions {
+  /** Clear to the background first (default true). */
+  clear?: boolean;
+  /** Depth texture of opaque geometry already drawn (same size as the viewport). */
+  depth?: WebGLTexture | null;
+}
+
+export interface VolumeDrawResult {
+  frameMs: number;
+  drawn: boolean;
+}
+
+export class VolumeRenderer {
+  readonly canvas: HTMLCanvasElement;
+  readonly gl: WebGL2RenderingContext;
+  private readonly programs: ProgramCache;
+  private readonly background: [number, number, number, number];
+  private readonly vao: WebGLVertexArrayObject;
+  private readonly cube: WebGLBuffer;
+  private readonly cubeIndices: WebGLBuffer;
+  private readonly transferTex: WebGLTexture;
+  private readonly rangeTex: WebGLTexture;
+  private textures: VolumeTextures | null = null;
+  private setup: VolumeSetup | null = null;
+  private voxelToWorld: Float32Array = new Float32Array(16);
+  private worldToVoxel: Float32Array = new Float32Array(16);
+  private occupancyCell = 8;
+  private occupancyCells: Vec3i = [1, 1, 1];
+  private tf: Uint8Array = transferFunctionPreset('grey');
+  settings: VolumeRenderSettings = { ...DEFAULT_VOLUME_SETTINGS };
+
+  constructor(opts: RendererOptions & { gl?: WebGL2RenderingContext } = {}) {
+    if (opts.gl) {
+      this.gl = opts.gl;
+      this.canvas = opts.gl.canvas as HTMLCanvasElement;
+    } else {
+      this.canvas = createCanvas(opts);
+      this.gl = createWebGL2Context(this.canvas, opts, WHO);
+    }
+    const gl = this.gl;
+    this.background = opts.background ?? DEFAULT_BACKGROUND;
+    this.programs = new ProgramCache(gl);
+    this.vao = gl.createVertexArray()!;
+    this.cube = gl.createBuffer()!;
+    this.cubeIndices = gl.createBuffer()!;
+    gl.bindVertexArray(this.vao);
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.cube);
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 1, 1, 1]), gl.STATIC_DRAW);
+    gl.enableVertexAttribArray(0);
+    gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
+    // 12 triangles, counter-clockwise seen from outside.
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, this.cubeIndices);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, new Uint16Array([0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5]), gl.STATIC_DRAW);
+    gl.bindVertexArray(null);
+    this.transferTex = gl.createTexture()!;
+    gl.activeTexture(gl.TEXTURE0 + UNIT.transfer);
+    gl.bindTexture(gl.TEXTURE_2D, this.transferTex);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, 256, 1);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    this.rangeTex = gl.createTexture()!;
+    gl.activeTexture(gl.TEXTURE0 + UNIT.rangeOpacity);
+    gl.bindTexture(gl.TEXTURE_2D, this.rangeTex);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.R8, 256, 256);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    this.setTransferFunction(this.tf);
+    // Compile the variants used by default up front so shader errors surface at construction.
+    for (const mode of ['tf', 'mip'] as const) for (const scheme of ['thesis', 'mip'] as const) this.program({ ...this.settings, mode }, scheme, true, false);
+  }
+
+  private program(s: VolumeRenderSettings, scheme: ResidencyScheme, perspective: boolean, depth: boolean): ProgramInfo {
+    return this.programs.get('volume.vert', volumeVert, 'volume.frag', volumeFrag, {
+      MODE_MIP: s.mode === 'mip',
+      SCHEME_MIP: scheme === 'mip',
+      PERSPECTIVE: perspective,
+      SHADING: s.shading && s.mode === 'tf',
+      JITTER: s.jitter,
+      SKIP: s.skipping,
+      EARLY_EXIT: s.earlyTermination,
+      DEPTH_INPUT: depth,
+    });
+  }
+
+  /** The volume's layout and scheme, once data for it arrives (allocates the textures; drops the previous volume). */
+  setVolume(setup: VolumeSetup): void {
+    const cell = setup.occupancyCell ?? occupancyCellSize(setup.layout);
+    const cells = setup.layout.dims.map((d) => Math.ceil(d / cell)) as Vec3i;
+    const next = new VolumeTextures(this.gl, setup.layout, setup.scheme, cells);
+    this.textures?.dispose();
+    this.textures = next;
+    this.setup = setup;
+    this.occupancyCell = cell;
+    this.occupancyCells = cells;
+    const p = setup.placement;
+    this.voxelToWorld = p.voxelToWorld ? Float32Array.from(p.voxelToWorld) : voxelToWorldMatrix(p.spacing, p.origin);
+    this.worldToVoxel = mat4Invert(this.voxelToWorld);
+  }
+
+  get hasVolume(): boolean {
+    return this.textures !== null;
+  }
+
+  get scheme(): ResidencyScheme | null {
+    return this.setup?.scheme ?? null;
+  }
+
+  /** GPU bytes of the current volume's textures. */
+  get textureBytes(): number {
+    return this.textures?.bytes ?? 0;
+  }
+
+  /** Upload what one brick changed (UploadPlan of a BrickResidency with the same layout and scheme). */
+  apply(plan: UploadPlan): void {
+    const t = this.textures;
+    if (!t) throw new Error('VolumeRenderer.apply: no volume (call setVolume first)');
+    for (const f of plan.full) t.uploadFull(f.box, f.data);
+    if (plan.mip) t.uploadLevel(plan.level, plan.mip.box, plan.mip.data);
+    if (plan.residency) t.uploadResidency(plan.residency.box, plan.residency.data);
+    if (plan.occupancy) t.uploadOccupancy(plan.occupancy.box, plan.occupancy.data);
+  }
+
+  /** 256 RGBA u8 entries (transfer-function.ts). */
+  setTransferFunction(rgba: Uint8Array): void {
+    if (rgba.length !== 1024) throw new Error(`transfer function must be 256 RGBA entries (1024 bytes), got ${rgba.length}`);
+    const gl = this.gl;
+    this.tf = new Uint8Array(rgba);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    gl.activeTexture(gl.TEXTURE0 + UNIT.transfer);
+    gl.bindTexture(gl.TEXTURE_2D, this.transferTex);
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, 256, 1, gl.RGBA, gl.UNSIGNED_BYTE, this.tf);
+    gl.activeTexture(gl.TEXTURE0 + UNIT.rangeOpacity);
+    gl.bindTexture(gl.TEXTURE_2D, this.rangeTex);
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, 256, 256, gl.RED, gl.UNSIGNED_BYTE, rangeOpacityTable(this.tf));
+  }
+
+  get transferFunction(): Uint8Array {
+    return new Uint8Array(this.tf);
+  }
+
+  setSettings(s: Partial<VolumeRenderSettings>): void {
+    const next = { ...this.settings, ...s };
+    if (next.mode !== 'mip' && next.mode !== 'tf') throw new Error(`volume mode must be mip or tf, got "${String(next.mode)}"`);
+    if (!(next.step >= 0.05 && next.step <= 8)) throw new Error(`step must be in [0.05, 8] voxels, got ${String(next.step)}`);
+    this.settings = next;
+  }
+
+  /** World-space box corners of the volume (for the camera). */
+  worldBounds(): { min: [number, number, number]; max: [number, number, number] } | null {
+    if (!this.setup) return null;
+    const d = this.setup.layout.dims;
+    const min: [number, number, number] = [Infinity, Infinity, Infinity];
+    const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < 8; i++) {
+      const p = transformPoint(this.voxelToWorld, [i & 1 ? d[0] : 0, i & 2 ? d[1] : 0, i & 4 ? d[2] : 0]);
+      for (let a = 0; a < 3; a++) {
+        min[a] = Math.min(min[a]!, p[a]!);
+        max[a] = Math.max(max[a]!, p[a]!);
+      }
+    }
+    return { min, max };
+  }
+
+  resize(width: number, height: number): void {
+    if (this.canvas.width !== width) this.canvas.width = width;
+    if (this.canvas.height !== height) this.canvas.height = height;
+  }
+
+  draw(view: ViewState, opts: VolumeDrawOptions = {}): VolumeDrawResult {
+    const gl = this.gl;
+    const t0 = performance.now();
+    gl.viewport(0, 0, view.width, view.height);
+    if (opts.clear ?? true) {
+      gl.clearColor(...this.background);
+      gl.clearDepth(1);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    }
+    const tex = this.textures;
+    const setup = this.setup;
+    if (!tex || !setup) return { frameMs: performance.now() - t0, drawn: false };
+    const s = this.settings;
+    const depth = opts.depth ?? null;
+    const prog = this.program(s, setup.scheme, view.perspective, depth !== null);
+    gl.useProgram(prog.program);
+    const viewProj = mat4Multiply(view.projection, view.view);
+    const voxelToClip = mat4Multiply(viewProj, this.voxelToWorld);
+    const dims = setup.layout.dims;
+    gl.uniformMatrix4fv(prog.u('uVoxelToClip'), false, voxelToClip);
+    gl.uniform3f(prog.u('uDims'), ...dims);
+    gl.uniform3fv(prog.u('uEyeVoxel'), transformPoint(this.worldToVoxel, view.eye));
+    const fwd = transformDirection(this.worldToVoxel, [-view.viewInverse[8]!, -view.viewInverse[9]!, -view.viewInverse[10]!]);
+    const fl = Math.hypot(...fwd) || 1;
+    gl.uniform3f(prog.u('uViewDirVoxel'), fwd[0] / fl, fwd[1] / fl, fwd[2] / fl);
+    gl.uniform1f(prog.u('uStep'), s.step);
+    gl.uniform2f(prog.u('uViewport'), view.width, view.height);
+    gl.uniform3f(prog.u('uTexScale'), 1 / tex.base[0], 1 / tex.base[1], 1 / tex.base[2]);
+    gl.uniform1f(prog.u('uBrickSize'), setup.layout.brickSize);
+    gl.uniform3i(prog.u('uResidencyDims'), ...setup.layout.levels[0]!.bricks);
+    gl.uniform1f(prog.u('uCellSize'), this.occupancyCell);
+    gl.uniform3i(prog.u('uCellDims'), ...this.occupancyCells);
+    gl.uniform1i(prog.u('uVolume'), UNIT.volume);
+    gl.uniform1i(prog.u('uTransfer'), UNIT.transfer);
+    gl.uniform1i(prog.u('uResidency'), UNIT.residency);
+    gl.uniform1i(prog.u('uOccupancy'), UNIT.occupancy);
+    gl.uniform1i(prog.u('uRangeOpacity'), UNIT.rangeOpacity);
+    tex.bind();
+    gl.activeTexture(gl.TEXTURE0 + UNIT.transfer);
+    gl.bindTexture(gl.TEXTURE_2D, this.transferTex);
+    gl.activeTexture(gl.TEXTURE0 + UNIT.rangeOpacity);
+    gl.bindTexture(gl.TEXTURE_2D, this.rangeTex);
+    if (depth) {
+      gl.activeTexture(gl.TEXTURE0 + UNIT.depth);
+      gl.bindTexture(gl.TEXTURE_2D, depth);
+      gl.uniform1i(prog.u('uDepth'), UNIT.depth);
+      gl.uniformMatrix4fv(prog.u('uClipToVoxel'), false, mat4Invert(voxelToClip));
+    }
+    gl.disable(gl.DEPTH_TEST);
+    gl.depthMask(false);
+    gl.enable(gl.CULL_FACE);
+    gl.cullFace(gl.FRONT);
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    gl.bindVertexArray(this.vao);
+    gl.drawElements(gl.TRIANGLES, 36, gl.UNSIGNED_SHORT, 0);
+    gl.bindVertexArray(null);
+    gl.disable(gl.BLEND);
+    gl.disable(gl.CULL_FACE);
+    gl.cullFace(gl.BACK);
+    gl.depthMask(true);
+    gl.enable(gl.DEPTH_TEST);
+    return { frameMs: performance.now() - t0, drawn: true };
+  }
+
+  /** RGBA of one pixel of the drawing buffer, (0, 0) = top left (right after draw, in the same task). */
+  readPixel(x: number, y: number): Uint8Array {
+    const gl = this.gl;
+    const out = new Uint8Array(4);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.readPixels(Math.floor(x), this.canvas.height - 1 - Math.floor(y), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
+    return out;
+  }
+
+  dispose(): void {
+    const gl = this.gl;
+    this.textures?.dispose();
+    this.textures = null;
+    this.setup = null;
+    gl.deleteTexture(this.transferTex);
+    gl.deleteTexture(this.rangeTex);
+    gl.deleteBuffer(this.cube);
+    gl.deleteBuffer(this.cubeIndices);
+    gl.deleteVertexArray(this.vao);
+    this.programs.dispose();
+  }
+}

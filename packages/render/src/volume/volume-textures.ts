@@ -1,0 +1,130 @@
+/**
+ * GPU storage of a streamed volume, for both residency schemes. All 3D data is u8 voxels, x
+ * fastest (UNPACK_ALIGNMENT 1), immutable storage (texStorage3D), zero-initialized by WebGL.
+ *
+ *  thesis  uVolume      R8, dims = level-0 dims, 1 level, LINEAR; coarse bricks arrive upsampled.
+ *  mip     uVolume      R8, base = level-0 dims rounded up to a multiple of 2^L (L = coarsest
+ *                       level), L+1 mip levels; mip l holds pyramid level l at texel (brick·S)
+ *                       (mip l has base/2^l ≥ ceil(dims/2^l) texels, so every level fits and
+ *                       p / base addresses level-0 voxel p on every level); LINEAR_MIPMAP_NEAREST.
+ *          uResidency   R8UI, one texel per level-0 brick region: finest resident level, 255 = none.
+ *  both    uOccupancy   RG8, one texel per occupancy cell: (min, max), see occupancy.ts.
+ *          uRangeOpacity R8, 256 × 256: max TF alpha over [min, max], see occupancy.ts.
+ *          uTransfer    RGBA8, 256 × 1, LINEAR: the transfer function.
+ */
+import type { Box, Vec3i, VolumeLayout } from './layout.ts';
+import { NOT_RESIDENT } from './level-map.ts';
+import type { ResidencyScheme } from './residency.ts';
+
+export const UNIT = { volume: 0, transfer: 1, residency: 2, occupancy: 3, rangeOpacity: 4, depth: 5 } as const;
+
+export class VolumeTextures {
+  readonly volume: WebGLTexture;
+  readonly residency: WebGLTexture | null = null;
+  readonly occupancy: WebGLTexture;
+  /** Base dims of uVolume. */
+  readonly base: Vec3i;
+  readonly mipLevels: number;
+  /** Bytes of GPU memory allocated for the 3D textures. */
+  readonly bytes: number;
+
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    readonly layout: VolumeLayout,
+    readonly scheme: ResidencyScheme,
+    readonly occupancyCells: Vec3i,
+  ) {
+    const max = gl.getParameter(gl.MAX_3D_TEXTURE_SIZE) as number;
+    const L = layout.levels.length - 1;
+    const f = 2 ** L;
+    this.base = scheme === 'mip' ? (layout.dims.map((d) => Math.ceil(d / f) * f) as Vec3i) : [...layout.dims];
+    if (this.base.some((d) => d > max)) throw new Error(`volume ${this.base.join('x')} exceeds this GPU's 3D texture limit of ${max} per axis`);
+    this.mipLevels = scheme === 'mip' ? L + 1 : 1;
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    this.volume = gl.createTexture()!;
+    gl.activeTexture(gl.TEXTURE0 + UNIT.volume);
+    gl.bindTexture(gl.TEXTURE_3D, this.volume);
+    gl.texStorage3D(gl.TEXTURE_3D, this.mipLevels, gl.R8, ...this.base);
+    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MIN_FILTER, scheme === 'mip' ? gl.LINEAR_MIPMAP_NEAREST : gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    for (const w of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R]) gl.texParameteri(gl.TEXTURE_3D, w, gl.CLAMP_TO_EDGE);
+    let bytes = 0;
+    for (let l = 0; l < this.mipLevels; l++) bytes += Math.max(1, this.base[0] >> l) * Math.max(1, this.base[1] >> l) * Math.max(1, this.base[2] >> l);
+    if (scheme === 'mip') {
+      const cells = layout.levels[0]!.bricks;
+      const tex = gl.createTexture()!;
+      gl.activeTexture(gl.TEXTURE0 + UNIT.residency);
+      gl.bindTexture(gl.TEXTURE_3D, tex);
+      gl.texStorage3D(gl.TEXTURE_3D, 1, gl.R8UI, ...cells);
+      this.nearest(gl.TEXTURE_3D);
+      gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, 0, ...cells, gl.RED_INTEGER, gl.UNSIGNED_BYTE, new Uint8Array(cells[0] * cells[1] * cells[2]).fill(NOT_RESIDENT));
+      this.residency = tex;
+      bytes += cells[0] * cells[1] * cells[2];
+    }
+    this.occupancy = gl.createTexture()!;
+    gl.activeTexture(gl.TEXTURE0 + UNIT.occupancy);
+    gl.bindTexture(gl.TEXTURE_3D, this.occupancy);
+    gl.texStorage3D(gl.TEXTURE_3D, 1, gl.RG8, ...occupancyCells);
+    this.nearest(gl.TEXTURE_3D);
+    const n = occupancyCells[0] * occupancyCells[1] * occupancyCells[2];
+    const empty = new Uint8Array(2 * n);
+    for (let i = 0; i < n; i++) empty[2 * i] = 255;
+    gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, 0, ...occupancyCells, gl.RG, gl.UNSIGNED_BYTE, empty);
+    this.bytes = bytes + 2 * n;
+  }
+
+  private nearest(target: number): void {
+    const gl = this.gl;
+    gl.texParameteri(target, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(target, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    for (const w of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R]) gl.texParameteri(target, w, gl.CLAMP_TO_EDGE);
+  }
+
+  private sub(tex: WebGLTexture, unit: number, level: number, box: Box, format: number, data: Uint8Array): void {
+    const gl = this.gl;
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_3D, tex);
+    gl.texSubImage3D(gl.TEXTURE_3D, level, ...box.min, ...box.size, format, gl.UNSIGNED_BYTE, data);
+  }
+
+  /** Thesis scheme: level-0 voxels (already upsampled). */
+  uploadFull(box: Box, data: Uint8Array): void {
+    if (this.scheme !== 'thesis') throw new Error('uploadFull: the mip scheme takes bricks per level');
+    this.sub(this.volume, UNIT.volume, 0, box, this.gl.RED, data);
+  }
+
+  /** Mip scheme: a brick's voxels into mip level `level` (box in level voxels). */
+  uploadLevel(level: number, box: Box, data: Uint8Array): void {
+    if (this.scheme !== 'mip') throw new Error('uploadLevel: the thesis scheme takes upsampled level-0 boxes');
+    this.sub(this.volume, UNIT.volume, level, box, this.gl.RED, data);
+  }
+
+  uploadResidency(box: Box, data: Uint8Array): void {
+    if (!this.residency) throw new Error('uploadResidency: no indirection texture in the thesis scheme');
+    this.sub(this.residency, UNIT.residency, 0, box, this.gl.RED_INTEGER, data);
+  }
+
+  uploadOccupancy(box: Box, data: Uint8Array): void {
+    this.sub(this.occupancy, UNIT.occupancy, 0, box, this.gl.RG, data);
+  }
+
+  bind(): void {
+    const gl = this.gl;
+    gl.activeTexture(gl.TEXTURE0 + UNIT.volume);
+    gl.bindTexture(gl.TEXTURE_3D, this.volume);
+    gl.activeTexture(gl.TEXTURE0 + UNIT.occupancy);
+    gl.bindTexture(gl.TEXTURE_3D, this.occupancy);
+    if (this.residency) {
+      gl.activeTexture(gl.TEXTURE0 + UNIT.residency);
+      gl.bindTexture(gl.TEXTURE_3D, this.residency);
+    }
+  }
+
+  dispose(): void {
+    const gl = this.gl;
+    gl.deleteTexture(this.volume);
+    gl.deleteTexture(this.occupancy);
+    if (this.residency) gl.deleteTexture(this.residency);
+  }
+}
