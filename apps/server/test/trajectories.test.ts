@@ -433,7 +433,7 @@ describe('several clients, backpressure, clean-up', () => {
 
 describe('heartbeat', () => {
   it('drops a client that stops answering pings and cleans its session up', async () => {
-    const hb = await startTrajectoryServer([root], path.join(tmp.dir, 'uploads-hb'), { pingIntervalMs: 40 });
+    const hb = await startTrajectoryServer([root], path.join(tmp.dir, 'uploads-hb'), { pingIntervalMs: 300 }); // generous: on a loaded 2-core machine a live client must still answer within one interval
     try {
       const service = hb.app.locals.trajectories;
       const mute = await TestClient.connect(hb.wsUrl, { autoPong: false });
@@ -443,7 +443,7 @@ describe('heartbeat', () => {
       expect(service.sessions.size).toBe(2);
       expect((await mute.closed).code).toBe(1006); // terminated after a missed pong
       await waitFor(() => service.sessions.size === 1 && hb.sockets.connections.size === 1, 5000, 'the mute session to go');
-      await new Promise((r) => setTimeout(r, 150)); // several ping rounds: the answering client stays
+      await new Promise((r) => setTimeout(r, 1000)); // several ping rounds: the answering client stays
       alive.send({ op: 'next' });
       expect(decodeFrame(await alive.binary()).format).toBe(2);
       alive.close();

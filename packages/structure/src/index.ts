@@ -45,3 +45,4 @@ export { parseOperatorExpression, operatorCombinations } from './operator-expres
 export { composeOperators, identityOperator, isIdentityOperator } from './operators.ts';
 export * from './trajectory/index.ts';
 export { parsePSF, elementFromMass, type PSFStructure } from './psf.ts';
+export * from './selection.ts';
