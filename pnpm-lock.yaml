@@ -78,6 +78,9 @@ importers:
       express:
         specifier: ^5.1.0
         version: 5.3.0
+      puppeteer-core:
+        specifier: ^26.1.0
+        version: 26.1.0
       ws:
         specifier: ^8.18.0
         version: 8.23.2
@@ -136,6 +139,15 @@ importers:
       fflate:
         specifier: ^0.8.2
         version: 0.8.4
+
+  packages/surface:
+    dependencies:
+      '@vizstream/codec':
+        specifier: workspace:*
+        version: link:../codec
+      '@vizstream/structure':
+        specifier: workspace:*
+        version: link:../structure
 
   packages/volume:
     dependencies:

@@ -1,15 +1,2 @@
-/** Where Chromium lives and how it must be started here (WebGL2 on SwiftShader, no network). */
-export const chromiumPath = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
-
-export const chromiumArgs = [
-  '--headless=new',
-  '--no-sandbox',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--ignore-gpu-blocklist',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
+/** The e2e suite starts Chromium exactly as the `vizstream snapshot` command does. */
+export { chromiumArgs, chromiumPath } from '../apps/server/src/cli/chromium.ts';

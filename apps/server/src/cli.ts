@@ -9,6 +9,7 @@
  *   bricks info FILE [--brick 64] [--json]
  *   bricks FILE [--brick 64] [--encoding thesis] [--importance entropy|variance|gradient] [--json]
  *   volume FILE [--json]
+ *   snapshot VIEW-URL --out FILE.png [--width 1280] [--height 720]
  *
  * Errors print one line on stderr (`vizstream <command>: <file>:<line>: <what>`), never a stack,
  * and exit non-zero: 2 for usage errors, 1 for everything else.
@@ -33,6 +34,8 @@ const USAGE = `usage: vizstream <command>
                                               levels, bricks per level, raw/Snappy bytes, first 10 by importance
   volume FILE [--dims XxYxZ --type T --endian E --spacing SX,SY,SZ] [--json]
                                               format, dims, type, spacing, origin, min/max/mean
+  snapshot VIEW-URL --out FILE.png [--width 1280] [--height 720]
+                                              render a view headless (puppeteer-core + Chromium) to a PNG
 environment: VIZSTREAM_PDB_MIRROR (default https://files.rcsb.org/download)
 `;
 
@@ -46,6 +49,7 @@ const COMMANDS: Record<string, () => Promise<Command>> = {
   dev: async () => (await import('./cli/dev.ts')).devCommand,
   bricks: async () => (await import('./volumes/bricks-command.ts')).bricksCommand,
   volume: async () => (await import('./volumes/volume-command.ts')).volumeCommand,
+  snapshot: async () => (await import('./cli/snapshot.ts')).snapshotCommand,
 };
 
 async function main(argv: readonly string[]): Promise<number> {
