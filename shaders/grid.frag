@@ -12,13 +12,15 @@
 // small and float rounding low however far the structure lies from the world origin.
 // Defines: PERSPECTIVE (otherwise orthographic), PACKED_SPHERES (per-cell sphere lists, two
 // spheres per texel; otherwise per-atom spheres indexed through the atom list), TEX_SHIFT (log2
-// width of the 2D textures, uint literal).
+// width of the 2D textures, uint literal), DEFERRED (G-buffer outputs, gbuffer.glsl; the normal
+// turned into view space by uViewRotation).
 precision highp float;
 precision highp int;
 precision highp usampler3D;
 precision highp usampler2D;
 
 #include "lighting.glsl"
+#include "gbuffer.glsl"
 
 uniform highp usampler3D uCells;    // RG32UI: start into the atom list, count (empty: distance, 0)
 uniform highp usampler2D uAtomList; // R32UI: atom index per sphere-list entry (PACKED_SPHERES) or atom-list entry
@@ -41,8 +43,11 @@ uniform float uNear;
 uniform mat4 uViewProj;      // grid-local to clip
 uniform vec3 uLightDirWorld; // towards the light
 
+#ifdef DEFERRED
+uniform mat3 uViewRotation;  // world to view
+#endif
+
 in vec3 vLocal;
-out vec4 fragColor;
 
 ivec2 texAddr(uint i) {
   return ivec2(int(i & ((1u << TEX_SHIFT) - 1u)), int(i >> TEX_SHIFT));
@@ -165,7 +170,11 @@ void main() {
   vec3 p = o + bestT * d;
   vec3 n = (p - best.xyz) / best.w;
   vec3 base = texelFetch(uColors, texAddr(bestAtom), 0).rgb;
+#ifdef DEFERRED
+  writeGBuffer(base, uViewRotation * n, dot(p - uEye, uForward));
+#else
   fragColor = vec4(blinnPhong(base, n, -d, uLightDirWorld), 1.0);
+#endif
   vec4 clip = uViewProj * vec4(p, 1.0);
   gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
 }
