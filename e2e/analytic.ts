@@ -47,9 +47,15 @@ function viewRay(cam: Camera, px: number, py: number): { origin: Vec3; dir: Vec3
  * Row 0 is the top row (as in a screenshot).
  */
 export function nearestSphereLabels(cam: Camera, spheres: Spheres): Int32Array {
+  return nearestSphereHits(cam, spheres).labels;
+}
+
+/** As nearestSphereLabels, plus the view-space depth (-z) of each hit (Infinity on a miss). */
+export function nearestSphereHits(cam: Camera, spheres: Spheres): { labels: Int32Array; depth: Float64Array } {
   const centres: number[][] = [];
   for (let i = 0; i < spheres.count; i++) centres.push(mulPoint(cam.view, [spheres.x[i]!, spheres.y[i]!, spheres.z[i]!]));
   const out = new Int32Array(cam.width * cam.height).fill(-1);
+  const depth = new Float64Array(cam.width * cam.height).fill(Infinity);
   for (let py = 0; py < cam.height; py++) {
     for (let px = 0; px < cam.width; px++) {
       const { origin, dir } = viewRay(cam, px, py);
@@ -66,9 +72,15 @@ export function nearestSphereLabels(cam: Camera, spheres: Spheres): Int32Array {
         if (t > 0 && t < best) { best = t; label = i; }
       }
       out[py * cam.width + px] = label;
+      if (label >= 0) depth[py * cam.width + px] = -(origin[2] + best * dir[2]);
     }
   }
-  return out;
+  return { labels: out, depth };
+}
+
+/** Ray through pixel (px, py) (py from the top), view space; exported for depth references. */
+export function pixelRay(cam: Camera, px: number, py: number): { origin: Vec3; dir: Vec3 } {
+  return viewRay(cam, px, py);
 }
 
 /** Pixels covered by the projected spheres (a disc per sphere, exact under perspective via ray tests on a coarse pass). */

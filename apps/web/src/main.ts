@@ -20,6 +20,9 @@ import { pickDefaultStructure, resolveStructureParam } from './default-structure
 import { TrajectoryMode } from './trajectory-mode.ts';
 import { VolumeMode } from './volume-mode.ts';
 import { needsGrid } from './view-state.ts';
+import { LightingControls } from './lighting-controls.ts';
+import { LightingUrlSync, readLightingFromUrl } from './lighting-url.ts';
+import type { LightingSettings } from '@vizstream/render';
 
 const initial = readViewFromUrl();
 const banner = new Banner();
@@ -234,6 +237,24 @@ const controls = new Controls({
 });
 controls.setView(initial);
 
+const lightingUrl = new LightingUrlSync();
+host.setLighting(readLightingFromUrl());
+/** Lighting change from the panel or window.vizstream: validated by the host (throws), drawn on the next frame. */
+function setLighting(change: Partial<LightingSettings>): void {
+  host.setLighting(change);
+  lightingControls.show(host.lighting);
+  lightingUrl.write(host.lighting);
+  loop.request();
+}
+const lightingControls = new LightingControls((change) => {
+  try {
+    setLighting(change);
+  } catch (e) {
+    app.reportError((e as Error).message);
+  }
+});
+lightingControls.show(host.lighting);
+
 installInteraction(viewport, {
   rotate: (dx, dy) => (volumes.active ? volumes.rotate(dx, dy) : host.rotate(dx, dy)),
   pan: (dx, dy) => (volumes.active ? volumes.pan(dx, dy) : host.pan(dx, dy)),
@@ -252,9 +273,11 @@ installGlobal({
   flushUrl: () => {
     urlSync.flush();
     trajectories.flushUrl();
+    lightingUrl.flush();
   },
   trajectories,
   volumes,
+  setLighting,
 });
 
 async function start(): Promise<void> {

@@ -3,7 +3,8 @@
  * keeps its drawing buffer the size of the element, frames the molecule (every assembly operator
  * included), and reads one pixel back so a frame can be waited for.
  */
-import { Viewer, sceneWorldBounds, type RendererKind, type SceneData } from '@vizstream/render';
+import { DEFAULT_LIGHTING, Viewer, mergeLighting, sceneWorldBounds, type LightingMode, type LightingSettings, type RendererKind, type SceneData } from '@vizstream/render';
+import type { MeshMessage } from '@vizstream/codec';
 import type { FrameInfo } from './render-loop.ts';
 
 export class ViewerHost {
@@ -30,6 +31,33 @@ export class ViewerHost {
   }
 
   private wantedKind: RendererKind = 'impostor';
+  private lightingSettings: LightingSettings = { ...DEFAULT_LIGHTING };
+  private lastPassMs: Record<string, number> = {};
+
+  /** Lighting for this and every later Viewer (validated; throws LightingError on a bad field). */
+  setLighting(change: Partial<LightingSettings>): void {
+    this.lightingSettings = mergeLighting(this.lightingSettings, change);
+    this.viewer?.setLighting(this.lightingSettings);
+  }
+
+  get lighting(): LightingSettings {
+    return { ...this.lightingSettings };
+  }
+
+  /** The mode actually drawn (phong on renderers without lighting passes or float render targets). */
+  get effectiveLightingMode(): LightingMode {
+    return this.viewer?.effectiveLightingMode ?? 'phong';
+  }
+
+  /** Decoded mesh messages drawn with the spheres (throws on renderers without meshes). */
+  setMeshes(meshes: readonly MeshMessage[]): void {
+    this.ensure().setMeshes(meshes);
+  }
+
+  /** Milliseconds per pass of the last drawn frame. */
+  get passMs(): Record<string, number> {
+    return { ...this.lastPassMs };
+  }
 
   get ready(): boolean {
     return this.viewer !== null;
@@ -47,6 +75,7 @@ export class ViewerHost {
   ensure(kind: RendererKind = this.wantedKind): Viewer {
     if (this.viewer) return this.viewer;
     const v = new Viewer(this.container, { renderer: kind });
+    v.setLighting(this.lightingSettings);
     v.addEventListener('error', (e) => this.hooks.error((e as ErrorEvent).message || 'WebGL error'));
     v.addEventListener('restored', () => this.hooks.restored());
     this.viewer = v;
@@ -135,6 +164,7 @@ export class ViewerHost {
   draw(sync: boolean): FrameInfo | null {
     if (!this.viewer || !this.viewer.currentScene) return null;
     const r = this.viewer.render({ sync });
+    this.lastPassMs = r.passMs;
     return { frameMs: r.frameMs, atomsDrawn: r.atomsDrawn };
   }
 

@@ -2,8 +2,9 @@
  * `window.vizstream`: the page's API for tests and benchmarks. Everything here goes through the
  * same code paths as the controls.
  */
-import type { RendererKind } from '@vizstream/render';
+import type { LightingMode, LightingSettings, RendererKind } from '@vizstream/render';
 import { isTransferFunctionPreset } from '@vizstream/render/volume-core';
+import { decodeMesh } from '@vizstream/codec';
 import type { App, LoadOutcome } from './app.ts';
 import type { FrameInfo, RenderLoop } from './render-loop.ts';
 import { isColorScheme, isPreprocess, isRenderer, parseAssembly, type ColorScheme, type Preprocess } from './view-state.ts';
@@ -38,6 +39,11 @@ export interface VizstreamStats {
   gridSource: 'none' | 'server' | 'client' | null;
   spinning: number;
   loading: boolean;
+  /** Time of each pass of the last frame (spheres, meshes, ssao, blurX, blurY, edges, composite: those that ran). */
+  passMs: Record<string, number>;
+  /** Lighting as set, and the mode actually drawn (phong on renderers without lighting passes). */
+  lighting: LightingSettings;
+  lightingMode: LightingMode;
 }
 
 export interface VizstreamApi {
@@ -81,6 +87,10 @@ export interface VizstreamApi {
   releaseVolume(): void;
   /** Transfer-function preset by name (grey, hot, cryo-em, ct-bone, ct-soft, rainbow); resolves once drawn. */
   setTransferPreset(name: string): Promise<FrameInfo>;
+  /** Lighting mode ('phong'|'ssao'|'toon'|'toon-ssao') and parameters; resolves once the next frame is drawn. */
+  setLighting(change: Partial<LightingSettings>): Promise<FrameInfo>;
+  /** Triangle meshes (encoded mesh messages, packages/codec) drawn with the spheres; [] removes them; resolves once drawn. */
+  setMeshes(messages: ArrayLike<number>[]): Promise<FrameInfo>;
 }
 
 declare global {
@@ -99,6 +109,8 @@ export interface GlobalDeps {
   flushUrl(): void;
   trajectories: TrajectoryMode;
   volumes: VolumeMode;
+  /** Applies a lighting change (throws on a bad value) and updates controls and URL. */
+  setLighting(change: Partial<LightingSettings>): void;
 }
 
 function rejectWith(message: string): Promise<never> {
@@ -137,6 +149,9 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
         gridSource: s?.gridSource ?? null,
         spinning: loop.spinning,
         loading: app.loading,
+        passMs: host.passMs,
+        lighting: host.lighting,
+        lightingMode: host.effectiveLightingMode,
       };
     },
     spin(dps: number) {
@@ -214,6 +229,24 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
     setTransferPreset(name) {
       if (!isTransferFunctionPreset(name)) return rejectWith(`unknown transfer function preset "${String(name)}"`);
       d.volumes.setPreset(name);
+      return loop.nextFrame();
+    },
+    setLighting(change) {
+      if (!change || typeof change !== 'object') return rejectWith('setLighting({ mode, aoRadius, aoSamples, blur, outlineWidth, outlineThreshold, colors }) needs an object');
+      try {
+        d.setLighting(change);
+      } catch (e) {
+        return rejectWith((e as Error).message);
+      }
+      return loop.nextFrame();
+    },
+    setMeshes(messages) {
+      if (!Array.isArray(messages)) return rejectWith('setMeshes(messages) needs an array of encoded mesh messages');
+      try {
+        host.setMeshes(messages.map((m) => decodeMesh(m instanceof Uint8Array ? m : Uint8Array.from(m))));
+      } catch (e) {
+        return rejectWith((e as Error).message);
+      }
       return loop.nextFrame();
     },
   };

@@ -7,7 +7,10 @@
  */
 import gridVert from '../../../shaders/grid.vert?raw';
 import gridFrag from '../../../shaders/grid.frag?raw';
-import type { DrawResult, GridData, RendererKind, SceneData, SceneRenderer, ViewState } from './scene-renderer.ts';
+import type { MeshMessage } from '@vizstream/codec';
+import type { DrawOptions, DrawResult, GridData, RendererKind, SceneData, SceneRenderer, ViewState } from './scene-renderer.ts';
+import { LitFrame } from './lighting/lit-frame.ts';
+import type { LightingMode, LightingSettings } from './lighting/lighting-settings.ts';
 import { ProgramCache } from './shader-source.ts';
 import { createCanvas, createWebGL2Context, DEFAULT_BACKGROUND, type RendererOptions } from './gl-context.ts';
 import { validateColors, validateScene } from './scene-validate.ts';
@@ -49,6 +52,7 @@ export class GridRenderer implements SceneRenderer {
   private scene: SceneData | null = null;
   private grid: GridData | null = null;
   private textures: GridTextures | null = null;
+  private readonly frame: LitFrame;
 
   constructor(opts: RendererOptions = {}) {
     this.canvas = createCanvas(opts);
@@ -57,6 +61,7 @@ export class GridRenderer implements SceneRenderer {
     this.background = opts.background ?? DEFAULT_BACKGROUND;
     this.shift = textureShift(gl);
     this.programs = new ProgramCache(gl);
+    this.frame = new LitFrame(gl, this.programs, this.background);
     this.vao = gl.createVertexArray()!;
     this.cube = gl.createBuffer()!;
     gl.bindVertexArray(this.vao);
@@ -70,12 +75,33 @@ export class GridRenderer implements SceneRenderer {
     this.program(false, true);
   }
 
-  private program(perspective: boolean, packed: boolean) {
+  private program(perspective: boolean, packed: boolean, deferred = false) {
     return this.programs.get('grid.vert', gridVert, 'grid.frag', gridFrag, {
       PERSPECTIVE: perspective,
       PACKED_SPHERES: packed,
       TEX_SHIFT: `${this.shift}u`,
+      DEFERRED: deferred,
     });
+  }
+
+  setLighting(change: Partial<LightingSettings>): void {
+    this.frame.setLighting(change);
+  }
+
+  get lighting(): LightingSettings {
+    return this.frame.lighting;
+  }
+
+  get effectiveLightingMode(): LightingMode {
+    return this.frame.effectiveMode;
+  }
+
+  get passMs(): Record<string, number> {
+    return this.frame.passMs;
+  }
+
+  setMeshes(meshes: readonly MeshMessage[]): void {
+    this.frame.meshes.set(meshes);
   }
 
   setScene(scene: SceneData): void {
@@ -102,21 +128,24 @@ export class GridRenderer implements SceneRenderer {
     this.scene = { ...this.scene, colors };
   }
 
-  draw(view: ViewState): DrawResult {
+  draw(view: ViewState, opts: DrawOptions = {}): DrawResult {
+    this.frame.begin(this.canvas.width, this.canvas.height, opts.sync ?? false);
+    const result = this.drawSpheres(view);
+    this.frame.end(view);
+    return result;
+  }
+
+  private drawSpheres(view: ViewState): DrawResult {
     const gl = this.gl;
-    gl.viewport(0, 0, this.canvas.width, this.canvas.height);
-    gl.clearColor(...this.background);
-    gl.clearDepth(1);
-    gl.enable(gl.DEPTH_TEST);
-    gl.depthFunc(gl.LESS);
-    gl.depthMask(true);
-    gl.disable(gl.BLEND);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     const scene = this.scene, grid = this.grid, tex = this.textures;
     if (!scene || !grid || !tex || scene.atomCount === 0) return { atomsDrawn: 0 };
 
-    const p = this.program(view.perspective, tex.packed);
+    const p = this.program(view.perspective, tex.packed, this.frame.deferred);
     gl.useProgram(p.program);
+    if (this.frame.deferred) {
+      const v = view.view;
+      gl.uniformMatrix3fv(p.u('uViewRotation'), false, [v[0]!, v[1]!, v[2]!, v[4]!, v[5]!, v[6]!, v[8]!, v[9]!, v[10]!]);
+    }
     const units: [string, number, WebGLTexture][] = [
       ['uCells', gl.TEXTURE_3D, tex.cells],
       ['uAtomList', gl.TEXTURE_2D, tex.atomList],
@@ -180,6 +209,7 @@ export class GridRenderer implements SceneRenderer {
     const gl = this.gl;
     if (this.textures) deleteGridTextures(gl, this.textures);
     this.textures = null;
+    this.frame.dispose();
     this.programs.dispose();
     gl.deleteVertexArray(this.vao);
     gl.deleteBuffer(this.cube);

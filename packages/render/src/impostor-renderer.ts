@@ -16,7 +16,10 @@
  */
 import impostorVert from '../../../shaders/impostor.vert?raw';
 import impostorFrag from '../../../shaders/impostor.frag?raw';
-import type { DrawResult, RendererKind, SceneData, SceneRenderer, ViewState } from './scene-renderer.ts';
+import type { MeshMessage } from '@vizstream/codec';
+import type { DrawOptions, DrawResult, RendererKind, SceneData, SceneRenderer, ViewState } from './scene-renderer.ts';
+import { LitFrame } from './lighting/lit-frame.ts';
+import type { LightingMode, LightingSettings } from './lighting/lighting-settings.ts';
 import { ProgramCache } from './shader-source.ts';
 import { createCanvas, createWebGL2Context, DEFAULT_BACKGROUND, type RendererOptions } from './gl-context.ts';
 import { validateColors, validatePositions, validateScene } from './scene-validate.ts';
@@ -66,6 +69,7 @@ export class ImpostorRenderer implements SceneRenderer {
   private readonly planes = new Float32Array(24);
   private readonly opMatrix = new Float32Array(16);
   private readonly modelView = new Float32Array(16);
+  private readonly frame: LitFrame;
 
   constructor(opts: ImpostorOptions = {}) {
     this.canvas = createCanvas(opts);
@@ -74,6 +78,7 @@ export class ImpostorRenderer implements SceneRenderer {
     this.background = opts.background ?? DEFAULT_BACKGROUND;
     this.sortFrontToBack = opts.sortFrontToBack ?? true;
     this.programs = new ProgramCache(gl);
+    this.frame = new LitFrame(gl, this.programs, this.background);
     this.primitive = opts.primitive ?? 'auto';
     this.software = isSoftwareRenderer(gl);
     this.maxPointSize = (gl.getParameter(gl.ALIASED_POINT_SIZE_RANGE) as Float32Array)[1] ?? 1;
@@ -99,8 +104,28 @@ export class ImpostorRenderer implements SceneRenderer {
     return this.lastPrimitive;
   }
 
-  private program(perspective: boolean, points: boolean) {
-    return this.programs.get('impostor.vert', impostorVert, 'impostor.frag', impostorFrag, { PERSPECTIVE: perspective, POINTS: points });
+  private program(perspective: boolean, points: boolean, deferred = false) {
+    return this.programs.get('impostor.vert', impostorVert, 'impostor.frag', impostorFrag, { PERSPECTIVE: perspective, POINTS: points, DEFERRED: deferred });
+  }
+
+  setLighting(change: Partial<LightingSettings>): void {
+    this.frame.setLighting(change);
+  }
+
+  get lighting(): LightingSettings {
+    return this.frame.lighting;
+  }
+
+  get effectiveLightingMode(): LightingMode {
+    return this.frame.effectiveMode;
+  }
+
+  get passMs(): Record<string, number> {
+    return this.frame.passMs;
+  }
+
+  setMeshes(meshes: readonly MeshMessage[]): void {
+    this.frame.meshes.set(meshes);
   }
 
   setScene(scene: SceneData): void {
@@ -203,7 +228,7 @@ export class ImpostorRenderer implements SceneRenderer {
   private setUniforms(view: ViewState, points: boolean) {
     const gl = this.gl;
     const scene = this.scene!;
-    const p = this.program(view.perspective, points);
+    const p = this.program(view.perspective, points, this.frame.deferred);
     gl.useProgram(p.program);
     gl.uniform2f(p.u('uViewport'), this.canvas.width, this.canvas.height);
     gl.uniform1f(p.u('uMaxPointSize'), this.maxPointSize);
@@ -215,17 +240,16 @@ export class ImpostorRenderer implements SceneRenderer {
     return p.u('uModelView');
   }
 
-  draw(view: ViewState): DrawResult {
+  draw(view: ViewState, opts: DrawOptions = {}): DrawResult {
+    this.frame.begin(this.canvas.width, this.canvas.height, opts.sync ?? false);
+    const result = this.drawSpheres(view);
+    this.frame.end(view);
+    return result;
+  }
+
+  private drawSpheres(view: ViewState): DrawResult {
     const gl = this.gl;
-    gl.viewport(0, 0, this.canvas.width, this.canvas.height);
-    gl.clearColor(...this.background);
-    gl.clearDepth(1);
-    gl.enable(gl.DEPTH_TEST);
-    gl.depthFunc(gl.LESS);
-    gl.depthMask(true);
-    gl.disable(gl.BLEND);
     gl.disable(gl.CULL_FACE);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     const scene = this.scene;
     if (!scene || scene.atomCount === 0) return { atomsDrawn: 0 };
 
@@ -274,6 +298,7 @@ export class ImpostorRenderer implements SceneRenderer {
 
   dispose(): void {
     const gl = this.gl;
+    this.frame.dispose();
     this.programs.dispose();
     gl.deleteVertexArray(this.vaoQuads);
     gl.deleteVertexArray(this.vaoPoints);

@@ -1,4 +1,10 @@
-export type { RendererKind, InstanceGroupData, GridData, SceneData, ViewState, DrawResult, SceneRenderer } from './scene-renderer.ts';
+export type { RendererKind, InstanceGroupData, GridData, SceneData, ViewState, DrawResult, DrawOptions, SceneRenderer } from './scene-renderer.ts';
+export {
+  LIGHTING_MODES, DEFAULT_LIGHTING, AO_MAX_SAMPLES, BLUR_MAX_RADIUS, LightingError, isLightingMode, mergeLighting,
+  type LightingMode, type LightingSettings,
+} from './lighting/lighting-settings.ts';
+export { hemisphereKernel, rotationNoise, seededRandom } from './lighting/ssao-kernel.ts';
+export { MeshLayer } from './mesh-layer.ts';
 export { OrbitCamera, CameraParseError } from './camera.ts';
 export { Viewer, type ViewerOptions, type RenderStats } from './viewer.ts';
 export { ImpostorRenderer, isSoftwareRenderer, type ImpostorOptions, type ImpostorPrimitive } from './impostor-renderer.ts';

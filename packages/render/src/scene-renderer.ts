@@ -3,6 +3,8 @@
  * baseline) fulfils, so the Viewer can switch between them without knowing their internals.
  * Each renderer owns its canvas because a canvas can hold only one kind of context.
  */
+import type { MeshMessage } from '@vizstream/codec';
+import type { LightingMode, LightingSettings } from './lighting/lighting-settings.ts';
 export type RendererKind = 'impostor' | 'grid' | 'grid-webgl1' | 'polygon';
 
 export interface InstanceGroupData {
@@ -61,6 +63,11 @@ export interface DrawResult {
   atomsDrawn: number;
 }
 
+export interface DrawOptions {
+  /** The caller waits for the GPU after this frame: CPU pass timing may finish each pass. */
+  sync?: boolean;
+}
+
 export interface SceneRenderer {
   readonly kind: RendererKind;
   readonly canvas: HTMLCanvasElement;
@@ -74,7 +81,16 @@ export interface SceneRenderer {
    * cannot play trajectories.
    */
   updatePositions?(positions: Uint16Array, bboxMin: [number, number, number], bboxMax: [number, number, number]): void;
-  draw(view: ViewState): DrawResult;
+  draw(view: ViewState, opts?: DrawOptions): DrawResult;
+  /** Optional (impostor, grid): lighting mode and parameters (lighting/lighting-settings.ts); throws LightingError on a bad value. */
+  setLighting?(change: Partial<LightingSettings>): void;
+  /** Settings as set, and the mode actually drawn (phong when float render targets are missing). */
+  readonly lighting?: LightingSettings;
+  readonly effectiveLightingMode?: LightingMode;
+  /** Optional (impostor, grid): triangle meshes drawn with the spheres in one depth buffer. */
+  setMeshes?(meshes: readonly MeshMessage[]): void;
+  /** Milliseconds per pass of the last measured frame (spheres, meshes, ssao, blurX, blurY, edges, composite: those that ran). */
+  readonly passMs?: Record<string, number>;
   /** Resize the drawing buffer (CSS pixels × devicePixelRatio handled by the Viewer). */
   resize(width: number, height: number): void;
   dispose(): void;

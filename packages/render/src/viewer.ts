@@ -9,6 +9,8 @@ import type { RendererKind, SceneData, SceneRenderer } from './scene-renderer.ts
 import type { RendererOptions } from './gl-context.ts';
 import { createRenderer } from './renderer-registry.ts';
 import { boxWorldBounds, maxAtomRadius, sceneWorldBounds } from './instance-bounds.ts';
+import type { MeshMessage } from '@vizstream/codec';
+import { DEFAULT_LIGHTING, mergeLighting, type LightingMode, type LightingSettings } from './lighting/lighting-settings.ts';
 
 export interface ViewerOptions {
   renderer: RendererKind;
@@ -26,6 +28,8 @@ export interface RenderStats {
   /** Milliseconds spent in the draw call(s); with `sync`, including a 1-pixel read-back that waits for the GPU. */
   frameMs: number;
   atomsDrawn: number;
+  /** Milliseconds per pass of the last measured frame (renderers with lighting passes; {} otherwise). */
+  passMs: Record<string, number>;
 }
 
 export class Viewer extends EventTarget {
@@ -40,6 +44,8 @@ export class Viewer extends EventTarget {
   private resizeObserver: ResizeObserver | null = null;
   private cssSize: [number, number] = [512, 512];
   private disposed = false;
+  private lightingSettings: LightingSettings = { ...DEFAULT_LIGHTING };
+  private meshes: readonly MeshMessage[] = [];
   private readonly onLost = (e: Event) => {
     e.preventDefault(); // allows the browser to restore the context
     this.contextLost = true;
@@ -133,6 +139,43 @@ export class Viewer extends EventTarget {
   }
 
   /**
+   * Lighting mode and parameters (validated; throws LightingError naming a bad field). They
+   * carry over renderer swaps; renderers without lighting passes (grid-webgl1, polygon) draw phong.
+   */
+  setLighting(change: Partial<LightingSettings>): void {
+    this.lightingSettings = mergeLighting(this.lightingSettings, change);
+    this.renderer.setLighting?.(this.lightingSettings);
+  }
+
+  get lighting(): LightingSettings {
+    return { ...this.lightingSettings };
+  }
+
+  /** The mode the current renderer actually draws (phong without float render targets or lighting passes). */
+  get effectiveLightingMode(): LightingMode {
+    return this.renderer.effectiveLightingMode ?? 'phong';
+  }
+
+  /**
+   * Triangle meshes (decoded mesh messages) drawn with the spheres, depth-correct; they carry over
+   * renderer swaps. Throws on a renderer without meshes (grid-webgl1, polygon).
+   */
+  setMeshes(meshes: readonly MeshMessage[]): void {
+    const r = this.renderer;
+    if (!r.setMeshes) {
+      if (meshes.length > 0) throw new Error(`meshes need the impostor or grid renderer (the ${r.kind} renderer cannot draw them)`);
+    } else {
+      r.setMeshes(meshes);
+    }
+    this.meshes = [...meshes];
+  }
+
+  /** True when the current renderer draws meshes and the deferred lighting modes. */
+  get canDrawMeshes(): boolean {
+    return typeof this.renderer.setMeshes === 'function';
+  }
+
+  /**
    * Switch renderer kind: the new renderer gets its own canvas and the current scene. If it cannot
    * show the scene (e.g. no grid), it throws and the previous renderer stays in place.
    */
@@ -146,6 +189,8 @@ export class Viewer extends EventTarget {
     try {
       next.resize(...this.bufferSize());
       if (this.scene) next.setScene(this.scene);
+      next.setLighting?.(this.lightingSettings);
+      if (this.meshes.length > 0) next.setMeshes?.(this.meshes);
     } catch (err) {
       next.dispose();
       throw err;
@@ -160,13 +205,13 @@ export class Viewer extends EventTarget {
 
   /** Draw one frame with the current camera. Does not wait for the GPU unless `sync` is set. */
   render(opts: { sync?: boolean } = {}): RenderStats {
-    if (this.contextLost || this.disposed) return { frameMs: 0, atomsDrawn: 0 };
+    if (this.contextLost || this.disposed) return { frameMs: 0, atomsDrawn: 0, passMs: {} };
     const [w, h] = this.bufferSize();
     const view = this.camera.viewState(w, h);
     const t0 = performance.now();
-    const { atomsDrawn } = this.renderer.draw(view);
+    const { atomsDrawn } = this.renderer.draw(view, { sync: opts.sync ?? false });
     if (opts.sync) this.readPixel(0, 0);
-    return { frameMs: performance.now() - t0, atomsDrawn };
+    return { frameMs: performance.now() - t0, atomsDrawn, passMs: this.renderer.passMs ?? {} };
   }
 
   /**

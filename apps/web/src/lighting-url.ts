@@ -1,0 +1,66 @@
+/**
+ * The lighting part of the address bar: `lighting` (phong, ssao, toon, toon-ssao) and its
+ * parameters `aoRadius`, `aoSamples`, `blur`, `outlineWidth`, `outlineThreshold`, `colors` (0/1).
+ * Unknown or out-of-range values are ignored (a hand-edited link never breaks the page); only
+ * values that differ from the defaults are written.
+ */
+import { DEFAULT_LIGHTING, mergeLighting, type LightingSettings } from '@vizstream/render';
+
+const NUMERIC = ['aoRadius', 'aoSamples', 'blur', 'outlineWidth', 'outlineThreshold'] as const;
+const KEYS = ['lighting', ...NUMERIC, 'colors'] as const;
+
+export function readLightingFromUrl(search: string = location.search): LightingSettings {
+  const q = new URLSearchParams(search);
+  let s: LightingSettings = { ...DEFAULT_LIGHTING };
+  const tryMerge = (change: Partial<LightingSettings>) => {
+    try {
+      s = mergeLighting(s, change);
+    } catch {
+      // ignored: keep the default for that field
+    }
+  };
+  const mode = q.get('lighting');
+  if (mode) tryMerge({ mode: mode as LightingSettings['mode'] });
+  for (const k of NUMERIC) {
+    const v = q.get(k);
+    if (v !== null && v.trim() !== '') tryMerge({ [k]: Number(v) });
+  }
+  const colors = q.get('colors');
+  if (colors === '0' || colors === '1') tryMerge({ colors: colors === '1' });
+  return s;
+}
+
+export function lightingToSearch(s: LightingSettings, base: string = location.search): string {
+  const q = new URLSearchParams(base);
+  for (const k of KEYS) q.delete(k);
+  if (s.mode !== DEFAULT_LIGHTING.mode) q.set('lighting', s.mode);
+  for (const k of NUMERIC) if (s[k] !== DEFAULT_LIGHTING[k]) q.set(k, String(s[k]));
+  if (s.colors !== DEFAULT_LIGHTING.colors) q.set('colors', s.colors ? '1' : '0');
+  const out = q.toString();
+  return out ? `?${out}` : '';
+}
+
+export class LightingUrlSync {
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  private pending: LightingSettings | null = null;
+
+  constructor(private readonly delayMs = 250) {
+    window.addEventListener('pagehide', () => this.flush());
+  }
+
+  write(s: LightingSettings): void {
+    this.pending = { ...s };
+    if (this.timer === null) this.timer = setTimeout(() => this.flush(), this.delayMs);
+  }
+
+  flush(): void {
+    if (this.timer !== null) {
+      clearTimeout(this.timer);
+      this.timer = null;
+    }
+    if (!this.pending) return;
+    const search = lightingToSearch(this.pending);
+    this.pending = null;
+    if (search !== location.search) history.replaceState(history.state, '', `${location.pathname}${search}${location.hash}`);
+  }
+}
