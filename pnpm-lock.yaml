@@ -72,6 +72,9 @@ importers:
       '@vizstream/structure':
         specifier: workspace:*
         version: link:../../packages/structure
+      '@vizstream/surface':
+        specifier: workspace:*
+        version: link:../../packages/surface
       '@vizstream/volume':
         specifier: workspace:*
         version: link:../../packages/volume

@@ -9,6 +9,7 @@
  *   bricks info FILE [--brick 64] [--json]
  *   bricks FILE [--brick 64] [--encoding thesis] [--importance entropy|variance|gradient] [--json]
  *   volume FILE [--json]
+ *   surface FILE [--select SEL] [--spacing 0.5] [--iso C] [--sigma 0.5] [--color element] [--index auto|u16|u32|none] [--out FILE] [--json]
  *   snapshot VIEW-URL --out FILE.png [--width 1280] [--height 720]
  *
  * Errors print one line on stderr (`vizstream <command>: <file>:<line>: <what>`), never a stack,
@@ -36,6 +37,9 @@ const USAGE = `usage: vizstream <command>
                                               format, dims, type, spacing, origin, min/max/mean
   snapshot VIEW-URL --out FILE.png [--width 1280] [--height 720]
                                               render a view headless (puppeteer-core + Chromium) to a PNG
+  surface FILE [--select "ligand"] [--spacing 0.5] [--iso C] [--sigma 0.5] [--color element|chain|residue|bfactor]
+        [--index auto|u16|u32|none] [--max-cells N] [--out FILE.bin] [--json]
+                                              Gaussian surface of a selection as a mesh message
 environment: VIZSTREAM_PDB_MIRROR (default https://files.rcsb.org/download)
 `;
 
@@ -49,6 +53,7 @@ const COMMANDS: Record<string, () => Promise<Command>> = {
   dev: async () => (await import('./cli/dev.ts')).devCommand,
   bricks: async () => (await import('./volumes/bricks-command.ts')).bricksCommand,
   volume: async () => (await import('./volumes/volume-command.ts')).volumeCommand,
+  surface: async () => (await import('./cli/surface.ts')).surfaceCommand,
   snapshot: async () => (await import('./cli/snapshot.ts')).snapshotCommand,
 };
 

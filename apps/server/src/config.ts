@@ -26,6 +26,10 @@ export interface AppConfig {
   structureCacheAtoms?: number;
   /** Payload cache budget, bytes (default 512 MiB). */
   payloadCacheBytes?: number;
+  /** Surface mesh cache budget, bytes (default 256 MiB, ≤ 64 entries). */
+  surfaceCacheBytes?: number;
+  /** Largest density grid of one surface, grid points (default 32 Mi; over it: 413). */
+  maxSurfaceCells?: number;
   /** Timeout of one PDB download, ms (default 30 s). */
   pdbTimeoutMs?: number;
   /** Largest PDB download, bytes (default 512 MiB). */

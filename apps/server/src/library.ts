@@ -12,6 +12,7 @@ import { PdbMirror } from './pdb-mirror.ts';
 import { queryKey, type PayloadQuery } from './query.ts';
 import { resolveSource, type Source } from './sources.ts';
 import { StructureCache } from './structure-cache.ts';
+import { SurfaceLibrary } from './surfaces.ts';
 import { UploadStore } from './uploads.ts';
 
 /** Bump when the payload layout or its building changes, so cached ETags stop matching. */
@@ -28,6 +29,8 @@ export class Library {
   readonly uploads: UploadStore;
   readonly pdb: PdbMirror;
   readonly structures: StructureCache;
+  /** Surfaces of selections (`/api/structures/<id>/surface`), sharing the parsed structures. */
+  readonly surfaces: SurfaceLibrary;
   private readonly payloads: WeightedLru<string, EncodedPayload & { parseMs: number }>;
 
   constructor(readonly config: AppConfig) {
@@ -41,6 +44,7 @@ export class Library {
     });
     this.structures = new StructureCache(config.structureCacheAtoms ?? DEFAULTS.structureCacheAtoms);
     this.payloads = new WeightedLru(config.payloadCacheBytes ?? DEFAULTS.payloadCacheBytes, 64);
+    this.surfaces = new SurfaceLibrary(this.structures, config);
   }
 
   async list(): Promise<ListedStructure[]> {

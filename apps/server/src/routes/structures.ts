@@ -5,13 +5,17 @@
  *   GET /api/structures            -> listing
  *   GET /api/structures/<id>/info  -> summary JSON
  *   GET /api/structures/<id>?...   -> molecule message (application/octet-stream)
+ *   GET /api/structures/<id>/surface?select=...&spacing=... -> mesh message (routes/surface.ts)
  *
- * `info` can never be a structure file name (those need an extension), so the suffix is unambiguous.
+ * `info` and `surface` can never be structure file names (those need an extension), so the suffixes
+ * are unambiguous.
  */
 import { Router, type Request, type Response } from 'express';
 import { HttpError } from '../http-error.ts';
 import type { Library } from '../library.ts';
+import { matchesEtag } from '../etag.ts';
 import { parsePayloadQuery } from '../query.ts';
+import { parseSurfacePath, sendSurface } from './surface.ts';
 
 /** Decoded id and whether `/info` was asked, from the path below `/api/structures`. */
 export function parseStructurePath(rawPath: string): { id: string; info: boolean } | null {
@@ -40,6 +44,11 @@ export function structuresRouter(library: Library): Router {
     if (req.method !== 'GET' && req.method !== 'HEAD') {
       res.set('Allow', 'GET, HEAD');
       throw new HttpError(405, `${req.method} is not allowed on ${req.baseUrl}`);
+    }
+    const surfaceId = parseSurfacePath(req.path);
+    if (surfaceId !== null) {
+      await sendSurface(library, surfaceId, req, res);
+      return;
     }
     const target = parseStructurePath(req.path);
     if (target === null) {
@@ -76,10 +85,4 @@ export function structuresRouter(library: Library): Router {
     res.end(req.method === 'HEAD' ? undefined : Buffer.from(p.bytes.buffer, p.bytes.byteOffset, p.bytes.byteLength));
   });
   return router;
-}
-
-function matchesEtag(header: string | undefined, etag: string): boolean {
-  if (header === undefined) return false;
-  if (header.trim() === '*') return true;
-  return header.split(',').some((t) => t.trim().replace(/^W\//, '') === etag);
 }
