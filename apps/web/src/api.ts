@@ -45,6 +45,19 @@ export async function listStructures(signal?: AbortSignal): Promise<StructureEnt
   ).map((e) => ({ id: e.id, name: String(e.name ?? e.id), format: String(e.format ?? ''), bytes: Number(e.bytes ?? 0) }));
 }
 
+/** The molecular surface of a selection as a mesh message (packages/codec), coloured like the spheres. */
+export async function fetchSurface(id: string, select: string, color: string, signal?: AbortSignal): Promise<Uint8Array> {
+  const q = new URLSearchParams({ select, color });
+  let res: Response;
+  try {
+    res = await fetch(`/api/structures/${encodeURIComponent(id)}/surface?${q.toString()}`, { signal });
+  } catch (e) {
+    throw new ApiError(`Could not reach the server for the surface: ${(e as Error).message}`);
+  }
+  if (!res.ok) throw errorFromBody(res.status, res.statusText, await res.text());
+  return new Uint8Array(await res.arrayBuffer());
+}
+
 /** URL of a molecule message. */
 export function moleculeUrl(id: string, assembly: string, grid: boolean, density?: number): string {
   const q = new URLSearchParams({ assembly, grid: grid ? '1' : '0' });

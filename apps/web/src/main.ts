@@ -19,6 +19,7 @@ import { installGlobal } from './vizstream-global.ts';
 import { pickDefaultStructure, resolveStructureParam } from './default-structure.ts';
 import { TrajectoryMode } from './trajectory-mode.ts';
 import { VolumeMode } from './volume-mode.ts';
+import { SurfaceMode } from './surface-mode.ts';
 import { needsGrid } from './view-state.ts';
 import { LightingControls } from './lighting-controls.ts';
 import { LightingUrlSync, readLightingFromUrl } from './lighting-url.ts';
@@ -81,6 +82,7 @@ const app = new App(initial, host, new LoaderClient(), loop, {
   error: (message) => banner.show(message),
   ok: () => banner.hide(),
   shownChanged(s) {
+    surfaces.structureShown(s.structure);
     controls.nameStructure(s.structure, s.name);
     presenter.timings(s, upload && upload.id === s.structure ? upload : null);
     presenter.live(s, { renderer: host.kind ?? app.view.renderer, atomsDrawn, fps: null, frameMs: loop.lastFrameMs }, true);
@@ -237,6 +239,13 @@ const controls = new Controls({
 });
 controls.setView(initial);
 
+const surfaces = new SurfaceMode({
+  current: () => (app.shown && !trajectories.active && !volumes.active ? { structure: app.shown.structure, color: app.shown.color } : null),
+  setMeshes: (meshes) => host.setMeshes(meshes),
+  redraw: () => loop.nextFrame(),
+  error: (message) => app.reportError(message),
+});
+
 const lightingUrl = new LightingUrlSync();
 host.setLighting(readLightingFromUrl());
 /** Lighting change from the panel or window.vizstream: validated by the host (throws), drawn on the next frame. */
@@ -278,6 +287,7 @@ installGlobal({
   trajectories,
   volumes,
   setLighting,
+  surfaces,
 });
 
 async function start(): Promise<void> {

@@ -9,6 +9,7 @@ import type { App, LoadOutcome } from './app.ts';
 import type { FrameInfo, RenderLoop } from './render-loop.ts';
 import { isColorScheme, isPreprocess, isRenderer, parseAssembly, type ColorScheme, type Preprocess } from './view-state.ts';
 import type { ViewerHost } from './viewer-host.ts';
+import type { SurfaceInfo, SurfaceMode } from './surface-mode.ts';
 import type { OpenTrajectoryOptions, TrajectoryMode } from './trajectory-mode.ts';
 import type { TrajectoryStats } from './trajectory-stats.ts';
 import type { OpenVolumeOptions, RenderingChange, VolumeMode } from './volume-mode.ts';
@@ -91,6 +92,11 @@ export interface VizstreamApi {
   setLighting(change: Partial<LightingSettings>): Promise<FrameInfo>;
   /** Triangle meshes (encoded mesh messages, packages/codec) drawn with the spheres; [] removes them; resolves once drawn. */
   setMeshes(messages: ArrayLike<number>[]): Promise<FrameInfo>;
+  /** Molecular surface of a selection of the structure on screen, computed on the server; resolves once drawn. */
+  showSurface(opts: { select: string }): Promise<SurfaceInfo>;
+  clearSurface(): Promise<void>;
+  /** The surface on screen, or null. */
+  surface(): SurfaceInfo | null;
 }
 
 declare global {
@@ -111,6 +117,7 @@ export interface GlobalDeps {
   volumes: VolumeMode;
   /** Applies a lighting change (throws on a bad value) and updates controls and URL. */
   setLighting(change: Partial<LightingSettings>): void;
+  surfaces: SurfaceMode;
 }
 
 function rejectWith(message: string): Promise<never> {
@@ -249,6 +256,12 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       }
       return loop.nextFrame();
     },
+    showSurface(opts) {
+      if (!opts || typeof opts.select !== 'string') return rejectWith('showSurface({select}) needs a selection string');
+      return d.surfaces.show(opts.select);
+    },
+    clearSurface: () => d.surfaces.clear(),
+    surface: () => d.surfaces.current,
   };
   window.vizstream = api;
   return api;
