@@ -6,43 +6,16 @@
  * may carry "t= <ps>" and "step= <n>". Box line: v1x v2y v3z [v1y v1z v2x v2z v3x v3y] in nm.
  */
 import type { ByteSource } from './byte-source.ts';
-import { SourceReader, checkIndex, positionsOut } from './binary-reader.ts';
+import { SourceReader } from './binary-reader.ts';
+import { OffsetIndexedReader } from './offset-indexed-reader.ts';
 import { OffsetList, asciiString, forEachLine, parseFloatBytes, parseIntBytes, scanLines } from './text-lines.ts';
 import { NM_TO_ANGSTROM, TrajectoryError, type TrajectoryFrame, type TrajectoryReader } from './types.ts';
 
-export class GroFramesReader implements TrajectoryReader {
+export class GroFramesReader extends OffsetIndexedReader implements TrajectoryReader {
   readonly format = 'gro' as const;
-  readonly file: string;
-  readonly atomCount: number;
-  readonly frameCount: number;
-  readonly timestep?: number;
-  private readonly r: SourceReader;
-  /** frameCount + 1 offsets: frame starts, then the end of the last complete frame. */
-  private readonly offsets: Float64Array;
-  private readonly tail: { offset: number; what: string } | null;
 
-  constructor(r: SourceReader, atomCount: number, offsets: Float64Array, frameCount: number, tail: { offset: number; what: string } | null, timestep?: number) {
-    this.r = r;
-    this.file = r.file;
-    this.atomCount = atomCount;
-    this.offsets = offsets;
-    this.frameCount = frameCount;
-    this.tail = tail;
-    if (timestep !== undefined) this.timestep = timestep;
-  }
 
-  frameOffset(i: number): number {
-    return this.offsets[i]!;
-  }
-
-  readFrame(index: number, out?: Float32Array): Promise<TrajectoryFrame> {
-    return this.r.serialize(() => this.decode(index, out));
-  }
-
-  private async decode(index: number, out?: Float32Array): Promise<TrajectoryFrame> {
-    checkIndex(this.file, index, this.frameCount, this.tail);
-    const positions = positionsOut(this.file, this.atomCount, out);
-    const start = this.offsets[index]!;
+  protected async decodeFrame(index: number, start: number, positions: Float32Array): Promise<TrajectoryFrame> {
     const bytes = await this.r.bytes(index, start, this.offsets[index + 1]! - start, 'truncated frame');
     const n = this.atomCount;
     let line = 0;

@@ -11,7 +11,8 @@
  * reader is the i-th frame with positions.
  */
 import type { ByteSource } from './byte-source.ts';
-import { HEADER_WINDOW, SCAN_WINDOW, SourceReader, checkIndex, dataView, i32be, positionsOut } from './binary-reader.ts';
+import { HEADER_WINDOW, SCAN_WINDOW, SourceReader, dataView, i32be } from './binary-reader.ts';
+import { OffsetIndexedReader, type BadTail } from './offset-indexed-reader.ts';
 import { NM_TO_ANGSTROM, TrajectoryError, type TrajectoryFrame, type TrajectoryReader } from './types.ts';
 
 export const TRR_MAGIC = 1993;
@@ -95,41 +96,15 @@ function isError(h: TrrFrameHeader | { error: string; at: number }): h is { erro
   return 'error' in h;
 }
 
-export class TrrReader implements TrajectoryReader {
+export class TrrReader extends OffsetIndexedReader implements TrajectoryReader {
   readonly format = 'trr' as const;
-  readonly file: string;
-  readonly atomCount: number;
-  readonly frameCount: number;
-  readonly timestep?: number;
-  /** 4 or 8 bytes per real, from the first frame. */
   readonly precision: 4 | 8;
-  private readonly r: SourceReader;
-  private readonly offsets: Float64Array;
-  private readonly tail: { offset: number; what: string } | null;
-
-  constructor(r: SourceReader, atomCount: number, precision: 4 | 8, offsets: Float64Array, frameCount: number, tail: { offset: number; what: string } | null, timestep?: number) {
-    this.r = r;
-    this.file = r.file;
-    this.atomCount = atomCount;
+  constructor(r: SourceReader, atomCount: number, precision: 4 | 8, offsets: Float64Array, frameCount: number, tail: BadTail | null, timestep?: number) {
+    super(r, atomCount, offsets, frameCount, tail, timestep);
     this.precision = precision;
-    this.offsets = offsets;
-    this.frameCount = frameCount;
-    this.tail = tail;
-    if (timestep !== undefined) this.timestep = timestep;
   }
 
-  frameOffset(i: number): number {
-    return this.offsets[i]!;
-  }
-
-  readFrame(index: number, out?: Float32Array): Promise<TrajectoryFrame> {
-    return this.r.serialize(() => this.decode(index, out));
-  }
-
-  private async decode(index: number, out?: Float32Array): Promise<TrajectoryFrame> {
-    checkIndex(this.file, index, this.frameCount, this.tail);
-    const positions = positionsOut(this.file, this.atomCount, out);
-    const start = this.offsets[index]!;
+  protected async decodeFrame(index: number, start: number, positions: Float32Array): Promise<TrajectoryFrame> {
     const head = await this.r.bytes(index, start, Math.min(HEADER_PEEK, this.r.size - start), 'truncated frame header');
     const h0 = parseTrrHeader(head);
     if (isError(h0)) throw new TrajectoryError(this.file, index, start + h0.at, h0.error);

@@ -8,7 +8,8 @@
  * int smallidx, int byte count, the compressed bytes padded to a multiple of 4 (see xtc-bits.ts).
  */
 import type { ByteSource } from './byte-source.ts';
-import { HEADER_WINDOW, SCAN_WINDOW, SourceReader, checkIndex, dataView, i32be, positionsOut } from './binary-reader.ts';
+import { HEADER_WINDOW, SCAN_WINDOW, SourceReader, dataView, i32be } from './binary-reader.ts';
+import { OffsetIndexedReader } from './offset-indexed-reader.ts';
 import { BitReader, XtcBitsError, decodeXtcInts } from './xtc-bits.ts';
 import { NM_TO_ANGSTROM, TrajectoryError, type TrajectoryFrame, type TrajectoryReader } from './types.ts';
 
@@ -78,42 +79,12 @@ function isError(h: XtcFrameHeader | { error: string; at: number }): h is { erro
   return 'error' in h;
 }
 
-export class XtcReader implements TrajectoryReader {
+export class XtcReader extends OffsetIndexedReader implements TrajectoryReader {
   readonly format = 'xtc' as const;
-  readonly file: string;
-  readonly atomCount: number;
-  readonly frameCount: number;
-  readonly timestep?: number;
-  private readonly r: SourceReader;
-  /** frameCount + 1 offsets (the last is the end of the last complete frame). */
-  private readonly offsets: Float64Array;
-  private readonly tail: { offset: number; what: string } | null;
   private ints: Int32Array | null = null;
   private readonly bits = new BitReader(new Uint8Array(0), 0);
 
-  constructor(r: SourceReader, atomCount: number, offsets: Float64Array, frameCount: number, tail: { offset: number; what: string } | null, timestep?: number) {
-    this.r = r;
-    this.file = r.file;
-    this.atomCount = atomCount;
-    this.offsets = offsets;
-    this.frameCount = frameCount;
-    this.tail = tail;
-    if (timestep !== undefined) this.timestep = timestep;
-  }
-
-  /** Byte offset of frame `i` (0 ≤ i ≤ frameCount). */
-  frameOffset(i: number): number {
-    return this.offsets[i]!;
-  }
-
-  readFrame(index: number, out?: Float32Array): Promise<TrajectoryFrame> {
-    return this.r.serialize(() => this.decode(index, out));
-  }
-
-  private async decode(index: number, out?: Float32Array): Promise<TrajectoryFrame> {
-    checkIndex(this.file, index, this.frameCount, this.tail);
-    const positions = positionsOut(this.file, this.atomCount, out);
-    const start = this.offsets[index]!;
+  protected async decodeFrame(index: number, start: number, positions: Float32Array): Promise<TrajectoryFrame> {
     const bytes = await this.r.bytes(index, start, this.offsets[index + 1]! - start, 'truncated frame');
     const h = parseXtcHeader(bytes);
     if (isError(h)) throw new TrajectoryError(this.file, index, start + h.at, h.error);
