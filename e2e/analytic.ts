@@ -1,3 +1,5 @@
+import { dequantizePositions, type MoleculeMessage } from '@vizstream/codec';
+
 /**
  * CPU references for the frame checks: what a correct renderer must show, computed independently
  * of the GPU code from the page's own camera matrices (column-major, as WebGL uses them).
@@ -14,6 +16,28 @@ export interface Camera {
 export interface Spheres { x: Float32Array; y: Float32Array; z: Float32Array; r: Float32Array; count: number }
 
 type Vec3 = [number, number, number];
+
+/** Every sphere a molecule message draws: each instance group under each of its operators, positions dequantized as the GPU does. */
+export function spheresOfMolecule(m: MoleculeMessage): Spheres {
+  const p = dequantizePositions(m.positions, m.bboxMin, m.bboxMax);
+  let count = 0;
+  for (const g of m.groups) count += g.count * (g.operators.length / 12);
+  const out: Spheres = { x: new Float32Array(count), y: new Float32Array(count), z: new Float32Array(count), r: new Float32Array(count), count };
+  let k = 0;
+  for (const g of m.groups) {
+    for (let o = 0; o < g.operators.length / 12; o++) {
+      const t = g.operators.subarray(o * 12, o * 12 + 12);
+      for (let i = g.start; i < g.start + g.count; i++, k++) {
+        const x = p[i * 3]!, y = p[i * 3 + 1]!, z = p[i * 3 + 2]!;
+        out.x[k] = t[0]! * x + t[1]! * y + t[2]! * z + t[3]!;
+        out.y[k] = t[4]! * x + t[5]! * y + t[6]! * z + t[7]!;
+        out.z[k] = t[8]! * x + t[9]! * y + t[10]! * z + t[11]!;
+        out.r[k] = m.radii[i]!;
+      }
+    }
+  }
+  return out;
+}
 
 function mulPoint(m: number[], p: Vec3, w = 1): [number, number, number, number] {
   return [

@@ -4,9 +4,9 @@
  * the frame checks can compare against CPU references.
  */
 import { expect, type Page } from '@playwright/test';
-import { decodeMolecule, dequantizePositions } from '@vizstream/codec';
+import { decodeMolecule } from '@vizstream/codec';
 import { OrbitCamera } from '../packages/render/src/camera.ts';
-import type { Camera, Spheres } from './analytic.ts';
+import { spheresOfMolecule, type Camera, type Spheres } from './analytic.ts';
 import { decodePng, type Image } from './png.ts';
 
 export function baseUrl(): string {
@@ -76,25 +76,7 @@ export async function pageCamera(page: Page, image: Image): Promise<Camera> {
 export async function serverSpheres(id: string, assembly: string): Promise<Spheres> {
   const res = await fetch(`${baseUrl()}/api/structures/${encodeURIComponent(id)}?assembly=${assembly}&grid=0`);
   expect(res.status).toBe(200);
-  const m = decodeMolecule(new Uint8Array(await res.arrayBuffer()));
-  const p = dequantizePositions(m.positions, m.bboxMin, m.bboxMax);
-  let count = 0;
-  for (const g of m.groups) count += g.count * (g.operators.length / 12);
-  const out: Spheres = { x: new Float32Array(count), y: new Float32Array(count), z: new Float32Array(count), r: new Float32Array(count), count };
-  let k = 0;
-  for (const g of m.groups) {
-    for (let o = 0; o < g.operators.length / 12; o++) {
-      const t = g.operators.subarray(o * 12, o * 12 + 12);
-      for (let i = g.start; i < g.start + g.count; i++, k++) {
-        const x = p[i * 3]!, y = p[i * 3 + 1]!, z = p[i * 3 + 2]!;
-        out.x[k] = t[0]! * x + t[1]! * y + t[2]! * z + t[3]!;
-        out.y[k] = t[4]! * x + t[5]! * y + t[6]! * z + t[7]!;
-        out.z[k] = t[8]! * x + t[9]! * y + t[10]! * z + t[11]!;
-        out.r[k] = m.radii[i]!;
-      }
-    }
-  }
-  return out;
+  return spheresOfMolecule(decodeMolecule(new Uint8Array(await res.arrayBuffer())));
 }
 
 /** Pixels that differ from the background colour (read at the top-left corner). */

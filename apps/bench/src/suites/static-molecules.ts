@@ -12,9 +12,9 @@
 import { existsSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from '@playwright/test';
-import { decodeMolecule, dequantizePositions } from '@vizstream/codec';
+import { decodeMolecule } from '@vizstream/codec';
 import { OrbitCamera } from '../../../../packages/render/src/camera.ts';
-import { coverageMask, type Spheres } from '../../../../e2e/analytic.ts';
+import { coverageMask, spheresOfMolecule, type Spheres } from '../../../../e2e/analytic.ts';
 import { encodePng, type Image } from '../../../../e2e/png.ts';
 import { startServer } from '../../../../e2e/server-process.ts';
 import { coverage, guardedContext, iou, TimeoutError, viewImage, within } from '../browser.ts';
@@ -74,25 +74,7 @@ function median(xs: number[]): number {
 async function spheresFromServer(base: string, id: string, assembly: string): Promise<Spheres> {
   const res = await fetch(`${base}/api/structures/${encodeURIComponent(id)}?assembly=${assembly}&grid=0`);
   if (res.status !== 200) throw new Error(`payload for ${id}: HTTP ${res.status}`);
-  const m = decodeMolecule(new Uint8Array(await res.arrayBuffer()));
-  const p = dequantizePositions(m.positions, m.bboxMin, m.bboxMax);
-  let count = 0;
-  for (const g of m.groups) count += g.count * (g.operators.length / 12);
-  const out: Spheres = { x: new Float32Array(count), y: new Float32Array(count), z: new Float32Array(count), r: new Float32Array(count), count };
-  let k = 0;
-  for (const g of m.groups) {
-    for (let o = 0; o < g.operators.length / 12; o++) {
-      const t = g.operators.subarray(o * 12, o * 12 + 12);
-      for (let i = g.start; i < g.start + g.count; i++, k++) {
-        const x = p[i * 3]!, y = p[i * 3 + 1]!, z = p[i * 3 + 2]!;
-        out.x[k] = t[0]! * x + t[1]! * y + t[2]! * z + t[3]!;
-        out.y[k] = t[4]! * x + t[5]! * y + t[6]! * z + t[7]!;
-        out.z[k] = t[8]! * x + t[9]! * y + t[10]! * z + t[11]!;
-        out.r[k] = m.radii[i]!;
-      }
-    }
-  }
-  return out;
+  return spheresOfMolecule(decodeMolecule(new Uint8Array(await res.arrayBuffer())));
 }
 
 async function gridDims(base: string, id: string, assembly: string): Promise<[number, number, number] | null> {
