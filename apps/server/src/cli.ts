@@ -2,6 +2,9 @@
  * The `vizstream` command line (`pnpm -s vizstream <command>`):
  *
  *   inspect FILE [--json]
+ *   inspect TRAJ --top TOPOLOGY [--json]
+ *   dump TRAJ --top TOPOLOGY [--frame K] --out FILE [--via-format 1|2 [--max-error E] [--snappy]] [--json]
+ *   encode TRAJ --top TOPOLOGY --format 1|2 [--max-error E] [--delta [--key-interval 10]] [--snappy] [--json]
  *   grid FILE [--density 5] [--assembly 1] [--assign bbox|sphere] [--max-atoms N] [--json]
  *   serve --port P --data DIR [--data DIR2] [--host 127.0.0.1] [--web DIR]
  *   dev [--port 5173] [--host 127.0.0.1] [--data DIR ...]
@@ -20,6 +23,11 @@ import { oneLine } from './http-error.ts';
 
 const USAGE = `usage: vizstream <command>
   inspect FILE [--json]                       summary of a structure file
+  inspect TRAJ --top TOPOLOGY [--json]        trajectory format, atoms, frames, time step, box of frame 0
+  dump TRAJ --top TOPOLOGY [--frame 0] --out FILE [--via-format 1|2 [--max-error E] [--snappy]] [--json]
+                                              one frame as raw float32 LE xyz (Å), optionally after a codec round trip
+  encode TRAJ --top TOPOLOGY --format 1|2 [--max-error E] [--delta [--key-interval 10]] [--snappy] [--json]
+                                              encode + decode every frame: bytes per frame, measured error, MB/s
   grid FILE [--density 5] [--assembly 1] [--assign bbox|sphere] [--max-atoms N] [--json]
                                               uniform-grid statistics
   serve --port P --data DIR [--data DIR2] [--host 127.0.0.1] [--web DIR]
@@ -55,6 +63,8 @@ const COMMANDS: Record<string, () => Promise<Command>> = {
   volume: async () => (await import('./volumes/volume-command.ts')).volumeCommand,
   surface: async () => (await import('./cli/surface.ts')).surfaceCommand,
   snapshot: async () => (await import('./cli/snapshot.ts')).snapshotCommand,
+  dump: async () => (await import('./cli/dump.ts')).dumpCommand,
+  encode: async () => (await import('./cli/encode.ts')).encodeCommand,
 };
 
 async function main(argv: readonly string[]): Promise<number> {

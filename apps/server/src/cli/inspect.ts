@@ -1,4 +1,7 @@
-/** `vizstream inspect FILE [--json]`: the structure summary. */
+/**
+ * `vizstream inspect FILE [--json]`: the structure summary; `inspect TRAJ --top TOPOLOGY [--json]`:
+ * the trajectory summary ({format, atoms, frames, timeStep, box}, see ./trajectory.ts).
+ */
 import { summarize } from '@vizstream/structure';
 import { exactlyOnePositional, parseArgs } from './args.ts';
 import { loadStructureFile } from './load.ts';
@@ -7,8 +10,14 @@ import { loadStructureFile } from './load.ts';
 export const INSPECT_KEYS = ['format', 'models', 'atoms', 'chains', 'residues', 'bbox', 'assemblies'] as const;
 
 export async function inspectCommand(argv: readonly string[], write: (s: string) => void): Promise<void> {
-  const args = parseArgs(argv, { json: 'boolean' }, 'inspect');
+  const args = parseArgs(argv, { json: 'boolean', top: 'string' }, 'inspect');
   const file = exactlyOnePositional(args, 'a structure FILE', 'inspect');
+  const top = args.strings.get('top');
+  if (top !== undefined) {
+    const { inspectTrajectory } = await import('./trajectory.ts');
+    await inspectTrajectory(file, top, args.booleans.has('json'), write);
+    return;
+  }
   const s = await loadStructureFile(file);
   const summary = summarize(s) as unknown as Record<string, unknown>;
   const out: Record<string, unknown> = {};
