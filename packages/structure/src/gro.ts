@@ -10,43 +10,11 @@ import { StructureBuilder } from './builder.ts';
 import { guessElementFromAtomName } from './elements.ts';
 import { StructureParseError, type Structure, type UnitCell } from './model.ts';
 import { isStandardPolymerResidue } from './residues.ts';
-import { excerpt, parseInteger, parseNumber } from './text.ts';
+import { Lines, excerpt, parseInteger, parseNumber } from './text.ts';
 
 /** Minimum characters an atom line takes: 20 fixed columns, 3 coordinates of >= 4, a newline. */
 const MIN_ATOM_LINE = 20 + 3 * 4 + 1;
 
-class Lines {
-  pos = 0;
-  lineNo = 0;
-  start = 0;
-  end = 0;
-  constructor(readonly text: string) {
-    if (text.charCodeAt(0) === 0xfeff) this.pos = 1;
-  }
-  /** Advance to the next line; false at the end of the text. */
-  next(): boolean {
-    const t = this.text;
-    if (this.pos >= t.length) return false;
-    let nl = t.indexOf('\n', this.pos);
-    if (nl < 0) nl = t.length;
-    let e = nl;
-    if (e > this.pos && t.charCodeAt(e - 1) === 13) e--;
-    this.start = this.pos;
-    this.end = e;
-    this.pos = nl + 1;
-    this.lineNo++;
-    return true;
-  }
-  /** True when only blank lines remain. */
-  atEnd(): boolean {
-    const t = this.text;
-    for (let i = this.pos; i < t.length; i++) {
-      const c = t.charCodeAt(i);
-      if (c !== 32 && c !== 10 && c !== 13 && c !== 9) return false;
-    }
-    return true;
-  }
-}
 
 function readCount(l: Lines, file: string, frame: number): number {
   if (!l.next()) throw new StructureParseError(file, l.lineNo + 1, `expected the atom count of frame ${frame}, got end of file`);

@@ -26,7 +26,7 @@ import { StructureBuilder } from './builder.ts';
 import { guessElementFromAtomName } from './elements.ts';
 import { StructureParseError, type Structure } from './model.ts';
 import { isStandardPolymerResidue } from './residues.ts';
-import { excerpt, parseInteger, parseNumber } from './text.ts';
+import { Lines, excerpt, parseInteger, parseNumber } from './text.ts';
 
 export interface PSFStructure extends Structure {
   format: 'psf';
@@ -79,31 +79,6 @@ export function elementFromMass(mass: number): number {
   return best;
 }
 
-class Lines {
-  pos = 0;
-  lineNo = 0;
-  start = 0;
-  end = 0;
-  constructor(readonly text: string) {
-    if (text.charCodeAt(0) === 0xfeff) this.pos = 1;
-  }
-  next(): boolean {
-    const t = this.text;
-    if (this.pos >= t.length) return false;
-    let nl = t.indexOf('\n', this.pos);
-    if (nl < 0) nl = t.length;
-    let e = nl;
-    if (e > this.pos && t.charCodeAt(e - 1) === 13) e--;
-    this.start = this.pos;
-    this.end = e;
-    this.pos = nl + 1;
-    this.lineNo++;
-    return true;
-  }
-  line(): string {
-    return this.text.slice(this.start, this.end);
-  }
-}
 
 /** "  3341 !NATOM" → { count: 3341, tag: "NATOM" }; null for any other line. */
 function sectionHeader(line: string): { count: number; tag: string } | null {

@@ -113,3 +113,41 @@ export function excerpt(s: string, max = 40): string {
   const t = s.length > max ? `${s.slice(0, max)}...` : s;
   return JSON.stringify(t);
 }
+
+/** A cursor over the lines of a text (LF or CRLF, a leading BOM skipped), 1-based line numbers for error messages. */
+export class Lines {
+  pos = 0;
+  lineNo = 0;
+  start = 0;
+  end = 0;
+  constructor(readonly text: string) {
+    if (text.charCodeAt(0) === 0xfeff) this.pos = 1;
+  }
+  /** Advance to the next line; false at the end of the text. */
+  next(): boolean {
+    const t = this.text;
+    if (this.pos >= t.length) return false;
+    let nl = t.indexOf('\n', this.pos);
+    if (nl < 0) nl = t.length;
+    let e = nl;
+    if (e > this.pos && t.charCodeAt(e - 1) === 13) e--;
+    this.start = this.pos;
+    this.end = e;
+    this.pos = nl + 1;
+    this.lineNo++;
+    return true;
+  }
+  /** The current line, without its line ending. */
+  line(): string {
+    return this.text.slice(this.start, this.end);
+  }
+  /** True when only blank lines remain. */
+  atEnd(): boolean {
+    const t = this.text;
+    for (let i = this.pos; i < t.length; i++) {
+      const c = t.charCodeAt(i);
+      if (c !== 32 && c !== 10 && c !== 13 && c !== 9) return false;
+    }
+    return true;
+  }
+}
