@@ -4,6 +4,7 @@
  * Unknown or out-of-range values are ignored (a hand-edited link never breaks the page); only
  * values that differ from the defaults are written.
  */
+import { DebouncedUrlWriter } from './url-writer.ts';
 import { DEFAULT_LIGHTING, mergeLighting, type LightingSettings } from '@vizstream/render';
 
 const NUMERIC = ['aoRadius', 'aoSamples', 'blur', 'outlineWidth', 'outlineThreshold'] as const;
@@ -40,27 +41,9 @@ export function lightingToSearch(s: LightingSettings, base: string = location.se
   return out ? `?${out}` : '';
 }
 
-export class LightingUrlSync {
-  private timer: ReturnType<typeof setTimeout> | null = null;
-  private pending: LightingSettings | null = null;
-
-  constructor(private readonly delayMs = 250) {
-    window.addEventListener('pagehide', () => this.flush());
-  }
-
-  write(s: LightingSettings): void {
-    this.pending = { ...s };
-    if (this.timer === null) this.timer = setTimeout(() => this.flush(), this.delayMs);
-  }
-
-  flush(): void {
-    if (this.timer !== null) {
-      clearTimeout(this.timer);
-      this.timer = null;
-    }
-    if (!this.pending) return;
-    const search = lightingToSearch(this.pending);
-    this.pending = null;
-    if (search !== location.search) history.replaceState(history.state, '', `${location.pathname}${search}${location.hash}`);
+/** The lighting part of the address bar, debounced (see url-writer.ts). */
+export class LightingUrlSync extends DebouncedUrlWriter<LightingSettings> {
+  constructor(delayMs = 250) {
+    super((s) => lightingToSearch(s), (s) => ({ ...s }), delayMs);
   }
 }

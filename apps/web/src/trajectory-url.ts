@@ -3,6 +3,7 @@
  * and `tformat` (wire format 1 or 2). Other parameters of the page are kept as they are; writes
  * are debounced like the view's (url-state.ts).
  */
+import { DebouncedUrlWriter } from './url-writer.ts';
 import type { TrajectoryFormat } from './trajectory-protocol.ts';
 
 export interface TrajectoryLink {
@@ -38,27 +39,9 @@ export function trajectoryToSearch(link: TrajectoryLink | null, base: string = l
   return s ? `?${s}` : '';
 }
 
-export class TrajectoryUrlSync {
-  private timer: ReturnType<typeof setTimeout> | null = null;
-  private pending: { link: TrajectoryLink | null } | null = null;
-
-  constructor(private readonly delayMs = 250) {
-    window.addEventListener('pagehide', () => this.flush());
-  }
-
-  write(link: TrajectoryLink | null): void {
-    this.pending = { link: link ? { ...link } : null };
-    if (this.timer === null) this.timer = setTimeout(() => this.flush(), this.delayMs);
-  }
-
-  flush(): void {
-    if (this.timer !== null) {
-      clearTimeout(this.timer);
-      this.timer = null;
-    }
-    if (!this.pending) return;
-    const search = trajectoryToSearch(this.pending.link);
-    this.pending = null;
-    if (search !== location.search) history.replaceState(history.state, '', `${location.pathname}${search}${location.hash}`);
+/** The trajectory part of the address bar, debounced (see url-writer.ts). */
+export class TrajectoryUrlSync extends DebouncedUrlWriter<TrajectoryLink | null> {
+  constructor(delayMs = 250) {
+    super((link) => trajectoryToSearch(link), (link) => (link ? { ...link } : null), delayMs);
   }
 }

@@ -2,6 +2,7 @@
  * Keeps the address bar in sync with the view (`history.replaceState`, debounced so dragging the
  * camera does not flood the history API) and reads it back on page load.
  */
+import { DebouncedUrlWriter } from './url-writer.ts';
 import {
   DEFAULT_VIEW,
   isColorScheme,
@@ -43,33 +44,9 @@ export function viewToSearch(view: ViewParams, base: string = location.search): 
   return `?${out.toString()}`;
 }
 
-export class UrlSync {
-  private timer: ReturnType<typeof setTimeout> | null = null;
-  private pending: ViewParams | null = null;
-
-  constructor(private readonly delayMs = 200) {
-    // A link copied right after a drag must hold the final camera.
-    window.addEventListener('pagehide', () => this.flush());
-    document.addEventListener('visibilitychange', () => this.flush());
-  }
-
-  /** Schedule the address bar update; repeated calls within the delay collapse into one. */
-  write(view: ViewParams): void {
-    this.pending = { ...view };
-    if (this.timer === null) this.timer = setTimeout(() => this.flush(), this.delayMs);
-  }
-
-  /** Write the pending view now. */
-  flush(): void {
-    if (this.timer !== null) {
-      clearTimeout(this.timer);
-      this.timer = null;
-    }
-    if (!this.pending) return;
-    const search = viewToSearch(this.pending);
-    this.pending = null;
-    if (search !== location.search) {
-      history.replaceState(history.state, '', `${location.pathname}${search}${location.hash}`);
-    }
+/** The view part of the address bar, debounced (see url-writer.ts). */
+export class UrlSync extends DebouncedUrlWriter<ViewParams> {
+  constructor(delayMs = 200) {
+    super((v) => viewToSearch(v), (v) => ({ ...v }), delayMs);
   }
 }

@@ -3,6 +3,7 @@
  * `importance` (entropy|variance|gradient), `scheme` (thesis|mip), `variant` (e.g. 64-thesis),
  * `tf` (preset). Other parameters are kept.
  */
+import { replaceSearch } from './url-writer.ts';
 import { isTransferFunctionPreset, RESIDENCY_SCHEMES, type ResidencyScheme, type TransferFunctionPreset } from '@vizstream/render/volume-core';
 import { isImportanceMeasure, type ImportanceMeasure } from './volume-meta.ts';
 
@@ -58,5 +59,5 @@ export function writeVolumeToUrl(link: VolumeLink | null): void {
   }
   const s = q.toString();
   const search = s ? `?${s}` : '';
-  if (search !== location.search) history.replaceState(history.state, '', `${location.pathname}${search}${location.hash}`);
+  replaceSearch(search);
 }
