@@ -63,6 +63,41 @@ test('passMs has an entry per pass of each mode, and phong comes back bit for bi
   await expect(page.evaluate(() => window.vizstream.setLighting({ aoSamples: 0 }))).rejects.toThrow(/aoSamples/);
 });
 
+test('SSAO is the default; grid ray casting writes the same G-buffer as the impostors; loop and per-count programs draw the same image', async ({ page }) => {
+  await openView(page, { renderer: 'impostor' });
+  const s0 = await page.evaluate(() => window.vizstream.stats());
+  expect(s0.lighting.mode, 'default lighting').toBe('ssao');
+  expect(s0.lightingMode, 'drawn with SSAO (float render targets present)').toBe('ssao');
+  const impostorAo = await shot(page, 'ssao', { aoSamples: 16, blur: 2 });
+  const impostorPhong = await shot(page, 'phong');
+  expect(imageDifference(impostorAo, impostorPhong).mean, 'AO changes the image').toBeGreaterThan(0.5);
+
+  await page.evaluate(() => window.vizstream.setRenderer('grid'));
+  const gridAo = await shot(page, 'ssao', { aoSamples: 16, blur: 2 });
+  const sg = await page.evaluate(() => window.vizstream.stats());
+  expect(sg.renderer).toBe('grid');
+  expect(sg.lightingMode, 'grid draws through the deferred pipeline').toBe('ssao');
+  expect(Object.keys(sg.passMs).sort()).toEqual(['blurX', 'blurY', 'composite', 'spheres', 'ssao']);
+  const gridPhong = await shot(page, 'phong');
+  expect(imageDifference(gridAo, gridPhong).mean, 'AO changes the grid image').toBeGreaterThan(0.5);
+  // Same spheres, same G-buffer layout: the two renderers' AO images agree except along silhouettes.
+  const cross = imageDifference(gridAo, impostorAo);
+  expect(cross.mean, 'grid vs impostor SSAO, mean channel difference').toBeLessThan(4);
+  expect(cross.bigShare, 'grid vs impostor SSAO, share of very different pixels').toBeLessThan(0.03);
+
+  for (const samples of [4, 16, 40]) {
+    const loop = await shot(page, 'ssao', { aoSamples: samples, aoProgram: 'loop' });
+    const variant = await shot(page, 'ssao', { aoSamples: samples, aoProgram: 'variant' });
+    const d = imageDifference(loop, variant, 8);
+    expect(d.mean, `${samples} samples: loop vs variant`).toBeLessThan(0.05);
+    expect(d.bigShare).toBe(0);
+  }
+  const few = await shot(page, 'ssao', { aoSamples: 2, aoProgram: 'variant' });
+  const many = await shot(page, 'ssao', { aoSamples: 40, aoProgram: 'variant' });
+  expect(imageDifference(few, many).mean, 'the variant follows the sample count').toBeGreaterThan(0.2);
+  await expect(page.evaluate(() => window.vizstream.setLighting({ aoProgram: 'fast' as never }))).rejects.toThrow(/aoProgram must be one of loop, variant/);
+});
+
 test.describe('4E43', () => {
   test.skip(!hasSharedData, '../shared/data is absent: 4E43 lighting frame checks skipped');
 

@@ -37,7 +37,7 @@ test.describe('meshes', () => {
 
   test('a plane mesh and the spheres cut each other at the analytic depth (phong and ssao, indexed and not)', async ({ page }) => {
     const id = await structureId('4E43.pdb');
-    await openView(page, { structure: id, assembly: '0', renderer: 'impostor', color: 'element' });
+    await openView(page, { structure: id, assembly: '0', renderer: 'impostor', color: 'element', lighting: 'phong' });
     const first = await canvasImage(page);
     const cam = await pageCamera(page, first);
     const spheres = await serverSpheres(id, '0');

@@ -1,7 +1,9 @@
 /**
  * Static molecules end to end: the real server, the built app, real Chromium (SwiftShader WebGL2).
  * Every check reads the pixels the user sees and compares them with a CPU reference computed
- * from the page's own camera and the server's own payload.
+ * from the page's own camera and the server's own payload. Coverage checks draw with phong: the
+ * default SSAO darkens deep creases to near the background colour, which a pixel-coverage test
+ * cannot tell from background (lighting.spec.ts checks the AO image itself).
  */
 import { expect, test } from '@playwright/test';
 import { coverageMask } from './analytic.ts';
@@ -28,7 +30,7 @@ test.describe('real structures', () => {
 
   test('4E43: covered pixels match the projected spheres for every renderer, and the renderers agree', async ({ page }) => {
     const id = await structureId('4E43.pdb');
-    await openView(page, { structure: id, assembly: '0', renderer: 'impostor', color: 'element' });
+    await openView(page, { structure: id, assembly: '0', renderer: 'impostor', color: 'element', lighting: 'phong' });
     const impostor = await canvasImage(page);
     const cam = await pageCamera(page, impostor);
     const expected = coverageMask(cam, await serverSpheres(id, '0'));
@@ -56,7 +58,7 @@ test.describe('real structures', () => {
   test('3J6R assembly 1: 60 operators, 1,032,840 atoms drawn as instances and covering their projection', async ({ page }) => {
     test.setTimeout(300_000);
     const id = await structureId('3J6R.pdb');
-    await openView(page, { structure: id, assembly: '1', renderer: 'impostor' });
+    await openView(page, { structure: id, assembly: '1', renderer: 'impostor', lighting: 'phong' });
     const stats = await page.evaluate(() => window.vizstream.stats());
     // The fitted view shows the whole capsid: no operator is culled.
     expect(stats.atomsDrawn).toBe(1_032_840);

@@ -1,7 +1,7 @@
 #version 300 es
 // One direction of the separable Gaussian blur of the AO term (run twice: x, then y). Background
 // pixels (depth 0) neither receive nor contribute, so creases do not bleed onto the background.
-// Defines: BLUR_MAX_RADIUS.
+// Defines: BLUR_MAX_RADIUS; BLUR_FIXED_RADIUS for the per-radius program variant (see ssao.frag).
 precision highp float;
 
 uniform lowp sampler2D uSource;
@@ -18,8 +18,12 @@ void main() {
   if (centreDepth <= 0.0) { blurOut = vec4(1.0); return; }
   float sum = texture(uSource, vUv).r;
   float wsum = 1.0;
+#ifdef BLUR_FIXED_RADIUS
+  for (int i = 1; i <= BLUR_FIXED_RADIUS; ++i) {
+#else
   for (int i = 1; i <= BLUR_MAX_RADIUS; ++i) {
     if (i > uRadius) break;
+#endif
     float w = exp(-float(i * i) / (2.0 * uSigma * uSigma));
     for (int s = -1; s <= 1; s += 2) {
       vec2 uv = vUv + float(s * i) * uStep;

@@ -3,8 +3,10 @@
 // near the centre) oriented along the G-buffer normal and rotated per pixel by a 4×4 noise
 // texture; a sample is occluded when the stored surface at its screen position lies in front of
 // it, weighted by a range check so distant foreground does not darken the background.
-// The loop runs to the uniform uSamples with a constant bound AO_MAX_SAMPLES.
-// Defines: PERSPECTIVE, AO_MAX_SAMPLES.
+// Two program strategies (LightingSettings.aoProgram): 'loop' runs to the uniform uSamples under
+// the constant bound AO_MAX_SAMPLES (one program for every count); 'variant' compiles one program
+// per count with AO_FIXED_SAMPLES as the loop's constant bound (no uniform-dependent exit).
+// Defines: PERSPECTIVE, AO_MAX_SAMPLES, AO_FIXED_SAMPLES (variant only).
 precision highp float;
 
 uniform highp sampler2D uNormalDepth;
@@ -31,13 +33,19 @@ void main() {
   mat3 tbn = mat3(t, cross(n, t), n);
   float occlusion = 0.0;
   float bias = 0.02 * uRadius;
+#ifdef AO_FIXED_SAMPLES
+  const int count = AO_FIXED_SAMPLES;
+  for (int i = 0; i < AO_FIXED_SAMPLES; ++i) {
+#else
+  int count = uSamples;
   for (int i = 0; i < AO_MAX_SAMPLES; ++i) {
     if (i >= uSamples) break;
+#endif
     vec3 s = p + tbn * uKernel[i] * uRadius;
     float sceneDepth = textureLod(uNormalDepth, projectToUv(s), 0.0).w;
     float sampleDepth = -s.z;
     float range = smoothstep(0.0, 1.0, uRadius / max(abs(nd.w - sceneDepth), 1e-4));
     occlusion += (sceneDepth > 0.0 && sceneDepth < sampleDepth - bias) ? range : 0.0;
   }
-  aoOut = vec4(vec3(1.0 - occlusion / float(max(uSamples, 1))), 1.0);
+  aoOut = vec4(vec3(1.0 - occlusion / float(max(count, 1))), 1.0);
 }

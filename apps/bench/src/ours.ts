@@ -2,7 +2,8 @@
  * Drives the vizstream page through `window.vizstream` only (the same paths as the controls).
  * The page is served by the real server; the bench injects a style sheet that hides the control
  * panel and overlays and pins the viewport to exactly width × height CSS pixels at the top left,
- * before the app starts, so the camera is fitted to that canvas.
+ * before the app starts, so the camera is fitted to that canvas. Lighting is phong unless
+ * `params.lighting` says otherwise, so frame rates compare like with like against the peers.
  */
 import type { BrowserContext, Page } from '@playwright/test';
 import type {} from '../../web/src/vizstream-global.ts';
@@ -32,7 +33,8 @@ export async function openOurs(context: BrowserContext, base: string, params: Re
     const html = (await res.text()).replace('</head>', `${pinStyle(width, height)}</head>`);
     await route.fulfill({ response: res, body: html, headers: { ...res.headers(), 'content-length': String(Buffer.byteLength(html)) } });
   });
-  await page.goto(`${base}/?${new URLSearchParams(params).toString()}`);
+  // Peers draw plain spacefill without ambient occlusion; our SSAO default is measured apart (suites/deferred.ts).
+  await page.goto(`${base}/?${new URLSearchParams({ lighting: 'phong', ...params }).toString()}`);
   await within(capMs, `vizstream load of ${params.structure ?? 'default'}`, page.waitForFunction(() => typeof window.vizstream !== 'undefined', undefined, { timeout: capMs }));
   const outcome = await within(capMs, `vizstream load of ${params.structure ?? 'default'}`, page.evaluate(async () => {
     try { await window.vizstream.whenLoaded(); return null; } catch (e) { return String((e as Error).message ?? e); }

@@ -5,10 +5,13 @@
  * when a measurement is broken (NaN, zero frames, blank canvas, harness error), never for slowness.
  *
  *   tsx apps/bench/src/run.ts [--quick] [--only SUITE[,SUITE]] [--structures KEY,...] [--reps N]
- *                             [--no-peers] [--out DIR] [--no-docs]
+ *                             [--no-peers] [--out DIR] [--no-docs] [--merge-docs]
+ *
+ * A full run writes docs/benchmarks.md from scratch; with --only SUITE,... and --merge-docs it
+ * replaces only those suites' sections (others keep the run that measured them).
  */
 import { execFileSync, spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, readdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { cpus, freemem, release, totalmem, type } from 'node:os';
 import { join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
@@ -18,7 +21,7 @@ import { FULL_KEYS, QUICK_KEYS } from './datasets.ts';
 import { peersInstalled } from './file-server.ts';
 import { renderHtml } from './report/html.ts';
 import type { Environment, Report } from './report/model.ts';
-import { markdown, summaryText } from './report/text.ts';
+import { markdown, mergeMarkdown, summaryText } from './report/text.ts';
 import type { BenchConfig, BenchContext, BenchSuite, Section } from './suite.ts';
 
 const here = fileURLToPath(new URL('.', import.meta.url));
@@ -39,7 +42,8 @@ if (opt('--height')) config.height = Number(opt('--height'));
 if (flag('--no-peers')) config.peers = false;
 const outDir = resolve(opt('--out') ?? join(repoRoot, 'e2e', 'report'));
 const only = opt('--only')?.split(',');
-const writeDocs = config.mode === 'full' && !flag('--no-docs') && !opt('--structures') && !only;
+const mergeDocs = config.mode === 'full' && flag('--merge-docs');
+const writeDocs = config.mode === 'full' && !flag('--no-docs') && !opt('--structures') && (!only || mergeDocs);
 
 const t0 = performance.now();
 const failures: string[] = [];
@@ -110,7 +114,8 @@ async function main(): Promise<number> {
   mkdirSync(outDir, { recursive: true });
   writeFileSync(join(outDir, 'perf.json'), JSON.stringify(report, (_k, v: unknown) => (typeof v === 'number' && !Number.isFinite(v) ? null : v), 1) + '\n');
   writeFileSync(join(outDir, 'index.html'), renderHtml(report));
-  if (writeDocs) writeFileSync(join(repoRoot, 'docs', 'benchmarks.md'), markdown(report));
+  const docs = join(repoRoot, 'docs', 'benchmarks.md');
+  if (writeDocs) writeFileSync(docs, mergeDocs && existsSync(docs) ? mergeMarkdown(readFileSync(docs, 'utf8'), report) : markdown(report));
   console.log(`\n${summaryText(report)}\n`);
   log(`wrote ${join(outDir, 'perf.json')} and ${join(outDir, 'index.html')}${writeDocs ? ' and docs/benchmarks.md' : ''}`);
   return failures.length ? 1 : 0;

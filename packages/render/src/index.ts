@@ -1,7 +1,7 @@
 export type { RendererKind, InstanceGroupData, GridData, SceneData, ViewState, DrawResult, DrawOptions, SceneRenderer } from './scene-renderer.ts';
 export {
-  LIGHTING_MODES, DEFAULT_LIGHTING, AO_MAX_SAMPLES, BLUR_MAX_RADIUS, LightingError, isLightingMode, mergeLighting,
-  type LightingMode, type LightingSettings,
+  LIGHTING_MODES, AO_PROGRAMS, DEFAULT_LIGHTING, AO_MAX_SAMPLES, BLUR_MAX_RADIUS, LightingError, isLightingMode, mergeLighting,
+  type LightingMode, type LightingSettings, type AoProgram,
 } from './lighting/lighting-settings.ts';
 export { hemisphereKernel, rotationNoise, seededRandom } from './lighting/ssao-kernel.ts';
 export { MeshLayer } from './mesh-layer.ts';

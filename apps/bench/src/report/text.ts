@@ -1,5 +1,6 @@
 /** The CI log's one-screen summary and docs/benchmarks.md (Markdown tables from the same sections). */
 import type { Report } from './model.ts';
+import type { Section } from '../suite.ts';
 import { cellText } from './cells.ts';
 
 function pad(rows: string[][]): string {
@@ -38,19 +39,49 @@ export function markdown(r: Report): string {
     'Figures are medians with (min–max) over the repetitions. On SwiftShader (a CPU rasterizer) cost follows shaded pixels, so read each frame rate next to the share of the screen covered. The HTML report with plots and images is written to `e2e/report/index.html` by every run.',
   ];
   if (r.failures.length) lines.push('', '**Broken measurements in this run:**', ...r.failures.map((f) => `- ${md(f)}`));
-  for (const s of r.sections) {
-    lines.push('', `## ${s.title}`, '', s.description);
-    if (s.skipped) lines.push('', `_Skipped: ${s.skipped}_`);
-    if (s.targets?.length) {
-      lines.push('', '| target (reported, not gated) | measured | met |', '|---|---|---|');
-      for (const t of s.targets) lines.push(`| ${md(t.name)} | ${md(t.value)} | ${t.met === null ? '–' : t.met ? 'yes' : 'no'} |`);
-    }
-    for (const t of s.tables) {
-      lines.push('', `### ${t.title}`, '');
-      if (t.note) lines.push(t.note, '');
-      lines.push(`| ${t.columns.map((c) => md(c.label)).join(' | ')} |`, `|${t.columns.map((_, i) => (i === 0 ? '---' : '---:')).join('|')}|`);
-      for (const row of t.rows) lines.push(`| ${t.columns.map((c) => md(cellText(row[c.key] ?? null, c))).join(' | ')} |`);
-    }
-  }
+  for (const s of r.sections) lines.push('', ...sectionMarkdown(r, s));
   return lines.join('\n') + '\n';
+}
+
+function runLine(r: Report): string {
+  return `_Measured ${r.date} (${r.mode} run, ${r.config.width}×${r.config.height}, ${r.config.reps} repetition(s)${r.environment.gitCommit ? `, commit ${r.environment.gitCommit.slice(0, 10)}` : ''})._`;
+}
+
+function sectionMarkdown(r: Report, s: Section): string[] {
+  const lines = [`## ${s.title}`, '', runLine(r), '', s.description];
+  if (s.skipped) lines.push('', `_Skipped: ${s.skipped}_`);
+  if (s.targets?.length) {
+    lines.push('', '| target (reported, not gated) | measured | met |', '|---|---|---|');
+    for (const t of s.targets) lines.push(`| ${md(t.name)} | ${md(t.value)} | ${t.met === null ? '–' : t.met ? 'yes' : 'no'} |`);
+  }
+  for (const t of s.tables) {
+    lines.push('', `### ${t.title}`, '');
+    if (t.note) lines.push(t.note, '');
+    lines.push(`| ${t.columns.map((c) => md(c.label)).join(' | ')} |`, `|${t.columns.map((_, i) => (i === 0 ? '---' : '---:')).join('|')}|`);
+    for (const row of t.rows) lines.push(`| ${t.columns.map((c) => md(cellText(row[c.key] ?? null, c))).join(' | ')} |`);
+  }
+  return lines;
+}
+
+/**
+ * docs/benchmarks.md after a full run of some suites only (`--merge-docs`): the sections this run
+ * measured replace those of the same title, new ones are appended, the others stay as they were
+ * (each section says which run measured it), and the header lists the merge.
+ */
+export function mergeMarkdown(previous: string, r: Report): string {
+  const chunks = previous.split(/^(?=## )/m);
+  const head = chunks.shift() ?? '';
+  const titleOf = (chunk: string) => chunk.slice(3, chunk.indexOf('\n') < 0 ? undefined : chunk.indexOf('\n')).trim();
+  const fresh = new Map(r.sections.map((s) => [s.title, `${sectionMarkdown(r, s).join('\n')}\n\n`]));
+  const out = chunks.map((c) => {
+    const t = titleOf(c);
+    const f = fresh.get(t);
+    if (f === undefined) return c.endsWith('\n\n') ? c : `${c.trimEnd()}\n\n`;
+    fresh.delete(t);
+    return f;
+  });
+  out.push(...fresh.values());
+  const note = `Sections re-measured on ${r.date} (${r.environment.browser}, ${r.environment.cores} cores): ${r.sections.map((s) => s.title).join(', ')}.`;
+  const header = head.replace(/\n*$/, '\n\n') + `${note}\n\n`;
+  return (header + out.join('')).replace(/\n{3,}/g, '\n\n').trimEnd() + '\n';
 }

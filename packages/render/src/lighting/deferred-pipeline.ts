@@ -67,7 +67,8 @@ export class DeferredPipeline {
 
     if (ao) {
       timer.begin('ssao');
-      const p = this.pass(ssaoFrag, 'ssao.frag', { PERSPECTIVE: persp, AO_MAX_SAMPLES }, t.ao);
+      const variant = s.aoProgram === 'variant';
+      const p = this.pass(ssaoFrag, 'ssao.frag', { PERSPECTIVE: persp, AO_MAX_SAMPLES, AO_FIXED_SAMPLES: variant ? s.aoSamples : false }, t.ao);
       this.bindTextures(p, [['uNormalDepth', t.gbuffer.normalDepth], ['uNoise', this.noise]]);
       gl.uniformMatrix4fv(p.u('uProjection'), false, view.projection);
       gl.uniform3fv(p.u('uKernel'), this.kernel);
@@ -81,7 +82,7 @@ export class DeferredPipeline {
           ['blurY', t.blurTmp, t.ao, [0, 1 / t.height]],
         ] as const) {
           timer.begin(name);
-          const b = this.pass(blurFrag, 'blur.frag', { BLUR_MAX_RADIUS }, dst);
+          const b = this.pass(blurFrag, 'blur.frag', { BLUR_MAX_RADIUS, BLUR_FIXED_RADIUS: variant ? s.blur : false }, dst);
           this.bindTextures(b, [['uSource', src.texture], ['uNormalDepth', t.gbuffer.normalDepth]]);
           gl.uniform2f(b.u('uStep'), step[0], step[1]);
           gl.uniform1i(b.u('uRadius'), s.blur);

@@ -1,6 +1,9 @@
 /**
- * Lighting modes of the WebGL2 sphere renderers: 'phong' is forward Blinn-Phong (the default);
- * the others go through the deferred pipeline (G-buffer, SSAO + blur, silhouettes, composite).
+ * Lighting modes of the WebGL2 sphere renderers: 'phong' is forward Blinn-Phong; the others go
+ * through the deferred pipeline (G-buffer, SSAO + blur, silhouettes, composite). The default is
+ * 'ssao': ambient occlusion on, at interactive rates (docs/benchmarks.md, "Deferred shading").
+ * Renderers without lighting passes (polygon, WebGL1 grid) and contexts without float render
+ * targets draw phong whatever is set.
  */
 export type LightingMode = 'phong' | 'ssao' | 'toon' | 'toon-ssao';
 
@@ -20,19 +23,30 @@ export interface LightingSettings {
   outlineThreshold: number;
   /** Toon with the atoms' colours (true) or uniform grey (false). */
   colors: boolean;
+  /**
+   * How the AO and blur passes bound their loops: 'loop' — one program, loop to a uniform count
+   * under a constant maximum; 'variant' — one program per sample count / blur radius, compiled on
+   * first use, with the count as the loop's constant bound. Same image; the benchmark compares
+   * their speed (docs/benchmarks.md, "Deferred shading").
+   */
+  aoProgram: AoProgram;
 }
+
+export type AoProgram = 'loop' | 'variant';
+export const AO_PROGRAMS: readonly AoProgram[] = ['loop', 'variant'];
 
 export const AO_MAX_SAMPLES = 64;
 export const BLUR_MAX_RADIUS = 8;
 
 export const DEFAULT_LIGHTING: Readonly<LightingSettings> = {
-  mode: 'phong',
+  mode: 'ssao',
   aoRadius: 3,
   aoSamples: 16,
   blur: 2,
   outlineWidth: 1.5,
   outlineThreshold: 0.02,
   colors: true,
+  aoProgram: 'loop',
 };
 
 export function isLightingMode(v: unknown): v is LightingMode {
@@ -68,6 +82,10 @@ export function mergeLighting(base: LightingSettings, change: Partial<LightingSe
   if (change.colors !== undefined) {
     if (typeof change.colors !== 'boolean') throw new LightingError(`colors must be true or false, got ${String(change.colors)}`);
     out.colors = change.colors;
+  }
+  if (change.aoProgram !== undefined) {
+    if (!(AO_PROGRAMS as readonly unknown[]).includes(change.aoProgram)) throw new LightingError(`aoProgram must be one of ${AO_PROGRAMS.join(', ')}, got "${String(change.aoProgram)}"`);
+    out.aoProgram = change.aoProgram;
   }
   return out;
 }
