@@ -3,7 +3,7 @@
  * keeps its drawing buffer the size of the element, frames the molecule (every assembly operator
  * included), and reads one pixel back so a frame can be waited for.
  */
-import { DEFAULT_LIGHTING, Viewer, mergeLighting, sceneWorldBounds, type LightingMode, type LightingSettings, type RendererKind, type SceneData } from '@vizstream/render';
+import { DEFAULT_LIGHTING, Viewer, fitPoints, mergeLighting, sceneFitPoints, sceneWorldBounds, type FitPoints, type LightingMode, type LightingSettings, type RendererKind, type SceneData } from '@vizstream/render';
 import type { MeshMessage } from '@vizstream/codec';
 import type { FrameInfo } from './render-loop.ts';
 
@@ -32,6 +32,8 @@ export class ViewerHost {
 
   private wantedKind: RendererKind = 'impostor';
   private lightingSettings: LightingSettings = { ...DEFAULT_LIGHTING };
+  /** World points of the scene for a tight fit (recomputed when the positions array changes). */
+  private fitCache: { positions: Uint16Array; pts: FitPoints } | null = null;
   private lastPassMs: Record<string, number> = {};
 
   /** Lighting for this and every later Viewer (validated; throws LightingError on a bad field). */
@@ -126,7 +128,10 @@ export class ViewerHost {
     if (!v || !scene) return;
     const { min, max } = this.worldBox(scene);
     const r = this.container.getBoundingClientRect();
-    v.camera.fit(min, max, Math.max(1, r.width) / Math.max(1, r.height));
+    const aspect = Math.max(1, r.width) / Math.max(1, r.height);
+    v.camera.fit(min, max, aspect); // scene bounds for near/far, and the fallback framing
+    if (this.fitCache?.positions !== scene.positions) this.fitCache = { positions: scene.positions, pts: sceneFitPoints(scene) };
+    fitPoints(v.camera, this.fitCache.pts, aspect);
   }
 
   private worldBox(scene: SceneData): { min: [number, number, number]; max: [number, number, number] } {
