@@ -3,7 +3,8 @@
  * pyramid, bricking, importance, brick messages and the pack layout. Pure TypeScript (no DOM, no
  * Node built-ins). Byte layouts: docs/wire-format.md ("Volumes").
  */
-export { VolumeError, DTYPE_SIZE, DTYPES, DEFAULT_MAX_VOXELS, checkDims, valueRangeOf, makeVolume, dtypeOf, isDType, allocate, type Volume, type VolumeData, type VolumeDType, type Vec3 } from './model.ts';
+export { VolumeError, DTYPE_SIZE, DTYPES, DEFAULT_MAX_VOXELS, checkDims, valueRangeOf, makeVolume, dtypeOf, isDType, allocate, type Volume, type VolumeData, type VolumeDType, type Vec3, type Affine3x4 } from './model.ts';
+export { cellMatrix, cellAffine, orthogonalAffine, volumeAffine, isAxisAligned, applyAffine, type Mat3 } from './cell.ts';
 export { decodeSamples, type StoredType } from './samples.ts';
 export { isGzip, gunzipChecked, gzipClaimedSize, crc32 } from './gzip.ts';
 export { readRaw, rawLayout, rawLayoutFromName, type RawOptions, type RawLayout } from './raw.ts';

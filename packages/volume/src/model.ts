@@ -8,11 +8,16 @@
  *   spacing  voxel size along x, y, z (Å for MRC/CCP4/DX, file units otherwise; 1 when unknown)
  *   origin   position of voxel (0,0,0)'s centre, same units
  *   valueRange [min, max] over the finite samples ([0, 0] when there are none)
+ *   voxelToWorld  optional row-major 3 × 4 affine, world = R · (i, j, k) + t for voxel index
+ *            (i, j, k): set for non-orthogonal crystallographic cells (cell.ts), where it
+ *            supersedes spacing / origin (which then keep the axis-aligned approximation)
  */
 
 export type VolumeDType = 'uint8' | 'int8' | 'uint16' | 'int16' | 'float32';
 export type VolumeData = Uint8Array | Int8Array | Uint16Array | Int16Array | Float32Array;
 export type Vec3 = [number, number, number];
+/** Row-major 3 × 4 affine [r00 r01 r02 t0 r10 r11 r12 t1 r20 r21 r22 t2]. */
+export type Affine3x4 = [number, number, number, number, number, number, number, number, number, number, number, number];
 
 export interface Volume {
   /** Display name (usually the file's base name). */
@@ -25,6 +30,7 @@ export interface Volume {
   origin: Vec3;
   data: VolumeData;
   valueRange: [number, number];
+  voxelToWorld?: Affine3x4;
 }
 
 export const DTYPE_SIZE: Record<VolumeDType, number> = { uint8: 1, int8: 1, uint16: 2, int16: 2, float32: 4 };

@@ -8,7 +8,7 @@
  *    16  5–7       NCSTART, NRSTART, NSSTART   i32 index of the first column/row/section
  *    28  8–10      MX, MY, MZ       i32 sampling intervals along x, y, z of the unit cell
  *    40  11–13     CELLA            f32 cell lengths x, y, z (Å)     spacing = CELLA / M
- *    52  14–16     CELLB            f32 cell angles (only 90° is rendered faithfully)
+ *    52  14–16     CELLB            f32 cell angles α, β, γ (°)
  *    64  17–19     MAPC, MAPR, MAPS i32 axis (1 x, 2 y, 3 z) of columns, rows, sections
  *    76  20–22     DMIN, DMAX, DMEAN
  *    92  24        NSYMBT           i32 extended-header bytes after the 1024
@@ -19,8 +19,13 @@
  * Endianness: from MACHST; when MACHST is not one of those, the byte order in which MODE and MAPC
  * make sense. The data is reordered to x fastest: dims[MAPC−1] = NC, dims[MAPR−1] = NR,
  * dims[MAPS−1] = NS. Origin: ORIGIN when the 'MAP ' stamp is present and ORIGIN is non-zero,
- * otherwise start × spacing (start[MAPC−1] = NCSTART, …). gzip (.ccp4.gz, .map.gz) is inflated first.
+ * otherwise start × spacing (start[MAPC−1] = NCSTART, …). A cell with an angle ≠ 90° also gets
+ * `voxelToWorld` (cell.ts): fractional (index + start) / sampling through the cell's
+ * orthogonalization matrix (plus ORIGIN when that is used instead of start), so the map overlays
+ * its model; spacing / origin keep the axis-aligned approximation. gzip (.ccp4.gz, .map.gz) is
+ * inflated first.
  */
+import { cellAffine, cellMatrix } from './cell.ts';
 import { gunzipChecked, isGzip } from './gzip.ts';
 import { checkDims, DEFAULT_MAX_VOXELS, dtypeOf, makeVolume, VolumeError, type Vec3, type Volume, type VolumeData } from './model.ts';
 import { baseName } from './raw.ts';
@@ -110,7 +115,14 @@ export function readMrc(input: Uint8Array, fileName: string, opts: MrcOptions = 
   }) as Vec3;
   const useOrigin = h.hasMapStamp && h.origin.some((o) => o !== 0 && Number.isFinite(o));
   const origin: Vec3 = useOrigin ? [h.origin[0], h.origin[1], h.origin[2]] : [start[0] * spacing[0], start[1] * spacing[1], start[2] * spacing[2]];
-  return makeVolume({ name: baseName(fileName), format: 'mrc', dims, dtype: dtypeOf(stored), spacing, origin, data });
+  const vol = makeVolume({ name: baseName(fileName), format: 'mrc', dims, dtype: dtypeOf(stored), spacing, origin, data });
+  const oblique = h.angles.some((a) => Math.abs(a - 90) > 1e-3);
+  const sampled = h.sampling.every((m) => Number.isInteger(m) && m > 0) && h.cell.every((c) => Number.isFinite(c) && c > 0);
+  if (oblique && sampled) {
+    const cell = cellMatrix(h.cell, h.angles, fileName);
+    vol.voxelToWorld = useOrigin ? cellAffine(cell, h.sampling, [0, 0, 0], origin) : cellAffine(cell, h.sampling, start);
+  }
+  return vol;
 }
 
 /** Stored (columns fastest) → x fastest. Identity order returns the input. */

@@ -15,7 +15,8 @@
 import { allBricks, brickLayout, type BrickLayout } from './bricking.ts';
 import { checkEncodable, encodeBrickRegion, encodingInfo, type EncodingInfo } from './encode.ts';
 import { IMPORTANCE_MEASURES, sortByImportance, type BrickImportance, type ImportanceMeasure } from './importance.ts';
-import type { Vec3, VolumeDType } from './model.ts';
+import { volumeAffine } from './cell.ts';
+import type { Affine3x4, Vec3, VolumeDType } from './model.ts';
 import type { Pyramid } from './pyramid.ts';
 import { variantName, type Variant } from './variant.ts';
 
@@ -38,6 +39,11 @@ export interface VolumeMeta {
   valueRange: [number, number];
   spacing: Vec3;
   origin: Vec3;
+  /**
+   * Level-0 voxel index → world (row-major 3 × 4, world = R · (i, j, k) + t, the voxel's centre):
+   * the sheared cell of a non-orthogonal crystallographic map, otherwise origin + index · spacing.
+   */
+  voxelToWorld: Affine3x4;
   brickSize: number;
   edge: 'clipped';
   levelCount: number;
@@ -66,6 +72,7 @@ export function volumeMeta(pyramid: Pyramid, layout: BrickLayout, variant: Varia
     valueRange: vol.valueRange,
     spacing: vol.spacing,
     origin: vol.origin,
+    voxelToWorld: volumeAffine(vol),
     brickSize: layout.brickSize,
     edge: 'clipped',
     levelCount: layout.levels.length,
