@@ -8,7 +8,7 @@
 import gridVert from '../../../shaders/grid.vert?raw';
 import gridFrag from '../../../shaders/grid.frag?raw';
 import type { MeshMessage } from '@vizstream/codec';
-import type { DrawOptions, DrawResult, GridData, RendererKind, SceneData, SceneRenderer, ViewState } from './scene-renderer.ts';
+import type { DrawOptions, DrawResult, GridData, RendererKind, SceneData, SceneOverlay, SceneRenderer, ViewState } from './scene-renderer.ts';
 import { LitFrame } from './lighting/lit-frame.ts';
 import type { LightingMode, LightingSettings } from './lighting/lighting-settings.ts';
 import { ProgramCache } from './shader-source.ts';
@@ -102,6 +102,15 @@ export class GridRenderer implements SceneRenderer {
 
   setMeshes(meshes: readonly MeshMessage[]): void {
     this.frame.meshes.set(meshes);
+  }
+
+  get context(): WebGL2RenderingContext {
+    return this.gl;
+  }
+
+  /** Drawn after the spheres and meshes of every frame, over the finished image (volume in the same scene). */
+  setOverlay(overlay: SceneOverlay | null): void {
+    this.frame.overlay = overlay;
   }
 
   setScene(scene: SceneData): void {

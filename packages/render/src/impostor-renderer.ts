@@ -17,7 +17,7 @@
 import impostorVert from '../../../shaders/impostor.vert?raw';
 import impostorFrag from '../../../shaders/impostor.frag?raw';
 import type { MeshMessage } from '@vizstream/codec';
-import type { DrawOptions, DrawResult, RendererKind, SceneData, SceneRenderer, ViewState } from './scene-renderer.ts';
+import type { DrawOptions, DrawResult, RendererKind, SceneData, SceneOverlay, SceneRenderer, ViewState } from './scene-renderer.ts';
 import { LitFrame } from './lighting/lit-frame.ts';
 import type { LightingMode, LightingSettings } from './lighting/lighting-settings.ts';
 import { ProgramCache } from './shader-source.ts';
@@ -126,6 +126,15 @@ export class ImpostorRenderer implements SceneRenderer {
 
   setMeshes(meshes: readonly MeshMessage[]): void {
     this.frame.meshes.set(meshes);
+  }
+
+  get context(): WebGL2RenderingContext {
+    return this.gl;
+  }
+
+  /** Drawn after the spheres and meshes of every frame, over the finished image (volume in the same scene). */
+  setOverlay(overlay: SceneOverlay | null): void {
+    this.frame.overlay = overlay;
   }
 
   setScene(scene: SceneData): void {

@@ -1,4 +1,4 @@
-export type { RendererKind, InstanceGroupData, GridData, SceneData, ViewState, DrawResult, DrawOptions, SceneRenderer } from './scene-renderer.ts';
+export type { RendererKind, InstanceGroupData, GridData, SceneData, ViewState, DrawResult, DrawOptions, SceneRenderer, SceneOverlay } from './scene-renderer.ts';
 export {
   LIGHTING_MODES, DEFAULT_LIGHTING, AO_MAX_SAMPLES, BLUR_MAX_RADIUS, LightingError, isLightingMode, mergeLighting,
   type LightingMode, type LightingSettings,

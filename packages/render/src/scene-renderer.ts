@@ -68,9 +68,23 @@ export interface DrawOptions {
   sync?: boolean;
 }
 
+/**
+ * Something drawn after a frame's opaque geometry, into the same context: the volume ray marcher
+ * of a combined molecule + volume scene. `draw` composites over the default framebuffer (which
+ * holds the finished molecule image) and gets the opaque pass's depth as a DEPTH_COMPONENT
+ * texture (window depth, viewport size) so rays stop at the geometry already drawn.
+ */
+export interface SceneOverlay {
+  draw(view: ViewState, depth: WebGLTexture): void;
+}
+
 export interface SceneRenderer {
   readonly kind: RendererKind;
   readonly canvas: HTMLCanvasElement;
+  /** The renderer's WebGL2 context, where it takes overlays (impostor, grid). */
+  readonly context?: WebGL2RenderingContext;
+  /** Optional (impostor, grid): draw `overlay` after the opaque geometry of every frame (null: none). */
+  setOverlay?(overlay: SceneOverlay | null): void;
   /** Upload the scene once; throws an Error with a clear message if the scene cannot be shown (too large for this renderer, missing grid...). */
   setScene(scene: SceneData): void;
   setColors(colors: Uint8Array): void;

@@ -3,9 +3,14 @@
  * `container`. Switching renderers swaps canvases (a canvas holds one context type) and
  * re-uploads the scene. Emits `error` (ErrorEvent) on WebGL context loss and `restored` (Event)
  * once the context is back and the scene re-uploaded.
+ *
+ * An overlay (SceneOverlay, e.g. a VolumeRenderer created in `overlayContext`) is drawn after the
+ * opaque geometry of every frame with its depth texture. It lives in the renderer's context, so a
+ * renderer swap or a context restore drops it and emits `overlaylost` (Event): its owner creates
+ * it again in the new `overlayContext`.
  */
 import { OrbitCamera } from './camera.ts';
-import type { RendererKind, SceneData, SceneRenderer } from './scene-renderer.ts';
+import type { RendererKind, SceneData, SceneOverlay, SceneRenderer } from './scene-renderer.ts';
 import type { RendererOptions } from './gl-context.ts';
 import { createRenderer } from './renderer-registry.ts';
 import { boxWorldBounds, maxAtomRadius, sceneWorldBounds } from './instance-bounds.ts';
@@ -46,6 +51,7 @@ export class Viewer extends EventTarget {
   private disposed = false;
   private lightingSettings: LightingSettings = { ...DEFAULT_LIGHTING };
   private meshes: readonly MeshMessage[] = [];
+  private overlay: SceneOverlay | null = null;
   private readonly onLost = (e: Event) => {
     e.preventDefault(); // allows the browser to restore the context
     this.contextLost = true;
@@ -170,6 +176,24 @@ export class Viewer extends EventTarget {
     this.meshes = [...meshes];
   }
 
+  /** The WebGL2 context an overlay must be created in; null when the renderer takes no overlays (polygon, grid-webgl1). */
+  get overlayContext(): WebGL2RenderingContext | null {
+    const r = this.renderer;
+    return r.setOverlay && r.context ? r.context : null;
+  }
+
+  get hasOverlay(): boolean {
+    return this.overlay !== null;
+  }
+
+  /** Draw `overlay` (created in `overlayContext`) after the opaque geometry of every frame; null removes it. */
+  setOverlay(overlay: SceneOverlay | null): void {
+    const r = this.renderer;
+    if (overlay && !r.setOverlay) throw new Error(`the ${r.kind} renderer cannot draw a volume in the same scene (use impostor or grid)`);
+    r.setOverlay?.(overlay);
+    this.overlay = overlay;
+  }
+
   /** True when the current renderer draws meshes and the deferred lighting modes. */
   get canDrawMeshes(): boolean {
     return typeof this.renderer.setMeshes === 'function';
@@ -201,6 +225,11 @@ export class Viewer extends EventTarget {
     this.renderer = next;
     this.attach(next);
     this.applySize();
+    if (this.overlay) {
+      // The overlay's GPU objects belonged to the previous context.
+      this.overlay = null;
+      this.dispatchEvent(new Event('overlaylost'));
+    }
   }
 
   /** Draw one frame with the current camera. Does not wait for the GPU unless `sync` is set. */

@@ -34,6 +34,11 @@ export class DeferredPipeline {
   private readonly kernel = hemisphereKernel(AO_MAX_SAMPLES);
   private targets: Targets | null = null;
 
+  /** The G-buffer's depth texture (valid after beginGeometry). */
+  get depthTexture(): WebGLTexture | null {
+    return this.targets?.gbuffer.depth ?? null;
+  }
+
   constructor(private readonly gl: WebGL2RenderingContext) {
     this.programs = new ProgramCache(gl);
     this.vao = gl.createVertexArray()!;

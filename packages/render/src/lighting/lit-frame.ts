@@ -3,16 +3,19 @@
  * clears the canvas (phong, forward — exactly the renderers' old state) or the G-buffer
  * (deferred modes), the renderer draws its spheres, `meshes` adds the triangle meshes into the
  * same depth buffer, and `end` runs the screen-space passes. Per-pass times in `passMs`.
+ * With an overlay (scene-renderer.ts SceneOverlay), a phong frame draws into an off-screen colour +
+ * depth texture target that `end` blits to the canvas; then the overlay composites over the canvas
+ * with the opaque depth texture (the G-buffer's in the deferred modes).
  * Deferred modes fall back to forward shading when float render targets are missing
  * (`deferredSupported` false; `effectiveMode` then says 'phong').
  */
-import type { ViewState } from '../scene-renderer.ts';
+import type { SceneOverlay, ViewState } from '../scene-renderer.ts';
 import type { ProgramCache } from '../shader-source.ts';
 import { MeshLayer } from '../mesh-layer.ts';
 import { DeferredPipeline } from './deferred-pipeline.ts';
 import { DEFAULT_LIGHTING, mergeLighting, type LightingMode, type LightingSettings } from './lighting-settings.ts';
 import { PassTimer } from './pass-timer.ts';
-import { floatTargetsSupported } from './render-targets.ts';
+import { createOpaqueTarget, deleteOpaqueTarget, floatTargetsSupported, type OpaqueTarget } from './render-targets.ts';
 
 export class LitFrame {
   readonly meshes: MeshLayer;
@@ -21,6 +24,8 @@ export class LitFrame {
   private pipeline: DeferredPipeline | null = null;
   private settings: LightingSettings = { ...DEFAULT_LIGHTING };
   private frameDeferred = false;
+  private opaque: OpaqueTarget | null = null;
+  overlay: SceneOverlay | null = null;
 
   constructor(
     private readonly gl: WebGL2RenderingContext,
@@ -68,7 +73,7 @@ export class LitFrame {
       this.pipeline ??= new DeferredPipeline(gl);
       this.pipeline.beginGeometry(width, height);
     } else {
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, this.overlay ? this.opaqueTarget(width, height).framebuffer : null);
       gl.viewport(0, 0, width, height);
       gl.clearColor(...this.background);
       gl.clearDepth(1);
@@ -87,8 +92,34 @@ export class LitFrame {
       this.meshes.draw(view, this.frameDeferred);
     }
     if (this.frameDeferred) this.pipeline!.resolve(view, this.settings, this.background, this.timer);
+    const overlay = this.overlay;
+    if (overlay) {
+      const gl = this.gl;
+      let depth: WebGLTexture;
+      if (this.frameDeferred) depth = this.pipeline!.depthTexture!;
+      else {
+        const t = this.opaque!;
+        gl.bindFramebuffer(gl.READ_FRAMEBUFFER, t.framebuffer);
+        gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+        gl.blitFramebuffer(0, 0, t.width, t.height, 0, 0, t.width, t.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+        gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+        depth = t.depth;
+      }
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      this.timer.begin('overlay');
+      overlay.draw(view, depth);
+      this.timer.end();
+    }
     this.timer.endFrame();
     this.gl.bindFramebuffer(this.gl.FRAMEBUFFER, null);
+  }
+
+  private opaqueTarget(width: number, height: number): OpaqueTarget {
+    const t = this.opaque;
+    if (t && t.width === width && t.height === height) return t;
+    if (t) deleteOpaqueTarget(this.gl, t);
+    this.opaque = createOpaqueTarget(this.gl, width, height);
+    return this.opaque;
   }
 
   dispose(): void {
@@ -96,5 +127,8 @@ export class LitFrame {
     this.timer.dispose();
     this.pipeline?.dispose();
     this.pipeline = null;
+    if (this.opaque) deleteOpaqueTarget(this.gl, this.opaque);
+    this.opaque = null;
+    this.overlay = null;
   }
 }
