@@ -40,6 +40,7 @@ const host = new ViewerHost(viewport, {
   resized: () => loop.request(),
   error: (message) => app.reportError(message),
   restored: () => loop.request(),
+  overlayLost: () => volumes.overlayLost(),
 });
 const loop = new RenderLoop(
   {
@@ -86,6 +87,7 @@ const app = new App(initial, host, new LoaderClient(), loop, {
     controls.nameStructure(s.structure, s.name);
     presenter.timings(s, upload && upload.id === s.structure ? upload : null);
     presenter.live(s, { renderer: host.kind ?? app.view.renderer, atomsDrawn, fps: null, frameMs: loop.lastFrameMs }, true);
+    volumes.structureShown();
   },
 });
 
@@ -122,14 +124,25 @@ const trajectories = new TrajectoryMode({
 });
 let pendingTrajectoryCamera: string | null = null;
 
-/** Structure requests leave trajectory and volume mode first. */
+/** Structure requests leave trajectory mode first; a volume joins the structure's scene. */
 function structureMode(): void {
   trajectories.exit();
-  volumes.exit();
+  volumes.structureRequested();
 }
 
 const volumes: VolumeMode = new VolumeMode({
   container: viewport,
+  molecule: {
+    overlayContext: () => (app.shown && !trajectories.active ? host.overlayContext : null),
+    setOverlay: (overlay, bounds) => {
+      host.setOverlay(overlay, bounds);
+      loop.request();
+    },
+    fit: () => {
+      host.fit();
+      cameraChanged();
+    },
+  },
   loop,
   error: (message) => app.reportError(message),
   ok: () => banner.hide(),
@@ -295,7 +308,11 @@ async function start(): Promise<void> {
   void volumes.refreshList().catch((e: unknown) => {
     if (volumeLink) app.reportError((e as Error).message);
   });
-  if (volumeLink) {
+  if (volumeLink && initial.structure) {
+    // The link names a structure and a volume: the volume joins the structure's scene once shown.
+    if (volumeLink.tf) volumes.setPreset(volumeLink.tf);
+    volumes.openWithStructure(volumeLink);
+  } else if (volumeLink) {
     // The link names a volume: show it instead of a structure (the molecule viewer is created
     // when a structure is picked).
     if (volumeLink.tf) volumes.setPreset(volumeLink.tf);

@@ -3,7 +3,7 @@
  * keeps its drawing buffer the size of the element, frames the molecule (every assembly operator
  * included), and reads one pixel back so a frame can be waited for.
  */
-import { DEFAULT_LIGHTING, Viewer, mergeLighting, sceneWorldBounds, type LightingMode, type LightingSettings, type RendererKind, type SceneData } from '@vizstream/render';
+import { DEFAULT_LIGHTING, Viewer, mergeLighting, sceneWorldBounds, type LightingMode, type LightingSettings, type RendererKind, type SceneData, type SceneOverlay } from '@vizstream/render';
 import type { MeshMessage } from '@vizstream/codec';
 import type { FrameInfo } from './render-loop.ts';
 
@@ -15,7 +15,7 @@ export class ViewerHost {
 
   constructor(
     readonly container: HTMLElement,
-    private readonly hooks: { resized(): void; error(message: string): void; restored(): void },
+    private readonly hooks: { resized(): void; error(message: string): void; restored(): void; overlayLost?(): void },
   ) {
     // The Viewer follows the container's size itself; this one only asks for a new frame.
     this.observer = new ResizeObserver(() => {
@@ -33,6 +33,25 @@ export class ViewerHost {
   private wantedKind: RendererKind = 'impostor';
   private lightingSettings: LightingSettings = { ...DEFAULT_LIGHTING };
   private lastPassMs: Record<string, number> = {};
+  /** World box of the overlay (a volume in the same scene): fit and the clip planes cover it too. */
+  private overlayBounds: { min: [number, number, number]; max: [number, number, number] } | null = null;
+
+  /** The context a same-scene volume renderer must use; null without a viewer or with a renderer that takes no overlays. */
+  get overlayContext(): WebGL2RenderingContext | null {
+    return this.viewer?.overlayContext ?? null;
+  }
+
+  /** Draw `overlay` after the molecule in every frame (null removes it); `bounds` joins the molecule's box. */
+  setOverlay(overlay: SceneOverlay | null, bounds: { min: [number, number, number]; max: [number, number, number] } | null): void {
+    const v = this.ensure();
+    v.setOverlay(overlay);
+    this.overlayBounds = overlay ? bounds : null;
+    const scene = v.currentScene;
+    if (scene) {
+      const { min, max } = this.worldBox(scene);
+      v.camera.setSceneBounds(min, max);
+    }
+  }
 
   /** Lighting for this and every later Viewer (validated; throws LightingError on a bad field). */
   setLighting(change: Partial<LightingSettings>): void {
@@ -78,6 +97,10 @@ export class ViewerHost {
     v.setLighting(this.lightingSettings);
     v.addEventListener('error', (e) => this.hooks.error((e as ErrorEvent).message || 'WebGL error'));
     v.addEventListener('restored', () => this.hooks.restored());
+    v.addEventListener('overlaylost', () => {
+      this.overlayBounds = null;
+      this.hooks.overlayLost?.();
+    });
     this.viewer = v;
     return v;
   }
@@ -129,9 +152,16 @@ export class ViewerHost {
     v.camera.fit(min, max, Math.max(1, r.width) / Math.max(1, r.height));
   }
 
+  /** The molecule's world box joined with the overlay's (same camera, same fit for a combined scene). */
   private worldBox(scene: SceneData): { min: [number, number, number]; max: [number, number, number] } {
     if (this.bounds?.positions !== scene.positions) this.bounds = { positions: scene.positions, ...sceneWorldBounds(scene) };
-    return this.bounds;
+    const o = this.overlayBounds;
+    if (!o) return this.bounds;
+    const m = this.bounds;
+    return {
+      min: [Math.min(m.min[0], o.min[0]), Math.min(m.min[1], o.min[1]), Math.min(m.min[2], o.min[2])],
+      max: [Math.max(m.max[0], o.max[0]), Math.max(m.max[1], o.max[1]), Math.max(m.max[2], o.max[2])],
+    };
   }
 
   rotate(dx: number, dy: number): void {

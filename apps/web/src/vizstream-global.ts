@@ -84,6 +84,10 @@ export interface VizstreamApi {
   openVolume(opts: OpenVolumeOptions): Promise<void>;
   /** Resolves once every brick of the volume is uploaded and drawn. */
   volumeRefined(): Promise<void>;
+  /** Hide (false) or show the volume of a combined molecule + volume scene, without re-streaming; resolves once drawn. */
+  setVolumeVisible(visible: boolean): Promise<FrameInfo>;
+  /** Close the volume (a combined scene keeps its molecule); resolves once the next frame is drawn. */
+  closeVolume(): Promise<FrameInfo>;
   /** Fetch the bricks held back by `holdAfter`. */
   releaseVolume(): void;
   /** Transfer-function preset by name (grey, hot, cryo-em, ct-bone, ct-soft, rainbow); resolves once drawn. */
@@ -180,6 +184,7 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       if (!opts || typeof opts.structure !== 'string' || !opts.structure) return rejectWith('load({ structure }) needs a structure id');
       const a = parseAssembly(opts.assembly ?? app.view.assembly);
       if (!a) return rejectWith(`unknown assembly "${String(opts.assembly)}" (0 or 1)`);
+      d.volumes.structureRequested();
       return app.load(opts.structure, a);
     },
     camera: () => (d.volumes.active ? d.volumes.camera.toString() : host.cameraString()),
@@ -232,6 +237,14 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       return d.volumes.open(opts);
     },
     volumeRefined: () => d.volumes.whenRefined(),
+    setVolumeVisible(visible) {
+      if (typeof visible !== 'boolean') return rejectWith('setVolumeVisible(visible) needs true or false');
+      return d.volumes.setVisible(visible);
+    },
+    closeVolume() {
+      d.volumes.close();
+      return loop.nextFrame();
+    },
     releaseVolume: () => d.volumes.releaseHold(),
     setTransferPreset(name) {
       if (!isTransferFunctionPreset(name)) return rejectWith(`unknown transfer function preset "${String(name)}"`);

@@ -23,6 +23,8 @@ export interface VolumeMetaDoc {
   valueRange: [number, number];
   spacing: [number, number, number];
   origin: [number, number, number];
+  /** Row-major 3 × 4 voxel index → world (non-orthogonal cells); absent in older packs: origin + index · spacing. */
+  voxelToWorld: number[] | null;
   brickSize: number;
   levelCount: number;
   brickCount: number;
@@ -40,6 +42,14 @@ export interface BrickRef {
 function vec3(v: unknown, what: string, positive: boolean): [number, number, number] {
   if (!Array.isArray(v) || v.length !== 3 || !v.every((x) => typeof x === 'number' && Number.isFinite(x) && (!positive || x > 0))) throw new Error(`meta.json: ${what} must be 3 ${positive ? 'positive ' : ''}numbers`);
   return [v[0], v[1], v[2]];
+}
+
+function affine(v: unknown): number[] | null {
+  if (v === undefined) return null;
+  if (!Array.isArray(v) || v.length !== 12 || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) throw new Error('meta.json: voxelToWorld must be 12 numbers (row-major 3 × 4)');
+  const det = v[0] * (v[5] * v[10] - v[6] * v[9]) - v[1] * (v[4] * v[10] - v[6] * v[8]) + v[2] * (v[4] * v[9] - v[5] * v[8]);
+  if (!(Math.abs(det) > 1e-12)) throw new Error('meta.json: voxelToWorld is singular');
+  return v as number[];
 }
 
 /** Checks a parsed meta.json and returns it with its layout (which must match the levels it lists). */
@@ -70,6 +80,7 @@ export function parseMeta(j: unknown): { meta: VolumeMetaDoc; layout: VolumeLayo
     valueRange: Array.isArray(range) && range.length === 2 ? [Number(range[0]), Number(range[1])] : [0, 255],
     spacing: vec3(m.spacing, 'spacing', true),
     origin: vec3(m.origin, 'origin', false),
+    voxelToWorld: affine(m.voxelToWorld),
     brickSize,
     levelCount: layout.levels.length,
     brickCount: Number(m.brickCount),

@@ -4,8 +4,14 @@
  * the address bar. The image is drawn as soon as the first (coarsest) brick is uploaded and
  * refines as bricks arrive; the camera stays live throughout. A failing request (HTTP error, a
  * brick that does not decode) puts its message in the banner and leaves the image on screen.
+ *
+ * With a structure on screen (`/?structure=S&volume=ID`, or openVolume after a structure, or a
+ * structure loaded while a volume is shown) the volume joins the molecule's scene instead: the
+ * VolumeRenderer lives in the molecule renderer's context as its overlay (drawn after the spheres
+ * with their depth texture, so rays stop at the atoms), with the molecule's camera and a fit to
+ * the union of both boxes. `setVisible` hides and shows it without re-streaming.
  */
-import { OrbitCamera, VolumeRenderer, transferFunctionPreset, type ResidencyScheme, type TransferFunctionPreset, type VolumeRenderSettings } from '@vizstream/render';
+import { OrbitCamera, VolumeRenderer, boxToWorldFromAffine, transferFunctionPreset, type ResidencyScheme, type SceneOverlay, type TransferFunctionPreset, type ViewState, type VolumeRenderSettings } from '@vizstream/render';
 import { ViewDeferred as Deferred } from './deferred.ts';
 import type { FrameInfo, RenderLoop } from './render-loop.ts';
 import { listVolumes, variantBase } from './volume-api.ts';
@@ -17,8 +23,21 @@ import type { VolumeStats } from './volume-stats.ts';
 import { transferFunctionFromFile } from './volume-tf-file.ts';
 import { DEFAULT_VARIANT, isVariant, readVolumeFromUrl, writeVolumeToUrl, type VolumeLink } from './volume-url.ts';
 
+type WorldBox = { min: [number, number, number]; max: [number, number, number] };
+
+/** The molecule viewer, seen from a volume that joins its scene. */
+export interface MoleculeScene {
+  /** Its WebGL2 context while a structure is on screen with a renderer that takes overlays; else null. */
+  overlayContext(): WebGL2RenderingContext | null;
+  /** Draw `overlay` in the molecule's frames (null removes it); `bounds` joins the molecule's box. */
+  setOverlay(overlay: SceneOverlay | null, bounds: WorldBox | null): void;
+  /** Frame the union of the molecule's and the overlay's boxes. */
+  fit(): void;
+}
+
 export interface VolumeModeDeps {
   container: HTMLElement;
+  molecule: MoleculeScene;
   loop: RenderLoop;
   error(message: string): void;
   ok(): void;
@@ -66,6 +85,14 @@ export class VolumeMode {
   readonly controls: VolumeControls;
   private readonly client: VolumeClient;
   private renderer: VolumeRenderer | null = null;
+  /** The renderer draws in the molecule's context, as its overlay (a combined scene). */
+  private inScene = false;
+  private visible = true;
+  /** The volume to open in the molecule's scene once a structure is shown. */
+  private pendingScene: OpenVolumeOptions | null = null;
+  private fittedVolume: string | null = null;
+  private tf: Uint8Array = transferFunctionPreset('grey');
+  private readonly overlay: SceneOverlay = { draw: (view, depth) => this.drawInScene(view, depth) };
   private request: Request | null = null;
   /** The request whose data is on screen. */
   private shown: Request | null = null;
@@ -73,7 +100,7 @@ export class VolumeMode {
   private importance: ImportanceMeasure = 'entropy';
   private preset: TransferFunctionPreset | null = 'grey';
   private settings: VolumeRenderSettings | null = null;
-  private stats_: Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme'> = VolumeMode.emptyStats();
+  private stats_: Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible'> = VolumeMode.emptyStats();
   private scheme: ResidencyScheme = 'thesis';
   private firstPending = false;
   private lastReadout = 0;
@@ -90,10 +117,7 @@ export class VolumeMode {
     this.controls = new VolumeControls({
       select: (id) => {
         if (id) void this.open({ volume: id }).catch(() => undefined);
-        else if (this.active_) {
-          this.exit();
-          d.left();
-        }
+        else this.close();
       },
       mode: (mode) => void this.setRendering({ mode }).catch(() => undefined),
       preset: (p) => this.setPreset(p),
@@ -112,12 +136,18 @@ export class VolumeMode {
     this.observer.observe(d.container);
   }
 
-  private static emptyStats(): VolumeMode['stats_'] {
+  private static emptyStats(): Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible'> {
     return { volume: null, variant: null, bricksLoaded: 0, bricksTotal: 0, bytesReceived: 0, firstImageMs: null, firstBrickMs: null, refinementMs: null, fullResolutionFraction: 0, bricksRedundant: 0, frameMs: 0, dims: null, levels: 0, loading: false, error: null };
   }
 
+  /** The volume has the viewport to itself (its own canvas and camera). */
   get active(): boolean {
     return this.active_;
+  }
+
+  /** The volume is part of the molecule's scene. */
+  get combined(): boolean {
+    return this.inScene;
   }
 
   /** The volume named by the page's link, if any. */
@@ -129,25 +159,60 @@ export class VolumeMode {
     this.controls.setEntries(await listVolumes(), this.request?.volume ?? this.shown?.volume ?? null);
   }
 
+  /** The current renderer, or one on its own canvas when there is none yet. */
   private ensureRenderer(): VolumeRenderer {
-    if (this.renderer) return this.renderer;
-    const r = new VolumeRenderer();
-    r.canvas.dataset.testid = 'volume-canvas';
-    r.canvas.style.display = 'none';
-    r.canvas.addEventListener('webglcontextlost', (e) => {
-      e.preventDefault();
-      this.d.error('WebGL context lost (volume renderer)');
-    });
-    this.d.container.appendChild(r.canvas);
-    r.setTransferFunction(transferFunctionPreset(this.preset ?? 'grey'));
+    return this.renderer ?? this.rendererFor(null);
+  }
+
+  /**
+   * A renderer in `ctx` (the molecule's context; null: its own canvas), replacing one elsewhere.
+   * Transfer function and settings carry over; the new renderer holds no volume yet.
+   */
+  private rendererFor(ctx: WebGL2RenderingContext | null): VolumeRenderer {
+    const cur = this.renderer;
+    if (cur && (ctx ? this.inScene && cur.gl === ctx : !this.inScene)) return cur;
+    const r = ctx ? new VolumeRenderer({ gl: ctx }) : new VolumeRenderer();
+    if (!ctx) {
+      r.canvas.dataset.testid = 'volume-canvas';
+      r.canvas.style.display = 'none';
+      r.canvas.addEventListener('webglcontextlost', (e) => {
+        e.preventDefault();
+        this.d.error('WebGL context lost (volume renderer)');
+      });
+      this.d.container.appendChild(r.canvas);
+    }
+    r.setTransferFunction(this.tf);
+    if (this.settings) r.setSettings(this.settings);
     this.settings = { ...r.settings };
+    if (cur) this.dropRenderer();
     this.renderer = r;
+    this.inScene = ctx !== null;
     return r;
+  }
+
+  /** Dispose the renderer (removing its overlay or canvas); what it showed must be streamed again. */
+  private dropRenderer(): void {
+    const r = this.renderer;
+    if (!r) return;
+    if (this.inScene) {
+      this.d.molecule.setOverlay(null, null);
+      try {
+        r.dispose();
+      } catch {
+        /* its context is gone */
+      }
+    } else {
+      r.canvas.remove();
+      r.dispose();
+    }
+    this.renderer = null;
+    this.inScene = false;
+    this.shown = null;
   }
 
   private enter(): void {
     if (this.active_) return;
-    const r = this.ensureRenderer();
+    const r = this.rendererFor(null);
     for (const c of Array.from(this.d.container.querySelectorAll('canvas'))) if (c !== r.canvas) c.style.visibility = 'hidden';
     r.canvas.style.display = 'block';
     this.d.container.classList.add('volume-view');
@@ -156,8 +221,36 @@ export class VolumeMode {
     this.d.entered();
   }
 
-  /** Leave volume mode: stop fetching, hide the volume canvas, show the molecule canvas again. */
+  /** Close the volume: stop fetching, remove it from the molecule's scene or hide its canvas (showing the molecule canvas again). */
   exit(): void {
+    this.pendingScene = null;
+    if (this.inScene) {
+      this.client.close();
+      if (this.request && this.request !== this.shown) this.request.first.reject(new Error('volume closed'));
+      this.request = null;
+      this.dropRenderer();
+      this.fittedVolume = null;
+      this.stats_ = VolumeMode.emptyStats();
+      this.controls.show(this.view());
+      this.controls.readoutStats(null);
+      writeVolumeToUrl(null);
+      this.d.loop.request();
+      return;
+    }
+    if (!this.active_) return;
+    this.leaveViewport();
+    writeVolumeToUrl(null);
+  }
+
+  /** Close the volume; a volume that had the viewport to itself gives it back to the structures. */
+  close(): void {
+    const own = this.active_ && !this.inScene;
+    this.exit();
+    if (own) this.d.left();
+  }
+
+  /** Own view only: stop fetching and hide the volume canvas (the link stays). */
+  private leaveViewport(): void {
     if (!this.active_) return;
     this.active_ = false;
     this.client.close();
@@ -168,7 +261,61 @@ export class VolumeMode {
     this.d.container.classList.remove('volume-view');
     this.controls.show(this.view());
     this.controls.readoutStats(null);
-    writeVolumeToUrl(null);
+  }
+
+  /**
+   * A structure is being requested: a volume on its own canvas gives the viewport back and joins
+   * the structure's scene once that is shown (`structureShown`); one already in the scene stays.
+   */
+  structureRequested(): void {
+    if (!this.active_) return;
+    const v = this.request ?? this.shown;
+    this.pendingScene = v ? { volume: v.volume, variant: v.variant, scheme: v.scheme } : null;
+    this.leaveViewport();
+  }
+
+  /** Open `o` in the molecule's scene once a structure is shown (a link naming both). */
+  openWithStructure(o: OpenVolumeOptions): void {
+    this.pendingScene = o;
+  }
+
+  /** A structure is on screen: a pending volume joins its scene. */
+  structureShown(): void {
+    const o = this.pendingScene;
+    if (!o || !this.d.molecule.overlayContext()) return;
+    this.pendingScene = null;
+    void this.open(o).catch(() => undefined);
+  }
+
+  /** The molecule's renderer was replaced (its context with it): stream the volume again into the new one. */
+  overlayLost(): void {
+    if (!this.inScene) return;
+    const v = this.request ?? this.shown;
+    this.client.close();
+    try {
+      this.renderer?.dispose();
+    } catch {
+      /* its context is gone */
+    }
+    this.renderer = null;
+    this.inScene = false;
+    this.shown = null;
+    this.request = null;
+    if (!v) return;
+    const o: OpenVolumeOptions = { volume: v.volume, variant: v.variant, scheme: v.scheme };
+    if (this.d.molecule.overlayContext()) void this.open(o).catch(() => undefined);
+    else {
+      this.pendingScene = o;
+      this.d.error('This renderer cannot draw a volume in the same scene (use impostor or grid)');
+    }
+  }
+
+  /** Show or hide a volume that is part of the molecule's scene (no re-streaming); resolves once drawn. */
+  setVisible(visible: boolean): Promise<FrameInfo> {
+    if (!this.inScene) return Promise.reject(new Error('no volume in the molecule scene (open a structure, then a volume)'));
+    this.visible = visible;
+    if (this.shown && this.renderer) this.d.molecule.setOverlay(visible ? this.overlay : null, visible ? this.renderer.worldBounds() : null);
+    return this.d.loop.nextFrame();
   }
 
   private applySize(): void {
@@ -189,8 +336,19 @@ export class VolumeMode {
     if (!isVariant(variant)) return Promise.reject(new Error(`unknown variant "${variant}" (e.g. 64-thesis, 32-u8-snappy)`));
     if (o.scheme !== undefined && o.scheme !== 'thesis' && o.scheme !== 'mip') return Promise.reject(new Error(`scheme must be thesis or mip, got "${String(o.scheme)}"`));
     if (o.importance !== undefined && !isImportanceMeasure(o.importance)) return Promise.reject(new Error(`unknown importance measure "${String(o.importance)}"`));
-    this.enter();
-    const r = this.ensureRenderer();
+    const ctx = this.d.molecule.overlayContext();
+    let r: VolumeRenderer;
+    try {
+      if (ctx) {
+        this.pendingScene = null;
+        r = this.rendererFor(ctx);
+      } else {
+        this.enter();
+        r = this.rendererFor(null);
+      }
+    } catch (e) {
+      return Promise.reject(e as Error);
+    }
     try {
       const s: Partial<VolumeRenderSettings> = {};
       if (o.mode !== undefined) s.mode = o.mode;
@@ -238,20 +396,25 @@ export class VolumeMode {
     if (this.shown !== req) {
       // The first brick of a new request: the new volume replaces the old image now.
       const meta: VolumeMetaDoc = req.meta.meta;
-      const sameVolume = this.shown?.volume === req.volume;
+      const sameVolume = this.fittedVolume === req.volume;
       try {
         const layout = { dims: meta.dims, brickSize: meta.brickSize, levels: meta.levels.map((l) => ({ dims: l.dims, bricks: l.bricks })) };
-        r.setVolume({ layout, scheme: req.scheme, placement: { spacing: meta.spacing, origin: meta.origin }, occupancyCell: req.meta.occupancyCell });
+        const placement = { spacing: meta.spacing, origin: meta.origin, ...(meta.voxelToWorld ? { voxelToWorld: boxToWorldFromAffine(meta.voxelToWorld) } : {}) };
+        r.setVolume({ layout, scheme: req.scheme, placement, occupancyCell: req.meta.occupancyCell });
       } catch (e) {
         this.onError((e as Error).message);
         return;
       }
       this.shown = req;
       this.stats_ = { ...VolumeMode.emptyStats(), volume: req.volume, variant: req.variant, bricksTotal: req.meta.bricksTotal, dims: meta.dims, levels: meta.levels.length, loading: true, firstBrickMs: performance.now() - req.startedAt };
-      if (!sameVolume) {
-        const box = r.worldBounds()!;
+      const box = r.worldBounds()!;
+      if (this.inScene) {
+        this.d.molecule.setOverlay(this.visible ? this.overlay : null, this.visible ? box : null);
+        if (!sameVolume) this.d.molecule.fit();
+      } else if (!sameVolume) {
         this.camera.fit(box.min, box.max, this.cssSize[0] / this.cssSize[1]);
       }
+      this.fittedVolume = req.volume;
       this.firstPending = true;
       this.d.ok();
       writeVolumeToUrl(this.link());
@@ -301,11 +464,24 @@ export class VolumeMode {
   /** Render loop: draw the volume (null before any brick). */
   draw(sync: boolean): FrameInfo | null {
     const r = this.renderer;
-    if (!r || !this.active_) return null;
+    if (!r || !this.active_ || this.inScene) return null;
     const [w, h] = [r.canvas.width, r.canvas.height];
     const view = this.camera.viewState(w, h);
     const res = r.draw(view);
     if (sync || this.firstPending) r.readPixel(0, 0);
+    return this.afterDraw(res);
+  }
+
+  /** The overlay's draw in the molecule's frame: composite over it, rays stopped at its depth. */
+  private drawInScene(view: ViewState, depth: WebGLTexture): void {
+    const r = this.renderer;
+    if (!r || !this.inScene) return;
+    const res = r.draw(view, { clear: false, depth });
+    if (this.firstPending) r.readPixel(0, 0);
+    this.afterDraw(res);
+  }
+
+  private afterDraw(res: { frameMs: number; drawn: boolean }): FrameInfo {
     const frameMs = res.frameMs;
     this.stats_.frameMs = frameMs;
     if (this.firstPending && res.drawn && this.shown) {
@@ -323,7 +499,7 @@ export class VolumeMode {
 
   stats(): VolumeStats {
     const s = this.settings ?? this.renderer?.settings;
-    return { ...this.stats_, mode: s?.mode ?? 'tf', step: s?.step ?? 0.5, importance: this.importance, scheme: this.shown?.scheme ?? this.scheme };
+    return { ...this.stats_, mode: s?.mode ?? 'tf', step: s?.step ?? 0.5, importance: this.importance, scheme: this.shown?.scheme ?? this.scheme, combined: this.inScene, visible: this.visible };
   }
 
   /** Rendering settings; resolves once a frame with them is drawn. */
@@ -347,7 +523,8 @@ export class VolumeMode {
   }
 
   setPreset(p: TransferFunctionPreset): void {
-    this.ensureRenderer().setTransferFunction(transferFunctionPreset(p));
+    this.tf = transferFunctionPreset(p);
+    this.ensureRenderer().setTransferFunction(this.tf);
     this.preset = p;
     this.syncUi();
     this.d.loop.request();
@@ -358,6 +535,7 @@ export class VolumeMode {
     try {
       const tf = await transferFunctionFromFile(f);
       this.ensureRenderer().setTransferFunction(tf);
+      this.tf = tf;
       this.preset = null;
       if (this.settings?.mode === 'mip') await this.setRendering({ mode: 'tf' });
       this.syncUi();
@@ -370,19 +548,19 @@ export class VolumeMode {
 
   private view() {
     const s = this.settings ?? { mode: 'tf' as const, step: 0.5, shading: true, skipping: true, earlyTermination: true, jitter: true };
-    return { volume: this.active_ ? (this.request?.volume ?? this.shown?.volume ?? null) : null, mode: s.mode, preset: this.preset, step: s.step, importance: this.importance, scheme: this.request?.scheme ?? this.shown?.scheme ?? this.scheme, shading: s.shading, skipping: s.skipping, earlyTermination: s.earlyTermination };
+    return { volume: this.active_ || this.inScene ? (this.request?.volume ?? this.shown?.volume ?? null) : null, mode: s.mode, preset: this.preset, step: s.step, importance: this.importance, scheme: this.request?.scheme ?? this.shown?.scheme ?? this.scheme, shading: s.shading, skipping: s.skipping, earlyTermination: s.earlyTermination };
   }
 
   private link(): VolumeLink | null {
     const v = this.request ?? this.shown;
-    if (!v || !this.active_) return null;
+    if (!v || !(this.active_ || this.inScene)) return null;
     const s = this.settings!;
     return { volume: v.volume, mode: s.mode, step: s.step, importance: this.importance, scheme: v.scheme, variant: v.variant, tf: this.preset };
   }
 
   private syncUi(): void {
     this.controls.show(this.view());
-    if (this.active_) {
+    if (this.active_ || this.inScene) {
       this.controls.readoutStats(this.stats());
       writeVolumeToUrl(this.link());
     }

@@ -28,4 +28,8 @@ export interface VolumeStats {
   levels: number;
   loading: boolean;
   error: string | null;
+  /** The volume is drawn in the molecule's scene (rays stop at the atoms' depth). */
+  combined: boolean;
+  /** In a combined scene: false while hidden with setVolumeVisible(false). */
+  visible: boolean;
 }

@@ -39,6 +39,36 @@ export function voxelToWorldMatrix(spacing: ArrayLike<number>, origin: ArrayLike
   return m;
 }
 
+/**
+ * Column-major box → world matrix from a row-major 3 × 4 voxel-index → world affine (meta.json
+ * `voxelToWorld`: world = R · index + t, index at the voxel's centre). The ray marcher's box
+ * coordinate u ∈ [0, dims] has voxel i's centre at u = i + ½, so world = R · (u − ½) + t.
+ */
+export function boxToWorldFromAffine(a: ArrayLike<number>): Float32Array {
+  if (a.length !== 12 || !Array.from({ length: 12 }, (_, i) => a[i]!).every(Number.isFinite)) throw new Error('voxelToWorld must be 12 finite numbers (row-major 3 × 4)');
+  const m = new Float32Array(16);
+  for (let r = 0; r < 3; r++) {
+    for (let c = 0; c < 3; c++) m[4 * c + r] = a[4 * r + c]!;
+    m[12 + r] = a[4 * r + 3]! - 0.5 * (a[4 * r]! + a[4 * r + 1]! + a[4 * r + 2]!);
+  }
+  m[15] = 1;
+  return m;
+}
+
+/**
+ * Where a ray stops at opaque geometry (the same arithmetic as DEPTH_INPUT in volume.frag): the
+ * window depth `d` ∈ [0, 1] of pixel `frag` (window coordinates, pixel centre) unprojected with
+ * `clipToVoxel` (inverse of projection · view · boxToWorld) gives a box-space point; its distance
+ * along the ray (origin `ro`, unit direction `dir`, both box space) is returned. d = 1 (nothing
+ * drawn) gives Infinity.
+ */
+export function depthToRayDistance(d: number, frag: [number, number], viewport: [number, number], clipToVoxel: ArrayLike<number>, ro: ArrayLike<number>, dir: ArrayLike<number>): number {
+  if (!(d < 1)) return Infinity;
+  const ndc = [(frag[0] / viewport[0]) * 2 - 1, (frag[1] / viewport[1]) * 2 - 1, d * 2 - 1];
+  const hit = transformPoint(clipToVoxel, ndc);
+  return (hit[0] - ro[0]!) * dir[0]! + (hit[1] - ro[1]!) * dir[1]! + (hit[2] - ro[2]!) * dir[2]!;
+}
+
 export function transformPoint(m: ArrayLike<number>, p: ArrayLike<number>): [number, number, number] {
   const x = p[0]!, y = p[1]!, z = p[2]!;
   const w = m[3]! * x + m[7]! * y + m[11]! * z + m[15]!;

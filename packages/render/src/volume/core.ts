@@ -9,3 +9,4 @@ export { upsampleBrick } from './upsample.ts';
 export { OccupancyGrid, occupancyCellSize, rangeOpacityTable } from './occupancy.ts';
 export { BrickResidency, RESIDENCY_SCHEMES, type ResidencyScheme, type UploadPlan, type BoxData } from './residency.ts';
 export { TF_PRESETS, transferFunctionPreset, transferFunctionFromRow, isTransferFunctionPreset, type TransferFunctionPreset } from './transfer-function.ts';
+export { boxToWorldFromAffine, depthToRayDistance, mat4Invert, transformPoint, transformDirection } from './affine.ts';

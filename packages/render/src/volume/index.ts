@@ -1,4 +1,4 @@
 export * from './core.ts';
 export { VolumeRenderer, DEFAULT_VOLUME_SETTINGS, type VolumeMode, type VolumeRenderSettings, type VolumePlacement, type VolumeSetup, type VolumeDrawOptions, type VolumeDrawResult } from './volume-renderer.ts';
 export { VolumeTextures } from './volume-textures.ts';
-export { mat4Invert, voxelToWorldMatrix } from './affine.ts';
+export { voxelToWorldMatrix } from './affine.ts';
