@@ -1,13 +1,34 @@
 /**
  * Small volumes the e2e server serves from a temporary root: a smooth synthetic field (two
  * Gaussian blobs inside a thin shell, 48×40×36 u8, x fastest) and a corrupt raw file whose size
- * does not match the dims in its name (the server answers 422).
+ * does not match the dims in its name (the server answers 422). Plus a probe structure for the
+ * combined scene: two clusters of caesium atoms (r = 3.43 Å) on the line of sight through the
+ * blobs (the volume's box is [−0.5, 47.5] × [−0.5, 39.5] × [−0.5, 35.5] Å: spacing 1, origin 0),
+ * one in front of the box (z = 70), one behind it (z = −36).
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 
 export const SYNTHETIC_VOLUME = 'blobs_48x40x36_uint8.raw';
 export const CORRUPT_VOLUME = 'corrupt_32x32x32_uint8.raw';
+export const PROBE_STRUCTURE = 'blobs-probe.pdb';
+/** Centres of the probe's clusters (Å). */
+export const PROBE_FRONT: [number, number, number] = [14, 20, 70];
+export const PROBE_BEHIND: [number, number, number] = [34, 20, -36];
+
+/** PDB text: 3 × 3 caesium atoms 2.5 Å apart (in x and y) around each cluster centre. */
+export function probePdb(): string {
+  const lines: string[] = [];
+  let n = 0;
+  const f = (v: number) => v.toFixed(3).padStart(8);
+  for (const [chain, c] of [['A', PROBE_FRONT], ['B', PROBE_BEHIND]] as const)
+    for (let dy = -1; dy <= 1; dy++)
+      for (let dx = -1; dx <= 1; dx++) {
+        n++;
+        lines.push(`HETATM${String(n).padStart(5)} CS    CS ${chain}${String(n).padStart(4)}    ${f(c[0] + 2.5 * dx)}${f(c[1] + 2.5 * dy)}${f(c[2])}  1.00  0.00          CS`);
+      }
+  return `${lines.join('\n')}\nEND\n`;
+}
 
 export function syntheticBlobs(nx = 48, ny = 40, nz = 36): Uint8Array {
   const out = new Uint8Array(nx * ny * nz);
@@ -36,4 +57,5 @@ export function writeVolumeFixtures(dir: string): void {
   mkdirSync(dir, { recursive: true });
   writeFileSync(join(dir, SYNTHETIC_VOLUME), syntheticBlobs());
   writeFileSync(join(dir, CORRUPT_VOLUME), new Uint8Array(1000));
+  writeFileSync(join(dir, PROBE_STRUCTURE), probePdb());
 }

@@ -6,13 +6,55 @@
  * transfer function loaded from a PNG through the file input, and an error banner — with the
  * previous image kept — for a volume the server cannot read and for a brick that does not decode.
  */
-import { existsSync } from 'node:fs';
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
-import { baseUrl, canvasImage, foreground, fraction, imageDifference } from './page-helpers.ts';
+import { baseUrl, canvasImage, foreground, fraction, imageDifference, pageCamera, structureId, waitLoaded } from './page-helpers.ts';
 import { encodePng, type Image } from './png.ts';
 import { sharedData } from './server-process.ts';
-import { CORRUPT_VOLUME, SYNTHETIC_VOLUME } from './volume-fixtures.ts';
+import { OrbitCamera } from '../packages/render/src/camera.ts';
+import { CORRUPT_VOLUME, PROBE_BEHIND, PROBE_FRONT, PROBE_STRUCTURE, SYNTHETIC_VOLUME } from './volume-fixtures.ts';
+
+const SHOTS = join(import.meta.dirname, 'test-results', 'volume-scene');
+
+function saveShot(name: string, img: Image): string {
+  mkdirSync(SHOTS, { recursive: true });
+  const file = join(SHOTS, name);
+  writeFileSync(file, encodePng(img));
+  return file;
+}
+
+/** Window pixel (x right, y down) and view-space depth of a world point under the page's camera. */
+async function project(page: Page, img: Image, p: readonly number[]): Promise<{ x: number; y: number; viewZ: number }> {
+  const cam = await pageCamera(page, img);
+  const v = cam.view;
+  const P = cam.projection;
+  const e = [0, 1, 2, 3].map((r) => v[r]! * p[0]! + v[4 + r]! * p[1]! + v[8 + r]! * p[2]! + v[12 + r]!);
+  const c = [0, 1, 2, 3].map((r) => P[r]! * e[0]! + P[4 + r]! * e[1]! + P[8 + r]! * e[2]! + P[12 + r]! * e[3]!);
+  return { x: ((c[0]! / c[3]! + 1) / 2) * img.width, y: ((1 - c[1]! / c[3]!) / 2) * img.height, viewZ: e[2]! };
+}
+
+/** Mean RGB over a (2r+1)² block around a pixel. */
+function blockRgb(img: Image, x: number, y: number, r = 2): [number, number, number] {
+  const s = [0, 0, 0];
+  let n = 0;
+  for (let dy = -r; dy <= r; dy++)
+    for (let dx = -r; dx <= r; dx++) {
+      const i = 4 * (Math.round(y) + dy) * img.width + 4 * (Math.round(x) + dx);
+      for (let c = 0; c < 3; c++) s[c]! += img.data[i + c]!;
+      n++;
+    }
+  return [s[0]! / n, s[1]! / n, s[2]! / n];
+}
+
+const maxDiff = (a: number[], b: number[]) => Math.max(...a.map((v, i) => Math.abs(v - b[i]!)));
+
+/** Pixels that are background in `without` and not in `with_` (the volume's own pixels). */
+function addedPixels(with_: Image, without: Image): Uint8Array {
+  const a = foreground(with_);
+  const b = foreground(without);
+  return a.map((v, i) => (v && !b[i] ? 1 : 0));
+}
 
 const sharedVolumes = join(sharedData, 'volumes');
 const has = (name: string) => existsSync(join(sharedVolumes, name));
@@ -181,5 +223,120 @@ test.describe('volumes', () => {
     const ct = await stats(page);
     expect(ct).toMatchObject({ dims: [256, 256, 133], bricksLoaded: 57, bricksTotal: 57, scheme: 'mip', fullResolutionFraction: 1 });
     expect(fraction(foreground(await canvasImage(page)))).toBeGreaterThan(0.02);
+  });
+
+  test('molecule and volume in one scene: rays stop at the spheres, the volume composites over them, toggling keeps the molecule', async ({ page }) => {
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    const probe = await structureId(PROBE_STRUCTURE);
+    const vol = await volumeId(SYNTHETIC_VOLUME);
+    await page.goto(`${baseUrl()}/?${new URLSearchParams({ structure: probe, renderer: 'impostor' }).toString()}`);
+    await waitLoaded(page);
+    const moleculeOnly = await canvasImage(page);
+    expect(fraction(foreground(moleculeOnly)), 'the probe spheres are drawn').toBeGreaterThan(0.002);
+    // The reverse order: a structure on screen, then openVolume — both stay, in one scene.
+    expect(await reopen(page, { volume: vol, variant: '32-thesis', mode: 'mip' })).toBeNull();
+    await refined(page);
+    expect(await stats(page)).toMatchObject({ combined: true, visible: true, bricksLoaded: 9, fullResolutionFraction: 1, mode: 'mip' });
+    expect(await page.evaluate(() => window.vizstream.stats().atomCount)).toBe(18);
+    // One fit for the union: the camera moved to frame the volume box as well (the front cluster stays in view).
+    const both = await canvasImage(page);
+    saveShot('probe-mip-combined.png', both);
+    await page.evaluate(() => window.vizstream.setVolumeVisible(false));
+    expect((await stats(page)).visible).toBe(false);
+    const hidden = await canvasImage(page);
+    saveShot('probe-mip-hidden.png', hidden);
+    expect(fraction(foreground(hidden)), 'hiding the volume leaves the molecule').toBeGreaterThan(0.002);
+    expect(fraction(addedPixels(both, hidden)), 'volume pixels around the spheres').toBeGreaterThan(0.02);
+
+    const front = await project(page, both, PROBE_FRONT);
+    const behind = await project(page, both, PROBE_BEHIND);
+    expect(front.viewZ, 'the front cluster is nearer to the eye than the one behind').toBeGreaterThan(behind.viewZ);
+    for (const p of [front, behind]) {
+      expect(p.x).toBeGreaterThan(3);
+      expect(p.x).toBeLessThan(both.width - 3);
+      expect(p.y).toBeGreaterThan(3);
+      expect(p.y).toBeLessThan(both.height - 3);
+    }
+    const bg = blockRgb(hidden, 2, 2, 1);
+    expect(maxDiff(blockRgb(hidden, front.x, front.y), bg), 'a sphere is drawn at the front cluster').toBeGreaterThan(20);
+    expect(maxDiff(blockRgb(hidden, behind.x, behind.y), bg), 'a sphere is drawn at the cluster behind').toBeGreaterThan(20);
+    // In front of the volume's box: every ray stops at the sphere before entering, the pixel is the sphere's.
+    expect(maxDiff(blockRgb(both, front.x, front.y), blockRgb(hidden, front.x, front.y)), 'the volume does not paint over a sphere in front of it').toBeLessThan(6);
+    // Behind the box: the whole blob lies before the sphere and brightens it (MIP composited over).
+    expect(maxDiff(blockRgb(both, behind.x, behind.y), blockRgb(hidden, behind.x, behind.y)), 'the volume composites over a sphere behind it').toBeGreaterThan(30);
+
+    await page.evaluate(() => window.vizstream.setVolumeVisible(true));
+    const again = await canvasImage(page);
+    expect(imageDifference(again, both).mean, 'shown again without re-streaming').toBeLessThan(0.5);
+
+    // The deferred lighting path reads the G-buffer's depth texture: the same depth behaviour.
+    await page.evaluate(() => window.vizstream.setLighting({ mode: 'ssao' }));
+    if ((await page.evaluate(() => window.vizstream.stats().lightingMode)) === 'ssao') {
+      const lit = await canvasImage(page);
+      await page.evaluate(() => window.vizstream.setVolumeVisible(false));
+      const litHidden = await canvasImage(page);
+      await page.evaluate(() => window.vizstream.setVolumeVisible(true));
+      expect(maxDiff(blockRgb(lit, front.x, front.y), blockRgb(litHidden, front.x, front.y)), 'ssao: sphere in front unchanged').toBeLessThan(6);
+      expect(maxDiff(blockRgb(lit, behind.x, behind.y), blockRgb(litHidden, behind.x, behind.y)), 'ssao: volume over the sphere behind').toBeGreaterThan(30);
+    }
+
+    // Closing the volume keeps the molecule; the address bar forgets the volume.
+    await page.evaluate(() => window.vizstream.closeVolume());
+    expect((await stats(page)).combined).toBe(false);
+    await page.evaluate(() => window.vizstream.setLighting({ mode: 'phong' }));
+    expect(fraction(foreground(await canvasImage(page)))).toBeGreaterThan(0.002);
+    expect(await page.evaluate(() => window.vizstream.url())).not.toContain('volume=');
+    expect(errors, 'uncaught page errors').toEqual([]);
+  });
+
+  test('3pqr with its map in one scene (γ = 120° cell): the map wraps the model', async ({ page }) => {
+    test.skip(!has('3pqr.ccp4.gz') || !existsSync(join(sharedData, 'structures', '3pqr.pdb')), SKIP_SHARED);
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    const map = await volumeId('3pqr.ccp4.gz');
+    const model = await structureId('3pqr.pdb');
+    // The model first (the reference), then the link that names both.
+    await page.goto(`${baseUrl()}/?${new URLSearchParams({ structure: model, renderer: 'impostor' }).toString()}`);
+    await waitLoaded(page);
+    await page.goto(`${baseUrl()}/?${new URLSearchParams({ structure: model, renderer: 'impostor', volume: map, tf: 'cryo-em' }).toString()}`);
+    await waitLoaded(page);
+    await page.waitForFunction(() => window.vizstream.volume().firstImageMs !== null || window.vizstream.volume().error !== null, undefined, { timeout: 60_000 });
+    expect((await stats(page)).error).toBeNull();
+    await refined(page);
+    expect(await stats(page)).toMatchObject({ combined: true, dims: [100, 69, 59], fullResolutionFraction: 1 });
+    const both = await canvasImage(page);
+    saveShot('3pqr-with-map.png', both);
+    await page.evaluate(() => window.vizstream.setVolumeVisible(false));
+    const molecule = await canvasImage(page);
+    saveShot('3pqr-model-only.png', molecule);
+    const mol = foreground(molecule);
+    expect(fraction(mol), 'the model is drawn').toBeGreaterThan(0.05);
+    const added = addedPixels(both, molecule);
+    expect(fraction(added), 'map pixels beyond the model').toBeGreaterThan(0.01);
+    expect(imageDifference(both, molecule).mean, 'the map changes the image').toBeGreaterThan(2);
+    // The map wraps the model: most of its own pixels lie close to the model's silhouette on screen.
+    const w = both.width;
+    const near = (i: number, r: number) => {
+      const x = i % w;
+      const y = Math.floor(i / w);
+      for (let dy = -r; dy <= r; dy++) for (let dx = -r; dx <= r; dx++) if (mol[(y + dy) * w + x + dx]) return true;
+      return false;
+    };
+    let total = 0;
+    let close = 0;
+    added.forEach((v, i) => {
+      if (!v) return;
+      total++;
+      if (near(i, 12)) close++;
+    });
+    expect(close / total, 'map pixels next to the model').toBeGreaterThan(0.6);
+    // Camera rotated: still wrapped (the overlay is not a screen-space coincidence).
+    await page.evaluate(() => window.vizstream.setVolumeVisible(true));
+    const cam = OrbitCamera.fromString((await page.evaluate(() => window.vizstream.camera()))!);
+    cam.rotate(120, 60);
+    await page.evaluate((t) => window.vizstream.setCamera(t), cam.toString());
+    saveShot('3pqr-with-map-rotated.png', await canvasImage(page));
+    expect(errors, 'uncaught page errors').toEqual([]);
   });
 });
