@@ -32,6 +32,7 @@ const USAGE = `usage: vizstream <command>
                                               uniform-grid statistics
   serve --port P --data DIR [--data DIR2] [--host 127.0.0.1] [--web DIR]
         [--upload-dir DIR] [--cache-dir DIR] [--max-upload-mb N] [--max-expanded-atoms N]
+        [--raw-spacing NAME=SX,SY,SZ ...]     (voxel spacing of a raw volume, by file name or id)
                                               API + built web app (apps/web/dist)
   dev [--port 5173] [--host 127.0.0.1] [--data DIR ...]
                                               API + web app through Vite

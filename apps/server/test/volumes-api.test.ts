@@ -8,7 +8,7 @@ import { decodeBrick, ensureSnappy } from '@vizstream/codec';
 import { downsample, syntheticVolume, type Vec3, type VolumeData, type VolumeMeta } from '@vizstream/volume';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { createApp } from '../src/app.ts';
-import type { VolumeConfig } from '../src/volumes/volume-config.ts';
+import { parseRawSpacing, type VolumeConfig } from '../src/volumes/volume-config.ts';
 import { REPO } from './fixtures.ts';
 import { expectJsonError, json, tempDir } from './helpers.ts';
 
@@ -153,6 +153,28 @@ describe('listing and metadata', () => {
     const etag = (await fetch(url('syn_70x40x33_uint8.raw', '/32-thesis/meta.json'))).headers.get('etag')!;
     const nm = await fetch(url('syn_70x40x33_uint8.raw', '/32-thesis/meta.json'), { headers: { 'If-None-Match': etag } });
     expect(nm.status).toBe(304);
+  });
+
+  it('raw spacing from the config (by file name or id) reaches meta.json, with a new version; a sheared map carries voxelToWorld', async () => {
+    const plain = await meta('syn_70x40x33_uint8.raw');
+    expect(plain.meta.spacing).toEqual([1, 1, 1]);
+    expect(plain.meta.voxelToWorld).toEqual([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0]);
+    for (const key of ['syn_70x40x33_uint8.raw', 'sub/ct_8x8x8_int16.raw.gz']) {
+      const other = await start(root, { rawSpacing: { [key]: [1.40625, 1.40625, 2.5] } });
+      try {
+        const id = key;
+        const { meta: m } = await meta(id, '32-thesis', other);
+        expect(m.spacing).toEqual([1.40625, 1.40625, 2.5]);
+        expect(m.voxelToWorld).toEqual([1.40625, 0, 0, 0, 0, 1.40625, 0, 0, 0, 0, 2.5, 0]);
+        expect(m.levels[1]?.voxelSize ?? [2.8125, 2.8125, 5]).toEqual([2.8125, 2.8125, 5]);
+        if (id === 'syn_70x40x33_uint8.raw') expect(m.version).not.toBe(plain.meta.version);
+      } finally {
+        await other.close();
+      }
+    }
+    expect(() => parseRawSpacing(['x.raw=1,2'])).toThrow(/NAME=SX,SY,SZ/);
+    expect(() => parseRawSpacing(['x.raw=1,0,2'])).toThrow(/positive/);
+    expect(parseRawSpacing(['a=b.raw=1,2,3'])).toEqual({ 'a=b.raw': [1, 2, 3] });
   });
 
   it('importance.json: every brick once, the coarsest first, then by entropy', async () => {

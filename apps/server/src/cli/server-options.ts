@@ -5,6 +5,7 @@ import { DEFAULTS, pdbMirrorFromEnv, type AppConfig } from '../config.ts';
 import { LOCAL_CACHE } from '../paths.ts';
 import { UsageError, numberFlag, type FlagKind, type ParsedArgs } from './args.ts';
 import { CliError } from './load.ts';
+import { parseRawSpacing, type VolumeConfig } from '../volumes/volume-config.ts';
 
 export const SERVER_FLAGS: Record<string, FlagKind> = {
   port: 'string',
@@ -14,6 +15,7 @@ export const SERVER_FLAGS: Record<string, FlagKind> = {
   'cache-dir': 'string',
   'max-upload-mb': 'string',
   'max-expanded-atoms': 'string',
+  'raw-spacing': 'list',
 };
 
 export interface ListenOptions {
@@ -37,10 +39,18 @@ export function checkDataDirs(dirs: string[]): string[] {
   });
 }
 
-export function appConfig(args: ParsedArgs, dataRoots: string[]): AppConfig {
+export function appConfig(args: ParsedArgs, dataRoots: string[]): AppConfig & VolumeConfig {
   const maxUploadMb = numberFlag(args, 'max-upload-mb', DEFAULTS.maxUploadBytes / (1024 * 1024), { min: 0.001, max: 16384 });
   const maxExpandedAtoms = numberFlag(args, 'max-expanded-atoms', DEFAULTS.maxExpandedAtoms, { min: 1, max: 1e9, integer: true });
+  let rawSpacing: VolumeConfig['rawSpacing'];
+  try {
+    const list = args.lists.get('raw-spacing');
+    if (list && list.length > 0) rawSpacing = parseRawSpacing(list);
+  } catch (e) {
+    throw new UsageError((e as Error).message);
+  }
   return {
+    ...(rawSpacing ? { rawSpacing } : {}),
     dataRoots,
     uploadDir: path.resolve(args.strings.get('upload-dir') ?? path.join(LOCAL_CACHE, 'uploads')),
     cacheDir: path.resolve(args.strings.get('cache-dir') ?? LOCAL_CACHE),

@@ -65,6 +65,8 @@ export async function loadVolumeFile(file: string, opts: LoadOptions): Promise<L
   }
   const bytes = await readWhole(file, size);
   const hash = createHash('sha256').update(`vizstream-volume ${PACK_VERSION}\n`).update(bytes);
+  // Placement given from outside (raw spacing / origin) is part of what meta.json says: new version when it changes.
+  if (format === 'raw' && (opts.raw?.spacing || opts.raw?.origin)) hash.update(`\nplacement ${JSON.stringify([opts.raw.spacing ?? null, opts.raw.origin ?? null])}`);
   let detached: Uint8Array | undefined;
   if (format === 'nrrd' && !isGzip(bytes)) {
     const h = parseNrrdHeader(bytes, name, opts.maxVoxels);

@@ -8,6 +8,7 @@
  * A request whose client has gone away before its brick is encoded costs no encoding.
  */
 import { promises as fs } from 'node:fs';
+import path from 'node:path';
 import { brickRegion, encodeBrickRegion, variantName, VolumeError, type Variant } from '@vizstream/volume';
 import { ensureSnappy } from '@vizstream/codec';
 import { HttpError } from '../http-error.ts';
@@ -78,7 +79,9 @@ export class VolumeLibrary {
     this.stats.loads++;
     let b: BuiltVolume;
     try {
-      const loaded = await loadVolumeFile(h.file, { maxVoxels: this.config.maxVolumeVoxels, maxFileBytes: this.config.maxVolumeFileBytes, jailRoot: h.root });
+      const spacing = this.config.rawSpacing[h.id] ?? this.config.rawSpacing[path.basename(h.file)];
+      const raw = spacing ? { spacing } : undefined;
+      const loaded = await loadVolumeFile(h.file, { maxVoxels: this.config.maxVolumeVoxels, maxFileBytes: this.config.maxVolumeFileBytes, jailRoot: h.root, raw });
       b = new BuiltVolume(loaded);
     } catch (err) {
       if (err instanceof VolumeError) throw new HttpError(422, err.message);
