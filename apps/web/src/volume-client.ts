@@ -19,6 +19,8 @@ export interface VolumeFetchOptions {
   measure: ImportanceMeasure;
   maxInFlight?: number;
   holdAfter?: number | null;
+  /** Voxel precision of the plans (default 8). */
+  bits?: 8 | 16;
 }
 
 export class VolumeClient {
@@ -41,7 +43,7 @@ export class VolumeClient {
   /** Starts fetching a variant; returns the request number. */
   open(o: VolumeFetchOptions): number {
     const seq = ++this.seq;
-    this.send({ type: 'open', seq, base: o.base, scheme: o.scheme, measure: o.measure, maxInFlight: o.maxInFlight ?? 6, holdAfter: o.holdAfter ?? null });
+    this.send({ type: 'open', seq, base: o.base, scheme: o.scheme, measure: o.measure, maxInFlight: o.maxInFlight ?? 6, holdAfter: o.holdAfter ?? null, bits: o.bits ?? 8 });
     return seq;
   }
 

@@ -21,7 +21,7 @@ import { isImportanceMeasure, type ImportanceMeasure, type VolumeMetaDoc } from 
 import type { VolumeBrickReply, VolumeMetaReply } from './volume-protocol.ts';
 import type { VolumeStats } from './volume-stats.ts';
 import { transferFunctionFromFile } from './volume-tf-file.ts';
-import { DEFAULT_VARIANT, isVariant, readVolumeFromUrl, writeVolumeToUrl, type VolumeLink } from './volume-url.ts';
+import { DEFAULT_VARIANT, isVariant, readVolumeFromUrl, sixteenBitVariant, writeVolumeToUrl, type VolumeLink } from './volume-url.ts';
 
 type WorldBox = { min: [number, number, number]; max: [number, number, number] };
 
@@ -56,6 +56,12 @@ export interface OpenVolumeOptions {
   step?: number;
   /** Test hook: fetch only this many bricks until `releaseHold()` (the first image waits for them). */
   holdAfter?: number | null;
+  /**
+   * Voxel precision on the GPU: 16 keeps 16-bit sources (CT) at 16 bits (R16 / R32F / R16F, u16
+   * bricks normalized to the value range; a thesis/u8 variant becomes the u16 one of the same
+   * brick size); falls back to 8 where the GPU filters no 16-bit format. Default: as before (8).
+   */
+  bits?: 8 | 16;
 }
 
 export interface RenderingChange {
@@ -66,6 +72,8 @@ export interface RenderingChange {
   skipping?: boolean;
   earlyTermination?: boolean;
   jitter?: boolean;
+  /** Voxel precision (8 | 16): re-streams the volume on screen. */
+  bits?: 8 | 16;
 }
 
 interface Request {
@@ -73,6 +81,8 @@ interface Request {
   volume: string;
   variant: string;
   scheme: ResidencyScheme;
+  /** Precision of this request's plans (16 only where the GPU takes it). */
+  bits: 8 | 16;
   startedAt: number;
   meta: VolumeMetaReply | null;
   first: Deferred<void>;
@@ -100,8 +110,9 @@ export class VolumeMode {
   private importance: ImportanceMeasure = 'entropy';
   private preset: TransferFunctionPreset | null = 'grey';
   private settings: VolumeRenderSettings | null = null;
-  private stats_: Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible'> = VolumeMode.emptyStats();
+  private stats_: Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible' | 'bits' | 'voxelFormat'> = VolumeMode.emptyStats();
   private scheme: ResidencyScheme = 'thesis';
+  private bits: 8 | 16 = 8;
   private firstPending = false;
   private lastReadout = 0;
   private readonly observer: ResizeObserver;
@@ -136,7 +147,7 @@ export class VolumeMode {
     this.observer.observe(d.container);
   }
 
-  private static emptyStats(): Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible'> {
+  private static emptyStats(): Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible' | 'bits' | 'voxelFormat'> {
     return { volume: null, variant: null, bricksLoaded: 0, bricksTotal: 0, bytesReceived: 0, firstImageMs: null, firstBrickMs: null, refinementMs: null, fullResolutionFraction: 0, bricksRedundant: 0, frameMs: 0, dims: null, levels: 0, loading: false, error: null };
   }
 
@@ -336,6 +347,7 @@ export class VolumeMode {
     if (!isVariant(variant)) return Promise.reject(new Error(`unknown variant "${variant}" (e.g. 64-thesis, 32-u8-snappy)`));
     if (o.scheme !== undefined && o.scheme !== 'thesis' && o.scheme !== 'mip') return Promise.reject(new Error(`scheme must be thesis or mip, got "${String(o.scheme)}"`));
     if (o.importance !== undefined && !isImportanceMeasure(o.importance)) return Promise.reject(new Error(`unknown importance measure "${String(o.importance)}"`));
+    if (o.bits !== undefined && o.bits !== 8 && o.bits !== 16) return Promise.reject(new Error(`bits must be 8 or 16, got "${String(o.bits)}"`));
     const ctx = this.d.molecule.overlayContext();
     let r: VolumeRenderer;
     try {
@@ -360,10 +372,13 @@ export class VolumeMode {
     }
     if (o.scheme) this.scheme = o.scheme;
     if (o.importance) this.importance = o.importance;
+    if (o.bits) this.bits = o.bits;
+    const bits: 8 | 16 = this.bits === 16 && r.voxelFormatFor(16) !== 'r8' ? 16 : 8;
+    const fetched = bits === 16 ? sixteenBitVariant(variant) : variant;
     if (this.request && this.request !== this.shown) this.request.first.reject(new Error('superseded by another volume request'));
     const startedAt = performance.now();
-    const seq = this.client.open({ base: variantBase(o.volume, variant), scheme: this.scheme, measure: this.importance, holdAfter: o.holdAfter ?? null });
-    const req: Request = { seq, volume: o.volume, variant, scheme: this.scheme, startedAt, meta: null, first: new Deferred<void>(), done: new Deferred<void>(), received: 0 };
+    const seq = this.client.open({ base: variantBase(o.volume, fetched), scheme: this.scheme, measure: this.importance, holdAfter: o.holdAfter ?? null, bits });
+    const req: Request = { seq, volume: o.volume, variant: fetched, scheme: this.scheme, bits, startedAt, meta: null, first: new Deferred<void>(), done: new Deferred<void>(), received: 0 };
     req.first.promise.catch(() => undefined);
     req.done.promise.catch(() => undefined);
     this.request = req;
@@ -400,7 +415,7 @@ export class VolumeMode {
       try {
         const layout = { dims: meta.dims, brickSize: meta.brickSize, levels: meta.levels.map((l) => ({ dims: l.dims, bricks: l.bricks })) };
         const placement = { spacing: meta.spacing, origin: meta.origin, ...(meta.voxelToWorld ? { voxelToWorld: boxToWorldFromAffine(meta.voxelToWorld) } : {}) };
-        r.setVolume({ layout, scheme: req.scheme, placement, occupancyCell: req.meta.occupancyCell });
+        r.setVolume({ layout, scheme: req.scheme, placement, occupancyCell: req.meta.occupancyCell, bits: req.bits });
       } catch (e) {
         this.onError((e as Error).message);
         return;
@@ -499,7 +514,7 @@ export class VolumeMode {
 
   stats(): VolumeStats {
     const s = this.settings ?? this.renderer?.settings;
-    return { ...this.stats_, mode: s?.mode ?? 'tf', step: s?.step ?? 0.5, importance: this.importance, scheme: this.shown?.scheme ?? this.scheme, combined: this.inScene, visible: this.visible };
+    return { ...this.stats_, mode: s?.mode ?? 'tf', step: s?.step ?? 0.5, importance: this.importance, scheme: this.shown?.scheme ?? this.scheme, combined: this.inScene, visible: this.visible, bits: this.shown?.bits ?? this.bits, voxelFormat: this.renderer?.voxelFormat ?? null };
   }
 
   /** Rendering settings; resolves once a frame with them is drawn. */
@@ -510,6 +525,7 @@ export class VolumeMode {
       this.importance = c.importance;
       this.client.measure(c.importance);
     }
+    if (c.bits !== undefined && c.bits !== 8 && c.bits !== 16) return Promise.reject(new Error(`bits must be 8 or 16, got "${String(c.bits)}"`));
     const s: Partial<VolumeRenderSettings> = {};
     for (const k of ['mode', 'step', 'shading', 'skipping', 'earlyTermination', 'jitter'] as const) if (c[k] !== undefined) (s as Record<string, unknown>)[k] = c[k];
     try {
@@ -518,6 +534,12 @@ export class VolumeMode {
       return Promise.reject(e as Error);
     }
     this.settings = { ...r.settings };
+    const cur = this.request ?? this.shown;
+    if (c.bits !== undefined && c.bits !== this.bits) {
+      this.bits = c.bits;
+      // Other voxels on the GPU: stream the volume on screen again at the new precision.
+      if (cur) return this.open({ volume: cur.volume, variant: cur.variant, scheme: cur.scheme }).then(() => this.d.loop.nextFrame());
+    }
     this.syncUi();
     return this.d.loop.nextFrame();
   }
@@ -555,7 +577,7 @@ export class VolumeMode {
     const v = this.request ?? this.shown;
     if (!v || !(this.active_ || this.inScene)) return null;
     const s = this.settings!;
-    return { volume: v.volume, mode: s.mode, step: s.step, importance: this.importance, scheme: v.scheme, variant: v.variant, tf: this.preset };
+    return { volume: v.volume, mode: s.mode, step: s.step, importance: this.importance, scheme: v.scheme, variant: v.variant, tf: this.preset, bits: this.bits };
   }
 
   private syncUi(): void {
@@ -587,3 +609,4 @@ export class VolumeMode {
     if (box) this.camera.fit(box.min, box.max, this.cssSize[0] / this.cssSize[1]);
   }
 }
+

@@ -16,6 +16,8 @@ export interface VolumeOpenRequest {
   maxInFlight: number;
   /** Stop starting fetches after this many bricks (test hook; null = all). */
   holdAfter: number | null;
+  /** Voxel precision of the upload plans: 8 (u8) or 16 (u16 over the value range). */
+  bits: 8 | 16;
 }
 
 export type VolumeWorkerRequest =

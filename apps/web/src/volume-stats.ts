@@ -32,4 +32,7 @@ export interface VolumeStats {
   combined: boolean;
   /** In a combined scene: false while hidden with setVolumeVisible(false). */
   visible: boolean;
+  /** Voxel precision on the GPU (16 only where a 16-bit format filters) and the texture format. */
+  bits: 8 | 16;
+  voxelFormat: 'r8' | 'r16-norm' | 'r32f' | 'r16f' | null;
 }

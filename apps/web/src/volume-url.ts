@@ -1,7 +1,7 @@
 /**
  * The volume part of the address bar: `volume` (server id), `vmode` (mip|tf), `step` (voxels),
  * `importance` (entropy|variance|gradient), `scheme` (thesis|mip), `variant` (e.g. 64-thesis),
- * `tf` (preset). Other parameters are kept.
+ * `tf` (preset), `vbits` (16: 16-bit voxels on the GPU; absent = 8). Other parameters are kept.
  */
 import { replaceSearch } from './url-writer.ts';
 import { isTransferFunctionPreset, RESIDENCY_SCHEMES, type ResidencyScheme, type TransferFunctionPreset } from '@vizstream/render/volume-core';
@@ -15,10 +15,11 @@ export interface VolumeLink {
   scheme: ResidencyScheme;
   variant: string;
   tf: TransferFunctionPreset | null;
+  bits: 8 | 16;
 }
 
 export const DEFAULT_VARIANT = '64-thesis';
-const KEYS = ['volume', 'vmode', 'step', 'importance', 'scheme', 'variant', 'tf'] as const;
+const KEYS = ['volume', 'vmode', 'step', 'importance', 'scheme', 'variant', 'tf', 'vbits'] as const;
 const VARIANT_RE = /^(32|64|128)-(thesis|u8|u16|native)(-snappy)?$/;
 
 export function isVariant(s: unknown): s is string {
@@ -42,6 +43,7 @@ export function readVolumeFromUrl(search: string = location.search): VolumeLink 
     scheme: (RESIDENCY_SCHEMES as readonly string[]).includes(scheme ?? '') ? (scheme as ResidencyScheme) : 'thesis',
     variant: isVariant(variant) ? variant : DEFAULT_VARIANT,
     tf: isTransferFunctionPreset(tf) ? tf : null,
+    bits: q.get('vbits') === '16' ? 16 : 8,
   };
 }
 
@@ -56,8 +58,14 @@ export function writeVolumeToUrl(link: VolumeLink | null): void {
     q.set('scheme', link.scheme);
     q.set('variant', link.variant);
     if (link.tf) q.set('tf', link.tf);
+    if (link.bits === 16) q.set('vbits', '16');
   }
   const s = q.toString();
   const search = s ? `?${s}` : '';
   replaceSearch(search);
+}
+
+/** The u16 variant of the same brick size for a thesis / u8 one (16-bit voxels need 16-bit bricks); others unchanged. */
+export function sixteenBitVariant(variant: string): string {
+  return variant.replace(/^(\d+)-(thesis|u8)(-snappy)?$/, '$1-u16$3');
 }

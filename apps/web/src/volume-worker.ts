@@ -9,7 +9,7 @@
 /// <reference lib="webworker" />
 import { decodeBrickAsync } from '@vizstream/codec';
 import { BrickResidency, brickBox, occupancyCellSize, totalBricks, type UploadPlan, type VolumeLayout } from '@vizstream/render/volume-core';
-import { brickToU8 } from './volume-convert.ts';
+import { brickToU16, brickToU8 } from './volume-convert.ts';
 import { brickOrder, brickUrl, parseMeta, type BrickRef, type VolumeMetaDoc } from './volume-meta.ts';
 import type { VolumeOpenRequest, VolumeWorkerReply, VolumeWorkerRequest } from './volume-protocol.ts';
 
@@ -90,14 +90,14 @@ async function fetchBrick(s: Session, ref: BrickRef): Promise<void> {
   }
   const bytes = new Uint8Array(await res.arrayBuffer());
   const t1 = performance.now();
-  let data: Uint8Array;
+  let data: Uint8Array | Uint16Array;
   try {
     const b = await decodeBrickAsync(bytes);
     if (b.level !== ref.level || b.brick.some((v, a) => v !== ref.brick[a])) throw new Error(`it says it is brick ${b.level}/${b.brick.join('_')}`);
     const box = brickBox(s.layout, ref.level, ref.brick)!;
     if (b.format === 2 && b.dims.some((d, a) => d !== box.size[a])) throw new Error(`it is ${b.dims.join('x')} voxels, the layout says ${box.size.join('x')}`);
     if (b.data.length !== box.size[0] * box.size[1] * box.size[2]) throw new Error(`it has ${b.data.length} voxels, the layout says ${box.size.join('x')}`);
-    data = brickToU8(b, s.meta);
+    data = s.req.bits === 16 ? brickToU16(b, s.meta) : brickToU8(b, s.meta);
   } catch (e) {
     throw new Error(`${label} does not decode: ${(e as Error).message}`);
   }

@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { OrbitCamera } from '../src/camera.ts';
 import { mat4Multiply } from '../src/math/mat4.ts';
-import { boxToWorldFromAffine, depthToRayDistance, mat4Invert, transformPoint } from '../src/volume/core.ts';
+import { BrickResidency, boxToWorldFromAffine, chooseVoxelFormat, depthToRayDistance, makeLayout, mat4Invert, transformPoint, u16ToUnitFloat, upsampleBrick } from '../src/volume/core.ts';
 
 const HEX: number[] = [0.9585318, -0.4792659, 0, -73.32768, 0, 0.8301129, 0, -35.69485, 0, 0, 0.9155209, 11.90177];
 
@@ -64,4 +64,29 @@ describe('depthToRayDistance', () => {
       expect(depthToRayDistance(1, [1, 1], [w, h], clipToVoxel, [0, 0, 0], [0, 0, 1])).toBe(Infinity);
     });
   }
+});
+
+describe('16-bit voxels', () => {
+  it('chooseVoxelFormat: norm16, else filterable R32F, else R16F, else 8 bits', () => {
+    const all = { norm16: true, floatLinear: true, halfFloat: true };
+    expect(chooseVoxelFormat(8, all)).toBe('r8');
+    expect(chooseVoxelFormat(16, all)).toBe('r16-norm');
+    expect(chooseVoxelFormat(16, { ...all, norm16: false })).toBe('r32f');
+    expect(chooseVoxelFormat(16, { norm16: false, floatLinear: false, halfFloat: true })).toBe('r16f');
+    expect(chooseVoxelFormat(16, { norm16: false, floatLinear: false, halfFloat: false })).toBe('r8');
+    expect(Array.from(u16ToUnitFloat(Uint16Array.from([0, 32768, 65535])))).toEqual([0, 32768 / 65535, 1].map((v) => Math.fround(v)));
+  });
+
+  it('residency plans carry u16 voxels; occupancy keeps the covering u8 range', () => {
+    const layout = makeLayout([8, 8, 8], 8);
+    const res = new BrickResidency(layout, 'thesis', 4);
+    const data = new Uint16Array(512);
+    for (let i = 0; i < 512; i++) data[i] = i < 256 ? 1000 : 40000;
+    const plan = res.ingest(0, [0, 0, 0], data);
+    expect(plan.full[0]!.data).toBeInstanceOf(Uint16Array);
+    expect(Array.from(plan.full[0]!.data)).toEqual(Array.from(data));
+    // z < 4 is 1000 (u8 3.89 → [3, 4]), z ≥ 4 is 40000 (155.6 → [155, 156]); the 1-voxel margin joins them.
+    expect(res.occupancy.rawRange([0, 0, 0])).toEqual([3, 156]);
+    expect(upsampleBrick(Uint16Array.from([7, 9]), { min: [0, 0, 0], size: [2, 1, 1] }, 1, { min: [0, 0, 0], size: [4, 1, 1] })).toEqual(Uint16Array.from([7, 7, 9, 9]));
+  });
 });

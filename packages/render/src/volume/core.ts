@@ -5,7 +5,8 @@
  */
 export { makeLayout, brickBox, boxVoxels, totalBricks, halfDims, type VolumeLayout, type Box, type Vec3i } from './layout.ts';
 export { LevelMap, NOT_RESIDENT, type Claim } from './level-map.ts';
-export { upsampleBrick } from './upsample.ts';
+export { upsampleBrick, type VoxelArray } from './upsample.ts';
+export { chooseVoxelFormat, u16ToUnitFloat, type VoxelPrecision, type VoxelFormatName, type VoxelCaps } from './voxel-format.ts';
 export { OccupancyGrid, occupancyCellSize, rangeOpacityTable } from './occupancy.ts';
 export { BrickResidency, RESIDENCY_SCHEMES, type ResidencyScheme, type UploadPlan, type BoxData } from './residency.ts';
 export { TF_PRESETS, transferFunctionPreset, transferFunctionFromRow, isTransferFunctionPreset, type TransferFunctionPreset } from './transfer-function.ts';

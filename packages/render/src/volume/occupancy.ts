@@ -42,8 +42,10 @@ export class OccupancyGrid {
    * A level-`level` brick (voxels `data` covering `brick`, level units) now provides the level-0
    * region `region` (level-0 voxels, a union of whole brick cells). Updates the raw ranges of the
    * occupancy cells inside it and returns the box of cells whose texture value may have changed.
+   * 16-bit voxels (0 … 65535) are kept as the u8 range that covers them: ⌊min/257⌋ … ⌈max/257⌉.
    */
-  update(data: Uint8Array, brick: Box, level: number, region: Box): Box {
+  update(data: Uint8Array | Uint16Array, brick: Box, level: number, region: Box): Box {
+    const wide = data instanceof Uint16Array;
     const C = this.cellSize;
     const [gx, gy] = this.cells;
     const [bx, by] = brick.size;
@@ -62,7 +64,7 @@ export class OccupancyGrid {
             lo[a] = Math.max(v0 - 1, brick.min[a]!) - brick.min[a]!;
             hi[a] = Math.min(v1 + 1, brick.min[a]! + brick.size[a]! - 1) - brick.min[a]!;
           }
-          let mn = 255;
+          let mn = 65535;
           let mx = 0;
           for (let z = lo[2]!; z <= hi[2]!; z++)
             for (let y = lo[1]!; y <= hi[1]!; y++) {
@@ -74,8 +76,8 @@ export class OccupancyGrid {
               }
             }
           const i = 2 * (cx + gx * (cy + gy * cz));
-          this.raw[i] = mn;
-          this.raw[i + 1] = mx;
+          this.raw[i] = wide ? Math.floor(mn / 257) : Math.min(mn, 255);
+          this.raw[i + 1] = wide ? Math.ceil(mx / 257) : mx;
         }
     // Texture values of the neighbours change too.
     const min = c0.map((v) => Math.max(0, v - 1)) as Vec3i;

@@ -13,14 +13,14 @@
 import { brickBox, type Box, type Vec3i, type VolumeLayout } from './layout.ts';
 import { LevelMap } from './level-map.ts';
 import { OccupancyGrid } from './occupancy.ts';
-import { upsampleBrick } from './upsample.ts';
+import { upsampleBrick, type VoxelArray } from './upsample.ts';
 
 export type ResidencyScheme = 'thesis' | 'mip';
 export const RESIDENCY_SCHEMES: readonly ResidencyScheme[] = ['thesis', 'mip'];
 
-export interface BoxData {
+export interface BoxData<T extends VoxelArray = Uint8Array> {
   box: Box;
-  data: Uint8Array;
+  data: T;
 }
 
 export interface UploadPlan {
@@ -29,10 +29,10 @@ export interface UploadPlan {
   /** Level-0 brick cells the brick covers / provides (0: finer data is already everywhere). */
   covered: number;
   claimed: number;
-  /** 'thesis': level-0 boxes of upsampled voxels (u8, x fastest). */
-  full: BoxData[];
+  /** 'thesis': level-0 boxes of upsampled voxels (u8, or u16 on the 16-bit path; x fastest). */
+  full: BoxData<VoxelArray>[];
   /** 'mip': the brick's voxels for mip level `level` (box in level voxels); null when it provides nothing. */
-  mip: BoxData | null;
+  mip: BoxData<VoxelArray> | null;
   /** Indirection texture update: finest resident level per cell (cell units); null when unchanged. */
   residency: BoxData | null;
   /** Occupancy texture update (RG8 per cell, occupancy-cell units); null when unchanged. */
@@ -69,7 +69,8 @@ export class BrickResidency {
     return { min, size };
   }
 
-  ingest(level: number, brick: readonly number[], data: Uint8Array): UploadPlan {
+  /** `data`: u8 voxels, or u16 voxels (0 … 65535 over the value range) for 16-bit textures. */
+  ingest(level: number, brick: readonly number[], data: VoxelArray): UploadPlan {
     const box = brickBox(this.layout, level, brick);
     if (!box) throw new Error(`brick ${brick.join('_')} of level ${level} is outside the layout`);
     if (data.length !== box.size[0] * box.size[1] * box.size[2]) throw new Error(`brick ${level}/${brick.join('_')}: ${data.length} voxels, expected ${box.size.join('x')}`);

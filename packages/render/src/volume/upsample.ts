@@ -5,11 +5,14 @@
  */
 import type { Box } from './layout.ts';
 
+/** Voxels as the textures take them: u8 (8-bit path) or u16 normalized to the value range (16-bit path). */
+export type VoxelArray = Uint8Array | Uint16Array;
+
 /**
  * The level-0 voxels of `target` (a box inside the brick's footprint, level-0 units) filled from
  * a level-`level` brick whose voxels `data` (x fastest) cover `brick` (level units). Out: x fastest.
  */
-export function upsampleBrick(data: Uint8Array, brick: Box, level: number, target: Box, out = new Uint8Array(target.size[0] * target.size[1] * target.size[2])): Uint8Array {
+export function upsampleBrick<T extends VoxelArray>(data: T, brick: Box, level: number, target: Box, out: T = new (data.constructor as new (n: number) => T)(target.size[0] * target.size[1] * target.size[2])): T {
   const [bx, by, bz] = brick.size;
   if (data.length !== bx * by * bz) throw new Error(`brick data has ${data.length} voxels, its box ${bx}x${by}x${bz}`);
   const idx = (a: number): Int32Array => {
@@ -32,7 +35,7 @@ export function upsampleBrick(data: Uint8Array, brick: Box, level: number, targe
     for (let z = 0; z < tz; z++)
       for (let y = 0; y < ty; y++) {
         const row = ix[0]! + bx * (iy[y]! + by * iz[z]!);
-        out.set(data.subarray(row, row + tx), k);
+        out.set(data.subarray(row, row + tx) as ArrayLike<number>, k);
         k += tx;
       }
     return out;

@@ -22,6 +22,7 @@ import { occupancyCellSize, rangeOpacityTable } from './occupancy.ts';
 import type { ResidencyScheme, UploadPlan } from './residency.ts';
 import { transferFunctionPreset } from './transfer-function.ts';
 import { UNIT, VolumeTextures } from './volume-textures.ts';
+import { chooseVoxelFormat, voxelCaps, type VoxelFormatName, type VoxelPrecision } from './voxel-format.ts';
 
 const WHO = 'volume renderer';
 
@@ -55,6 +56,8 @@ export interface VolumeSetup {
   placement: VolumePlacement;
   /** Occupancy cell edge (level-0 voxels); default occupancyCellSize(layout). Must match the residency's. */
   occupancyCell?: number;
+  /** Voxel precision of the uploads (default 8): 16 takes u16 voxels (see `voxelFormatFor`). */
+  bits?: VoxelPrecision;
 }
 
 export interface VolumeDrawOptions {
@@ -147,7 +150,11 @@ export class VolumeRenderer {
   setVolume(setup: VolumeSetup): void {
     const cell = setup.occupancyCell ?? occupancyCellSize(setup.layout);
     const cells = setup.layout.dims.map((d) => Math.ceil(d / cell)) as Vec3i;
-    const next = new VolumeTextures(this.gl, setup.layout, setup.scheme, cells);
+    const next = new VolumeTextures(this.gl, setup.layout, setup.scheme, cells, this.voxelFormatFor(setup.bits ?? 8));
+    if ((setup.bits ?? 8) !== next.voxel.bits) {
+      next.dispose();
+      throw new Error(`this GPU has no filterable 16-bit volume texture: open the volume with bits 8`);
+    }
     this.textures?.dispose();
     this.textures = next;
     this.setup = setup;
@@ -156,6 +163,16 @@ export class VolumeRenderer {
     const p = setup.placement;
     this.voxelToWorld = p.voxelToWorld ? Float32Array.from(p.voxelToWorld) : voxelToWorldMatrix(p.spacing, p.origin);
     this.worldToVoxel = mat4Invert(this.voxelToWorld);
+  }
+
+  /** The texture format a precision gets on this GPU (16 falls back to 'r8' when nothing 16-bit filters). */
+  voxelFormatFor(bits: VoxelPrecision): VoxelFormatName {
+    return chooseVoxelFormat(bits, voxelCaps(this.gl));
+  }
+
+  /** Format of the current volume's voxel texture. */
+  get voxelFormat(): VoxelFormatName | null {
+    return this.textures?.voxel.name ?? null;
   }
 
   get hasVolume(): boolean {

@@ -1,6 +1,8 @@
 /**
- * GPU storage of a streamed volume, for both residency schemes. All 3D data is u8 voxels, x
- * fastest (UNPACK_ALIGNMENT 1), immutable storage (texStorage3D), zero-initialized by WebGL.
+ * GPU storage of a streamed volume, for both residency schemes. 3D data is x fastest
+ * (UNPACK_ALIGNMENT 1), immutable storage (texStorage3D), zero-initialized by WebGL. uVolume
+ * holds u8 voxels in R8, or — on the 16-bit path (voxel-format.ts) — u16 voxels in R16 / R32F /
+ * R16F; the formats below say R8 for the 8-bit path.
  *
  *  thesis  uVolume      R8, dims = level-0 dims, 1 level, LINEAR; coarse bricks arrive upsampled.
  *  mip     uVolume      R8, base = level-0 dims rounded up to a multiple of 2^L (L = coarsest
@@ -15,6 +17,8 @@
 import type { Box, Vec3i, VolumeLayout } from './layout.ts';
 import { NOT_RESIDENT } from './level-map.ts';
 import type { ResidencyScheme } from './residency.ts';
+import type { VoxelArray } from './upsample.ts';
+import { u16ToUnitFloat, voxelFormat, type VoxelFormat, type VoxelFormatName } from './voxel-format.ts';
 
 export const UNIT = { volume: 0, transfer: 1, residency: 2, occupancy: 3, rangeOpacity: 4, depth: 5 } as const;
 
@@ -27,13 +31,16 @@ export class VolumeTextures {
   readonly mipLevels: number;
   /** Bytes of GPU memory allocated for the 3D textures. */
   readonly bytes: number;
+  readonly voxel: VoxelFormat;
 
   constructor(
     private readonly gl: WebGL2RenderingContext,
     readonly layout: VolumeLayout,
     readonly scheme: ResidencyScheme,
     readonly occupancyCells: Vec3i,
+    format: VoxelFormatName = 'r8',
   ) {
+    this.voxel = voxelFormat(gl, format);
     const max = gl.getParameter(gl.MAX_3D_TEXTURE_SIZE) as number;
     const L = layout.levels.length - 1;
     const f = 2 ** L;
@@ -44,12 +51,12 @@ export class VolumeTextures {
     this.volume = gl.createTexture()!;
     gl.activeTexture(gl.TEXTURE0 + UNIT.volume);
     gl.bindTexture(gl.TEXTURE_3D, this.volume);
-    gl.texStorage3D(gl.TEXTURE_3D, this.mipLevels, gl.R8, ...this.base);
+    gl.texStorage3D(gl.TEXTURE_3D, this.mipLevels, this.voxel.internal, ...this.base);
     gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MIN_FILTER, scheme === 'mip' ? gl.LINEAR_MIPMAP_NEAREST : gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
     for (const w of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R]) gl.texParameteri(gl.TEXTURE_3D, w, gl.CLAMP_TO_EDGE);
     let bytes = 0;
-    for (let l = 0; l < this.mipLevels; l++) bytes += Math.max(1, this.base[0] >> l) * Math.max(1, this.base[1] >> l) * Math.max(1, this.base[2] >> l);
+    for (let l = 0; l < this.mipLevels; l++) bytes += this.voxel.bytes * Math.max(1, this.base[0] >> l) * Math.max(1, this.base[1] >> l) * Math.max(1, this.base[2] >> l);
     if (scheme === 'mip') {
       const cells = layout.levels[0]!.bricks;
       const tex = gl.createTexture()!;
@@ -88,16 +95,27 @@ export class VolumeTextures {
     gl.texSubImage3D(gl.TEXTURE_3D, level, ...box.min, ...box.size, format, gl.UNSIGNED_BYTE, data);
   }
 
+  private voxels(level: number, box: Box, data: VoxelArray): void {
+    const v = this.voxel;
+    const wide = data instanceof Uint16Array;
+    if (wide !== (v.bits === 16)) throw new Error(`volume texture is ${v.name}: it takes ${v.bits === 16 ? 'u16' : 'u8'} voxels, got ${wide ? 'u16' : 'u8'}`);
+    const gl = this.gl;
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    gl.activeTexture(gl.TEXTURE0 + UNIT.volume);
+    gl.bindTexture(gl.TEXTURE_3D, this.volume);
+    gl.texSubImage3D(gl.TEXTURE_3D, level, ...box.min, ...box.size, v.format, v.type, v.float ? u16ToUnitFloat(data as Uint16Array) : data);
+  }
+
   /** Thesis scheme: level-0 voxels (already upsampled). */
-  uploadFull(box: Box, data: Uint8Array): void {
+  uploadFull(box: Box, data: VoxelArray): void {
     if (this.scheme !== 'thesis') throw new Error('uploadFull: the mip scheme takes bricks per level');
-    this.sub(this.volume, UNIT.volume, 0, box, this.gl.RED, data);
+    this.voxels(0, box, data);
   }
 
   /** Mip scheme: a brick's voxels into mip level `level` (box in level voxels). */
-  uploadLevel(level: number, box: Box, data: Uint8Array): void {
+  uploadLevel(level: number, box: Box, data: VoxelArray): void {
     if (this.scheme !== 'mip') throw new Error('uploadLevel: the thesis scheme takes upsampled level-0 boxes');
-    this.sub(this.volume, UNIT.volume, level, box, this.gl.RED, data);
+    this.voxels(level, box, data);
   }
 
   uploadResidency(box: Box, data: Uint8Array): void {
