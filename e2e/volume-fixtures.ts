@@ -12,6 +12,21 @@ import { join } from 'node:path';
 export const SYNTHETIC_VOLUME = 'blobs_48x40x36_uint8.raw';
 export const CORRUPT_VOLUME = 'corrupt_32x32x32_uint8.raw';
 export const PROBE_STRUCTURE = 'blobs-probe.pdb';
+/**
+ * A 12-bit uint16 volume (32³, value range 0 … 4095 from two corner voxels) whose halves differ by
+ * less than one 8-bit step: x < 16 holds 990, x ≥ 16 holds 1002 (both 62 of 255 at 8 bits,
+ * 15843 and 16035 of 65535 at 16 bits).
+ */
+export const STEPS16_VOLUME = 'steps16_32x32x32_uint16.raw';
+
+export function steps16(): Uint16Array {
+  const n = 32;
+  const out = new Uint16Array(n * n * n);
+  for (let z = 0; z < n; z++) for (let y = 0; y < n; y++) for (let x = 0; x < n; x++) out[x + n * (y + n * z)] = x < 16 ? 990 : 1002;
+  out[0] = 0;
+  out[out.length - 1] = 4095;
+  return out;
+}
 /** Centres of the probe's clusters (Å). */
 export const PROBE_FRONT: [number, number, number] = [14, 20, 70];
 export const PROBE_BEHIND: [number, number, number] = [34, 20, -36];
@@ -58,4 +73,6 @@ export function writeVolumeFixtures(dir: string): void {
   writeFileSync(join(dir, SYNTHETIC_VOLUME), syntheticBlobs());
   writeFileSync(join(dir, CORRUPT_VOLUME), new Uint8Array(1000));
   writeFileSync(join(dir, PROBE_STRUCTURE), probePdb());
+  const s16 = steps16();
+  writeFileSync(join(dir, STEPS16_VOLUME), new Uint8Array(s16.buffer, s16.byteOffset, s16.byteLength));
 }

@@ -13,7 +13,7 @@ import { baseUrl, canvasImage, foreground, fraction, imageDifference, pageCamera
 import { encodePng, type Image } from './png.ts';
 import { sharedData } from './server-process.ts';
 import { OrbitCamera } from '../packages/render/src/camera.ts';
-import { CORRUPT_VOLUME, PROBE_BEHIND, PROBE_FRONT, PROBE_STRUCTURE, SYNTHETIC_VOLUME } from './volume-fixtures.ts';
+import { CORRUPT_VOLUME, PROBE_BEHIND, PROBE_FRONT, PROBE_STRUCTURE, STEPS16_VOLUME, SYNTHETIC_VOLUME } from './volume-fixtures.ts';
 
 const SHOTS = join(import.meta.dirname, 'test-results', 'volume-scene');
 
@@ -338,5 +338,47 @@ test.describe('volumes', () => {
     await page.evaluate((t) => window.vizstream.setCamera(t), cam.toString());
     saveShot('3pqr-with-map-rotated.png', await canvasImage(page));
     expect(errors, 'uncaught page errors').toEqual([]);
+  });
+
+  test('16-bit voxels on the GPU: a step smaller than one 8-bit level shows at vbits=16, not at 8', async ({ page }) => {
+    const id = await volumeId(STEPS16_VOLUME);
+    // A transfer function that is black up to entry 61 and white from 62 on (opaque), transparent below 50.
+    const row: Image = { width: 256, height: 1, data: new Uint8Array(1024) };
+    for (let i = 0; i < 256; i++) row.data.set(i < 50 ? [0, 0, 0, 0] : i <= 61 ? [0, 0, 0, 255] : [255, 255, 255, 255], 4 * i);
+    const halves = async (bits: 8 | 16) => {
+      await openLink(page, { volume: id, variant: '32-thesis', vmode: 'tf', ...(bits === 16 ? { vbits: '16' } : {}) });
+      await page.getByTestId('tf-file').setInputFiles({ name: 'step.png', mimeType: 'image/png', buffer: encodePng(row) });
+      await page.evaluate(() => window.vizstream.setRendering({ shading: false, jitter: false }));
+      await expect.poll(async () => fraction(foreground(await canvasImage(page))), { timeout: 10_000 }).toBeGreaterThan(0.05);
+      const img = await canvasImage(page);
+      saveShot(`steps16-${bits}bit.png`, img);
+      const fg = foreground(img);
+      let x0 = img.width;
+      let x1 = 0;
+      let y0 = img.height;
+      let y1 = 0;
+      fg.forEach((v, i) => {
+        if (!v) return;
+        const x = i % img.width;
+        const y = Math.floor(i / img.width);
+        x0 = Math.min(x0, x);
+        x1 = Math.max(x1, x);
+        y0 = Math.min(y0, y);
+        y1 = Math.max(y1, y);
+      });
+      const yc = (y0 + y1) / 2;
+      const left = blockRgb(img, x0 + 0.25 * (x1 - x0), yc, 3);
+      const right = blockRgb(img, x0 + 0.75 * (x1 - x0), yc, 3);
+      return { st: await stats(page), left: left[0], right: right[0] };
+    };
+    const eight = await halves(8);
+    expect(eight.st).toMatchObject({ bits: 8, voxelFormat: 'r8', variant: '32-thesis', fullResolutionFraction: 1 });
+    expect(Math.abs(eight.left - eight.right), '8 bits: both halves land on entry 62').toBeLessThan(10);
+    const sixteen = await halves(16);
+    expect(sixteen.st).toMatchObject({ bits: 16, variant: '32-u16', fullResolutionFraction: 1 });
+    expect(['r16-norm', 'r32f', 'r16f']).toContain(sixteen.st.voxelFormat);
+    console.log(`16-bit path: ${String(sixteen.st.voxelFormat)}; halves 8-bit ${eight.left.toFixed(0)}/${eight.right.toFixed(0)}, 16-bit ${sixteen.left.toFixed(0)}/${sixteen.right.toFixed(0)}`);
+    expect(page.url()).toContain('vbits=16');
+    expect(sixteen.right - sixteen.left, '16 bits: the lower half sits between entries 61 and 62').toBeGreaterThan(40);
   });
 });
