@@ -281,6 +281,12 @@ test.describe('volumes', () => {
       expect(maxDiff(blockRgb(lit, behind.x, behind.y), blockRgb(litHidden, behind.x, behind.y)), 'ssao: volume over the sphere behind').toBeGreaterThan(30);
     }
 
+    // A volume the server cannot read: a clear error, and the combined scene on screen stays.
+    const beforeBad = await canvasImage(page);
+    expect(await reopen(page, { volume: await volumeId(CORRUPT_VOLUME) })).toMatch(/size mismatch/);
+    expect(await stats(page)).toMatchObject({ combined: true, volume: vol });
+    expect(imageDifference(await canvasImage(page), beforeBad).mean, 'the previous scene stays').toBeLessThan(0.5);
+
     // Closing the volume keeps the molecule; the address bar forgets the volume.
     await page.evaluate(() => window.vizstream.closeVolume());
     expect((await stats(page)).combined).toBe(false);
@@ -380,5 +386,23 @@ test.describe('volumes', () => {
     console.log(`16-bit path: ${String(sixteen.st.voxelFormat)}; halves 8-bit ${eight.left.toFixed(0)}/${eight.right.toFixed(0)}, 16-bit ${sixteen.left.toFixed(0)}/${sixteen.right.toFixed(0)}`);
     expect(page.url()).toContain('vbits=16');
     expect(sixteen.right - sixteen.left, '16 bits: the lower half sits between entries 61 and 62').toBeGreaterThan(40);
+  });
+
+  test('a volume on its own, then a structure: both stay, in one scene', async ({ page }) => {
+    const vol = await volumeId(SYNTHETIC_VOLUME);
+    await openLink(page, { volume: vol, variant: '32-thesis', vmode: 'mip' });
+    expect((await stats(page)).combined).toBe(false);
+    const probe = await structureId(PROBE_STRUCTURE);
+    await page.evaluate((id) => window.vizstream.load({ structure: id }), probe);
+    await page.waitForFunction(() => window.vizstream.volume().combined && window.vizstream.volume().firstImageMs !== null, undefined, { timeout: 30_000 });
+    await refined(page);
+    expect(await stats(page)).toMatchObject({ combined: true, volume: vol, bricksLoaded: 9 });
+    expect(await page.evaluate(() => window.vizstream.stats().atomCount)).toBe(18);
+    const both = await canvasImage(page);
+    await page.evaluate(() => window.vizstream.setVolumeVisible(false));
+    const hidden = await canvasImage(page);
+    expect(fraction(foreground(hidden)), 'the molecule').toBeGreaterThan(0.002);
+    expect(fraction(addedPixels(both, hidden)), 'and the volume around it').toBeGreaterThan(0.02);
+    expect(await page.evaluate(() => window.vizstream.url())).toContain(`volume=${encodeURIComponent(vol)}`);
   });
 });
