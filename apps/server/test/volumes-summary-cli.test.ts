@@ -65,6 +65,18 @@ describe('vizstream volume', () => {
     expect(j).toMatchObject({ dims: [4, 3, 2], dtype: 'uint8', spacing: [0.5, 0.5, 2], min: 0, max: 230, mean: 115 });
   });
 
+  it.skipIf(!existsSync(path.join(SHARED, '3pqr.ccp4.gz')))('3pqr.ccp4.gz: the γ = 120° cell adds voxelToWorld (sheared), spacing/origin unchanged', () => {
+    const j = JSON.parse(run(['volume', path.join(SHARED, '3pqr.ccp4.gz'), '--json']).stdout);
+    expect(j).toMatchObject({ format: 'mrc', dims: [100, 69, 59] });
+    const a = 241.55 / 252;
+    const m = j.voxelToWorld as number[];
+    expect(m).toHaveLength(12);
+    // x column (a / MX, 0, 0); y column (b cos120° / MY, b sin120° / MY, 0); z column (0, 0, c / MZ).
+    [a, -a / 2, 0, 0, (a * Math.sqrt(3)) / 2, 0, 0, 0].forEach((v, i) => expect(m[[0, 1, 2, 4, 5, 6, 8, 9][i]!]).toBeCloseTo(v, 4));
+    expect(m[10]).toBeCloseTo(109.8625 / 120, 4);
+    expect(j.spacing[0]).toBeCloseTo(a, 5);
+  });
+
   it.skipIf(!HAS_BETAGAL)('betaGal.mrc: MRC mode 2, 100³, 3.54 Å', () => {
     const j = JSON.parse(run(['volume', path.join(SHARED, 'betaGal.mrc'), '--json']).stdout);
     expect(j).toMatchObject({ format: 'mrc', dims: [100, 100, 100], dtype: 'float32', spacing: [3.54, 3.54, 3.54] });

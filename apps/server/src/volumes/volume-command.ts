@@ -2,10 +2,11 @@
  * `vizstream volume FILE [--dims XxYxZ --type T --endian E --spacing SX,SY,SZ] [--json]`: what a
  * volume file holds after reading —
  *
- *   { format, dims: [x,y,z], dtype, spacing: [x,y,z], origin: [x,y,z], min, max, mean, voxelToWorld }
+ *   { format, dims: [x,y,z], dtype, spacing: [x,y,z], origin: [x,y,z], min, max, mean[, voxelToWorld] }
  *
- * voxelToWorld: row-major 3 × 4, world = R · (i, j, k) + t for voxel index (i, j, k) — the sheared
- * cell of a non-orthogonal crystallographic map, otherwise origin + index · spacing.
+ * voxelToWorld (only for a non-orthogonal crystallographic cell, e.g. 3pqr's γ = 120°): row-major
+ * 3 × 4, world = R · (i, j, k) + t for voxel index (i, j, k), the map's sheared placement;
+ * spacing / origin then give the axis-aligned approximation.
  * dims are x fastest as stored after reading (MRC: columns, rows, sections mapped to x, y, z by
  * MAPC/MAPR/MAPS); min/max/mean over the finite samples.
  */
@@ -53,10 +54,10 @@ export async function volumeCommand(argv: readonly string[], write: (s: string) 
   const file = exactlyOnePositional(args, 'a volume FILE', 'volume');
   const vol = await read(file, args);
   const st = sampleStats(vol.data);
-  const out = { format: vol.format, dims: vol.dims, dtype: vol.dtype, spacing: vol.spacing.map(sig), origin: vol.origin.map(sig), min: sig(st.min), max: sig(st.max), mean: sig(st.mean), voxelToWorld: volumeAffine(vol).map(sig) };
+  const out = { format: vol.format, dims: vol.dims, dtype: vol.dtype, spacing: vol.spacing.map(sig), origin: vol.origin.map(sig), min: sig(st.min), max: sig(st.max), mean: sig(st.mean), ...(vol.voxelToWorld ? { voxelToWorld: volumeAffine(vol).map(sig) } : {}) };
   if (args.booleans.has('json')) {
     write(JSON.stringify(out) + '\n');
     return;
   }
-  write(`${file}: ${out.format}, ${out.dims.join('x')} ${out.dtype}, spacing ${out.spacing.join(' x ')}, origin (${out.origin.join(', ')})${vol.voxelToWorld ? `\n  non-orthogonal cell: voxelToWorld [${out.voxelToWorld.join(', ')}]` : ''}\n  values min ${out.min}, max ${out.max}, mean ${out.mean}\n`);
+  write(`${file}: ${out.format}, ${out.dims.join('x')} ${out.dtype}, spacing ${out.spacing.join(' x ')}, origin (${out.origin.join(', ')})${out.voxelToWorld ? `\n  non-orthogonal cell: voxelToWorld [${out.voxelToWorld.join(', ')}]` : ''}\n  values min ${out.min}, max ${out.max}, mean ${out.mean}\n`);
 }
