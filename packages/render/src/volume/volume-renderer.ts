@@ -6,9 +6,8 @@
  * It draws into its own canvas, or — given `gl` — into a context it shares with other renderers:
  * `draw(view, { clear: false, depth })` then composites over what is already in the framebuffer
  * and stops each ray at the depth of opaque geometry drawn first (a DEPTH_COMPONENT texture of
- * the viewport's size). The molecule renderers draw into the default framebuffer of their own
- * contexts, so a combined scene needs them to render into a framebuffer with a depth texture in
- * this renderer's context; that wiring is not part of the Viewer yet (see README).
+ * the viewport's size). A combined molecule + volume scene builds it on `Viewer.overlayContext`
+ * and draws it as the Viewer's SceneOverlay (lighting/lit-frame.ts hands it the depth texture).
  */
 import volumeVert from '../../../../shaders/volume.vert?raw';
 import volumeFrag from '../../../../shaders/volume.frag?raw';
