@@ -399,10 +399,18 @@ test.describe('volumes', () => {
     expect(await stats(page)).toMatchObject({ combined: true, volume: vol, bricksLoaded: 9 });
     expect(await page.evaluate(() => window.vizstream.stats().atomCount)).toBe(18);
     const both = await canvasImage(page);
-    await page.evaluate(() => window.vizstream.setVolumeVisible(false));
+    // The panel's checkbox hides the volume of the combined scene.
+    const show = page.getByTestId('volume-visible-check');
+    await expect(show).toBeEnabled();
+    await expect(show).toBeChecked();
+    await show.uncheck();
+    await expect.poll(async () => (await stats(page)).visible).toBe(false);
     const hidden = await canvasImage(page);
     expect(fraction(foreground(hidden)), 'the molecule').toBeGreaterThan(0.002);
     expect(fraction(addedPixels(both, hidden)), 'and the volume around it').toBeGreaterThan(0.02);
+    await show.check();
+    await expect.poll(async () => (await stats(page)).visible).toBe(true);
+    expect(imageDifference(await canvasImage(page), both).mean).toBeLessThan(0.5);
     expect(await page.evaluate(() => window.vizstream.url())).toContain(`volume=${encodeURIComponent(vol)}`);
   });
 });

@@ -18,6 +18,9 @@ export interface VolumeHandlers {
   importance(m: ImportanceMeasure): void;
   scheme(s: ResidencyScheme): void;
   flags(f: { shading: boolean; skipping: boolean; earlyTermination: boolean }): void;
+  /** Show / hide the volume of a combined molecule + volume scene. */
+  visible(v: boolean): void;
+  bits(b: 8 | 16): void;
 }
 
 export interface VolumeControlsView {
@@ -30,6 +33,10 @@ export interface VolumeControlsView {
   shading: boolean;
   skipping: boolean;
   earlyTermination: boolean;
+  /** The volume is in the molecule's scene (the show checkbox applies). */
+  combined: boolean;
+  visible: boolean;
+  bits: 8 | 16;
 }
 
 export class VolumeControls {
@@ -44,6 +51,8 @@ export class VolumeControls {
   private readonly skipping = byId<HTMLInputElement>('skipping-check');
   private readonly ert = byId<HTMLInputElement>('ert-check');
   private readonly readout = byId('volume-readout');
+  private readonly visibleCheck = byId<HTMLInputElement>('volume-visible-check');
+  private readonly bits16 = byId<HTMLInputElement>('bits16-check');
 
   constructor(h: VolumeHandlers) {
     this.preset.replaceChildren(...TF_PRESETS.map((p) => new Option(p, p)));
@@ -63,6 +72,8 @@ export class VolumeControls {
     this.schemeSel.addEventListener('change', () => h.scheme(this.schemeSel.value as ResidencyScheme));
     const flags = () => h.flags({ shading: this.shading.checked, skipping: this.skipping.checked, earlyTermination: this.ert.checked });
     for (const c of [this.shading, this.skipping, this.ert]) c.addEventListener('change', flags);
+    this.visibleCheck.addEventListener('change', () => h.visible(this.visibleCheck.checked));
+    this.bits16.addEventListener('change', () => h.bits(this.bits16.checked ? 16 : 8));
     this.setEntries([]);
   }
 
@@ -86,6 +97,9 @@ export class VolumeControls {
     this.skipping.checked = v.skipping;
     this.ert.checked = v.earlyTermination;
     this.preset.disabled = v.mode === 'mip';
+    this.visibleCheck.disabled = !v.combined;
+    this.visibleCheck.checked = v.visible;
+    this.bits16.checked = v.bits === 16;
   }
 
   readoutStats(s: VolumeStats | null): void {

@@ -140,6 +140,8 @@ export class VolumeMode {
         else this.scheme = scheme;
       },
       flags: (f) => void this.setRendering(f).catch(() => undefined),
+      visible: (v) => void this.setVisible(v).catch(() => undefined),
+      bits: (bits) => void this.setRendering({ bits }).catch(() => undefined),
     });
     this.observer = new ResizeObserver(() => {
       if (this.active_) this.applySize();
@@ -241,6 +243,7 @@ export class VolumeMode {
       this.request = null;
       this.dropRenderer();
       this.fittedVolume = null;
+      this.visible = true;
       this.stats_ = VolumeMode.emptyStats();
       this.controls.show(this.view());
       this.controls.readoutStats(null);
@@ -326,6 +329,7 @@ export class VolumeMode {
     if (!this.inScene) return Promise.reject(new Error('no volume in the molecule scene (open a structure, then a volume)'));
     this.visible = visible;
     if (this.shown && this.renderer) this.d.molecule.setOverlay(visible ? this.overlay : null, visible ? this.renderer.worldBounds() : null);
+    this.syncUi();
     return this.d.loop.nextFrame();
   }
 
@@ -570,7 +574,7 @@ export class VolumeMode {
 
   private view() {
     const s = this.settings ?? { mode: 'tf' as const, step: 0.5, shading: true, skipping: true, earlyTermination: true, jitter: true };
-    return { volume: this.active_ || this.inScene ? (this.request?.volume ?? this.shown?.volume ?? null) : null, mode: s.mode, preset: this.preset, step: s.step, importance: this.importance, scheme: this.request?.scheme ?? this.shown?.scheme ?? this.scheme, shading: s.shading, skipping: s.skipping, earlyTermination: s.earlyTermination };
+    return { volume: this.active_ || this.inScene ? (this.request?.volume ?? this.shown?.volume ?? null) : null, mode: s.mode, preset: this.preset, step: s.step, importance: this.importance, scheme: this.request?.scheme ?? this.shown?.scheme ?? this.scheme, shading: s.shading, skipping: s.skipping, earlyTermination: s.earlyTermination, combined: this.inScene, visible: this.visible, bits: this.bits };
   }
 
   private link(): VolumeLink | null {
