@@ -19,6 +19,10 @@ uniform vec3 uViewDirVoxel; // orthographic: view direction in voxel space (norm
 uniform float uStep;        // sample spacing, level-0 voxels
 uniform highp sampler2D uTransfer; // 256 × 1 RGBA8
 uniform vec2 uViewport;
+#ifdef SHADING
+uniform mat3 uBoxToWorld3;  // linear part of box → world (sheared cells, anisotropic spacing)
+uniform mat3 uGradToWorld;  // its inverse transpose: voxel-space gradients → world normals
+#endif
 #ifdef DEPTH_INPUT
 uniform highp sampler2D uDepth;  // depth of opaque geometry, same size as the viewport
 uniform mat4 uClipToVoxel;
@@ -70,6 +74,9 @@ void main() {
   if (tFar <= tNear) discard;
 
   float t0 = tNear;
+#ifdef SHADING
+  vec3 dirWorld = normalize(uBoxToWorld3 * dir);
+#endif
 #ifdef JITTER
   t0 += uStep * hash12(gl_FragCoord.xy);
 #endif
@@ -116,8 +123,8 @@ void main() {
       vec3 g = gradientAt(p);
       float gl = length(g);
       if (gl > 1e-4) {
-        vec3 n = -g / gl;
-        float diffuse = abs(dot(n, -dir));
+        vec3 n = normalize(uGradToWorld * -g);
+        float diffuse = abs(dot(n, -dirWorld));
         rgb *= 0.3 + 0.7 * diffuse;
       }
 #endif

@@ -269,6 +269,10 @@ export class VolumeRenderer {
     const fl = Math.hypot(...fwd) || 1;
     gl.uniform3f(prog.u('uViewDirVoxel'), fwd[0] / fl, fwd[1] / fl, fwd[2] / fl);
     gl.uniform1f(prog.u('uStep'), s.step);
+    const b = this.voxelToWorld;
+    const w = this.worldToVoxel;
+    gl.uniformMatrix3fv(prog.u('uBoxToWorld3'), false, [b[0]!, b[1]!, b[2]!, b[4]!, b[5]!, b[6]!, b[8]!, b[9]!, b[10]!]);
+    gl.uniformMatrix3fv(prog.u('uGradToWorld'), false, [w[0]!, w[4]!, w[8]!, w[1]!, w[5]!, w[9]!, w[2]!, w[6]!, w[10]!]);
     gl.uniform2f(prog.u('uViewport'), view.width, view.height);
     gl.uniform3f(prog.u('uTexScale'), 1 / tex.base[0], 1 / tex.base[1], 1 / tex.base[2]);
     gl.uniform1f(prog.u('uBrickSize'), setup.layout.brickSize);
