@@ -7,7 +7,7 @@ import { existsSync, mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { hasSharedData, repoRoot, sharedData, startMirror, startServer } from './server-process.ts';
 import { MIRROR_CIF, MIRROR_ID } from './fixtures-inline.ts';
-import { writeVolumeFixtures } from './volume-fixtures.ts';
+import { LIDC_CT, LIDC_SPACING, writeVolumeFixtures } from './volume-fixtures.ts';
 
 export default async function globalSetup(): Promise<() => Promise<void>> {
   const mirrorDir = mkdtempSync(join(tmpdir(), 'vz-mirror-'));
@@ -23,7 +23,8 @@ export default async function globalSetup(): Promise<() => Promise<void>> {
   const volumeDir = mkdtempSync(join(tmpdir(), 'vz-volumes-'));
   writeVolumeFixtures(volumeDir);
   roots.push(volumeDir);
-  const server = await startServer(roots, { VIZSTREAM_PDB_MIRROR: mirror.url });
+  // The chest CT's voxel size (its raw file carries none): see ../shared/data/README.md.
+  const server = await startServer(roots, { VIZSTREAM_PDB_MIRROR: mirror.url }, 60_000, ['--raw-spacing', `${LIDC_CT}=${LIDC_SPACING.join(',')}`]);
   process.env.VIZSTREAM_E2E_URL = server.url;
   return async () => {
     await server.stop();

@@ -29,9 +29,10 @@ export function startMirror(dir: string): Promise<{ url: string; server: Server 
   }));
 }
 
-export function startServer(dataDirs: string[], env: Record<string, string> = {}, timeoutMs = 60_000): Promise<Running> {
+export function startServer(dataDirs: string[], env: Record<string, string> = {}, timeoutMs = 60_000, extraArgs: readonly string[] = []): Promise<Running> {
   const args = ['--import', 'tsx', join(repoRoot, 'apps/server/src/cli.ts'), 'serve', '--port', '0', '--host', '127.0.0.1'];
   for (const d of dataDirs) args.push('--data', d);
+  args.push(...extraArgs);
   const child: ChildProcess = spawn(process.execPath, args, { cwd: repoRoot, env: { ...process.env, ...env }, stdio: ['ignore', 'pipe', 'pipe'] });
   return new Promise((ok, fail) => {
     let out = '';

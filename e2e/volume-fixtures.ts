@@ -12,6 +12,9 @@ import { join } from 'node:path';
 export const SYNTHETIC_VOLUME = 'blobs_48x40x36_uint8.raw';
 export const CORRUPT_VOLUME = 'corrupt_32x32x32_uint8.raw';
 export const PROBE_STRUCTURE = 'blobs-probe.pdb';
+/** The shared chest CT and its voxel size in mm (../shared/data/README.md), given to the server with --raw-spacing. */
+export const LIDC_CT = 'lidc2_256x256x133_uint8.raw.gz';
+export const LIDC_SPACING: [number, number, number] = [1.40625, 1.40625, 2.5];
 /**
  * A 12-bit uint16 volume (32³, value range 0 … 4095 from two corner voxels) whose halves differ by
  * less than one 8-bit step: x < 16 holds 990, x ≥ 16 holds 1002 (both 62 of 255 at 8 bits,

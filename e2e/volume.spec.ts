@@ -13,7 +13,7 @@ import { baseUrl, canvasImage, foreground, fraction, imageDifference, pageCamera
 import { encodePng, type Image } from './png.ts';
 import { sharedData } from './server-process.ts';
 import { OrbitCamera } from '../packages/render/src/camera.ts';
-import { CORRUPT_VOLUME, PROBE_BEHIND, PROBE_FRONT, PROBE_STRUCTURE, STEPS16_VOLUME, SYNTHETIC_VOLUME } from './volume-fixtures.ts';
+import { CORRUPT_VOLUME, LIDC_CT, LIDC_SPACING, PROBE_BEHIND, PROBE_FRONT, PROBE_STRUCTURE, STEPS16_VOLUME, SYNTHETIC_VOLUME } from './volume-fixtures.ts';
 
 const SHOTS = join(import.meta.dirname, 'test-results', 'volume-scene');
 
@@ -218,11 +218,18 @@ test.describe('volumes', () => {
     expect(fraction(foreground(await canvasImage(page)))).toBeGreaterThan(0.02);
 
     await page.evaluate(() => window.vizstream.setTransferPreset('ct-bone'));
-    expect(await reopen(page, { volume: await volumeId('lidc2_256x256x133_uint8.raw.gz'), scheme: 'mip' })).toBeNull();
+    const lidc = await volumeId(LIDC_CT);
+    // The server was given the CT's spacing (--raw-spacing): meta.json places the voxels in mm.
+    const lidcMeta = (await (await fetch(`${baseUrl()}/api/volumes/${encodeURIComponent(lidc)}/64-thesis/meta.json`)).json()) as { spacing: number[]; voxelToWorld: number[] };
+    expect(lidcMeta.spacing).toEqual(LIDC_SPACING);
+    expect(lidcMeta.voxelToWorld).toEqual([LIDC_SPACING[0], 0, 0, 0, 0, LIDC_SPACING[1], 0, 0, 0, 0, LIDC_SPACING[2], 0]);
+    expect(await reopen(page, { volume: lidc, scheme: 'mip' })).toBeNull();
     await refined(page);
     const ct = await stats(page);
     expect(ct).toMatchObject({ dims: [256, 256, 133], bricksLoaded: 57, bricksTotal: 57, scheme: 'mip', fullResolutionFraction: 1 });
-    expect(fraction(foreground(await canvasImage(page)))).toBeGreaterThan(0.02);
+    const ctImg = await canvasImage(page);
+    saveShot('lidc-ct-spacing.png', ctImg);
+    expect(fraction(foreground(ctImg))).toBeGreaterThan(0.02);
   });
 
   test('molecule and volume in one scene: rays stop at the spheres, the volume composites over them, toggling keeps the molecule', async ({ page }) => {
