@@ -358,13 +358,13 @@ test.describe('volumes', () => {
     // A transfer function that is black up to entry 61 and white from 62 on (opaque), transparent below 50.
     const row: Image = { width: 256, height: 1, data: new Uint8Array(1024) };
     for (let i = 0; i < 256; i++) row.data.set(i < 50 ? [0, 0, 0, 0] : i <= 61 ? [0, 0, 0, 255] : [255, 255, 255, 255], 4 * i);
-    const halves = async (bits: 8 | 16) => {
-      await openLink(page, { volume: id, variant: '32-thesis', vmode: 'tf', ...(bits === 16 ? { vbits: '16' } : {}) });
+    const halves = async (bits: 8 | 16, scheme: 'thesis' | 'mip' = 'thesis') => {
+      await openLink(page, { volume: id, variant: '32-thesis', vmode: 'tf', scheme, ...(bits === 16 ? { vbits: '16' } : {}) });
       await page.getByTestId('tf-file').setInputFiles({ name: 'step.png', mimeType: 'image/png', buffer: encodePng(row) });
       await page.evaluate(() => window.vizstream.setRendering({ shading: false, jitter: false }));
       await expect.poll(async () => fraction(foreground(await canvasImage(page))), { timeout: 10_000 }).toBeGreaterThan(0.05);
       const img = await canvasImage(page);
-      saveShot(`steps16-${bits}bit.png`, img);
+      saveShot(`steps16-${bits}bit-${scheme}.png`, img);
       const fg = foreground(img);
       let x0 = img.width;
       let x1 = 0;
@@ -393,6 +393,10 @@ test.describe('volumes', () => {
     console.log(`16-bit path: ${String(sixteen.st.voxelFormat)}; halves 8-bit ${eight.left.toFixed(0)}/${eight.right.toFixed(0)}, 16-bit ${sixteen.left.toFixed(0)}/${sixteen.right.toFixed(0)}`);
     expect(page.url()).toContain('vbits=16');
     expect(sixteen.right - sixteen.left, '16 bits: the lower half sits between entries 61 and 62').toBeGreaterThan(40);
+    // The no-upsampling scheme (mip levels of the 16-bit texture) too.
+    const mip16 = await halves(16, 'mip');
+    expect(mip16.st).toMatchObject({ bits: 16, scheme: 'mip', variant: '32-u16', fullResolutionFraction: 1 });
+    expect(mip16.right - mip16.left, '16 bits, mip scheme').toBeGreaterThan(40);
   });
 
   test('a volume on its own, then a structure: both stay, in one scene', async ({ page }) => {
