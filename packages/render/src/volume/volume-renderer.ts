@@ -6,9 +6,8 @@
  * It draws into its own canvas, or — given `gl` — into a context it shares with other renderers:
  * `draw(view, { clear: false, depth })` then composites over what is already in the framebuffer
  * and stops each ray at the depth of opaque geometry drawn first (a DEPTH_COMPONENT texture of
- * the viewport's size). The molecule renderers draw into the default framebuffer of their own
- * contexts, so a combined scene needs them to render into a framebuffer with a depth texture in
- * this renderer's context; that wiring is not part of the Viewer yet (see README).
+ * the viewport's size). A combined molecule + volume scene builds it on `Viewer.overlayContext`
+ * and draws it as the Viewer's SceneOverlay (lighting/lit-frame.ts hands it the depth texture).
  */
 import volumeVert from '../../../../shaders/volume.vert?raw';
 import volumeFrag from '../../../../shaders/volume.frag?raw';
@@ -22,6 +21,7 @@ import { occupancyCellSize, rangeOpacityTable } from './occupancy.ts';
 import type { ResidencyScheme, UploadPlan } from './residency.ts';
 import { transferFunctionPreset } from './transfer-function.ts';
 import { UNIT, VolumeTextures } from './volume-textures.ts';
+import { chooseVoxelFormat, voxelCaps, type VoxelFormatName, type VoxelPrecision } from './voxel-format.ts';
 
 const WHO = 'volume renderer';
 
@@ -55,6 +55,8 @@ export interface VolumeSetup {
   placement: VolumePlacement;
   /** Occupancy cell edge (level-0 voxels); default occupancyCellSize(layout). Must match the residency's. */
   occupancyCell?: number;
+  /** Voxel precision of the uploads (default 8): 16 takes u16 voxels (see `voxelFormatFor`). */
+  bits?: VoxelPrecision;
 }
 
 export interface VolumeDrawOptions {
@@ -147,7 +149,11 @@ export class VolumeRenderer {
   setVolume(setup: VolumeSetup): void {
     const cell = setup.occupancyCell ?? occupancyCellSize(setup.layout);
     const cells = setup.layout.dims.map((d) => Math.ceil(d / cell)) as Vec3i;
-    const next = new VolumeTextures(this.gl, setup.layout, setup.scheme, cells);
+    const next = new VolumeTextures(this.gl, setup.layout, setup.scheme, cells, this.voxelFormatFor(setup.bits ?? 8));
+    if ((setup.bits ?? 8) !== next.voxel.bits) {
+      next.dispose();
+      throw new Error(`this GPU has no filterable 16-bit volume texture: open the volume with bits 8`);
+    }
     this.textures?.dispose();
     this.textures = next;
     this.setup = setup;
@@ -156,6 +162,16 @@ export class VolumeRenderer {
     const p = setup.placement;
     this.voxelToWorld = p.voxelToWorld ? Float32Array.from(p.voxelToWorld) : voxelToWorldMatrix(p.spacing, p.origin);
     this.worldToVoxel = mat4Invert(this.voxelToWorld);
+  }
+
+  /** The texture format a precision gets on this GPU (16 falls back to 'r8' when nothing 16-bit filters). */
+  voxelFormatFor(bits: VoxelPrecision): VoxelFormatName {
+    return chooseVoxelFormat(bits, voxelCaps(this.gl));
+  }
+
+  /** Format of the current volume's voxel texture. */
+  get voxelFormat(): VoxelFormatName | null {
+    return this.textures?.voxel.name ?? null;
   }
 
   get hasVolume(): boolean {
@@ -253,6 +269,10 @@ export class VolumeRenderer {
     const fl = Math.hypot(...fwd) || 1;
     gl.uniform3f(prog.u('uViewDirVoxel'), fwd[0] / fl, fwd[1] / fl, fwd[2] / fl);
     gl.uniform1f(prog.u('uStep'), s.step);
+    const b = this.voxelToWorld;
+    const w = this.worldToVoxel;
+    gl.uniformMatrix3fv(prog.u('uBoxToWorld3'), false, [b[0]!, b[1]!, b[2]!, b[4]!, b[5]!, b[6]!, b[8]!, b[9]!, b[10]!]);
+    gl.uniformMatrix3fv(prog.u('uGradToWorld'), false, [w[0]!, w[4]!, w[8]!, w[1]!, w[5]!, w[9]!, w[2]!, w[6]!, w[10]!]);
     gl.uniform2f(prog.u('uViewport'), view.width, view.height);
     gl.uniform3f(prog.u('uTexScale'), 1 / tex.base[0], 1 / tex.base[1], 1 / tex.base[2]);
     gl.uniform1f(prog.u('uBrickSize'), setup.layout.brickSize);
