@@ -13,12 +13,17 @@ export interface SpinResult { frames: number; ms: number; fps: number; frameMs: 
 
 export interface SpinOptions { minMs: number; minFrames: number; capMs: number; dps: number }
 
-function pinStyle(width: number, height: number): string {
-  return `<style id="bench-pin">
+/** The pin rules as CSS text (also injected by an init script where the document must not be rewritten). */
+export function pinCss(width: number, height: number): string {
+  return `
 #panel { display: none !important; }
 #stage > *:not(#viewport) { display: none !important; }
 #viewport { position: fixed !important; left: 0 !important; top: 0 !important; width: ${width}px !important; height: ${height}px !important; }
-</style>`;
+`;
+}
+
+function pinStyle(width: number, height: number): string {
+  return `<style id="bench-pin">${pinCss(width, height)}</style>`;
 }
 
 export async function openOurs(context: BrowserContext, base: string, params: Record<string, string>, width: number, height: number, capMs: number): Promise<{ page: Page; stats: VizstreamStats; errors: string[] }> {

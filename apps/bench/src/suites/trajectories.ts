@@ -1,0 +1,199 @@
+/**
+ * Trajectories: the thesis's Tables 5.2–5.4 over a size ladder (100 … 1.36 M atoms) of synthetic
+ * trajectories (fixtures/generate-trajectory.ts, cached in a temp dir), served by the real server
+ * (`vizstream serve --data DIR`, one fresh process per size, the size's directory as its only
+ * data root) and measured in Chromium:
+ *
+ * * bytes per frame, format 1 (thesis layout) and format 2 (raw u16, delta + zigzag-varint, the
+ *   same + Snappy), from a raw /ws/trajectory client in the page (no player, no decode);
+ * * transfer ms per frame (request → binary message in) on loopback and under CDP
+ *   `Network.emulateNetworkConditions` (gigabit LAN; Wi-Fi 72 Mbit/s, 20 ms RTT), which Chromium
+ *   applies to the page's WebSockets too;
+ * * playback fps in every-frame mode through `window.vizstream` (the player asks for frame k+1
+ *   once frame k's draw call is issued), and a blank-canvas check;
+ * * wire speed on the ~1 M-atom case through the `mode=wire-speed` contract, when the page has it;
+ * * format 2 bytes/atom/frame of the real MD files (adk DCD, md XTC) beside XTC's own.
+ */
+import { existsSync, statSync } from 'node:fs';
+import { join } from 'node:path';
+import { startServer, type Running } from '../../../../e2e/server-process.ts';
+import { guardedContext } from '../browser.ts';
+import type { BenchContext, BenchSuite, Section } from '../suite.ts';
+import { ensureLadderSize, LADDER, ladderSource, QUICK_LADDER, trajectoryCache, WIRE_SPEED_KEY, type LadderSize } from '../trajectory-ladder.ts';
+import { coveredShare, everyFrame, hasWireSpeed, NETWORKS, openTrajectoryPage, probe, setNetwork, wireSpeed, wsUrl, type TrajectoryPage } from '../trajectory-measure.ts';
+import { buildSection } from '../trajectory-report.ts';
+import { CONFIGS, DELTA_CONFIGS, isPlayback, summarizeProbe, type ConfigId, type ProbeSummary, type RealResult, type SizeResult } from '../trajectory-results.ts';
+
+interface Listed { id: string; topology: string; trajectory: string; atoms: number; frames: number; format: string }
+
+async function listing(base: string): Promise<Listed[]> {
+  const res = await fetch(`${base}/api/trajectories`);
+  if (res.status !== 200) throw new Error(`GET /api/trajectories: HTTP ${res.status}`);
+  return (await res.json()) as Listed[];
+}
+
+function budgets(ctx: BenchContext) {
+  const quick = ctx.config.mode === 'quick';
+  return {
+    loopFrames: quick ? 20 : 40, loopCapMs: quick ? 5_000 : 20_000,
+    netFrames: quick ? 6 : 10, netMinFrames: 3, netCapMs: quick ? 3_000 : 20_000,
+    play: { warmMs: 500, minMs: quick ? 2_000 : 5_000, minFrames: 5, capMs: quick ? 6_000 : 30_000 },
+    wire: { warmMs: 1_000, minMs: quick ? 3_000 : 5_000, capMs: quick ? 10_000 : 20_000 },
+    openCapMs: quick ? 60_000 : 240_000,
+  };
+}
+
+async function probeConfig(ctx: BenchContext, p: TrajectoryPage, base: string, id: string, atoms: number, c: ConfigId, frames: number, minFrames: number, capMs: number, tag: string): Promise<ProbeSummary> {
+  const cfg = CONFIGS[c];
+  const r = await probe(p, { url: wsUrl(base), trajectory: id, format: cfg.format, delta: cfg.delta, snappy: cfg.snappy, keyInterval: 10, frames, minFrames, capMs });
+  const s = summarizeProbe(r, atoms);
+  if (r.error) ctx.fail(`${tag} ${c}: ${r.error}`);
+  else if (s.frames === 0 || !Number.isFinite(s.bytesMean) || !Number.isFinite(s.msMedian)) ctx.fail(`${tag} ${c}: no frames received`);
+  if (r.opened && r.opened.atoms !== atoms) ctx.fail(`${tag} ${c}: the server opened ${r.opened.atoms} atoms, expected ${atoms}`);
+  return s;
+}
+
+async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: string; assembly: string }, wireKey: string): Promise<SizeResult | null> {
+  const b = budgets(ctx);
+  const gen = ensureLadderSize(size, source, ctx.log);
+  const tag = `trajectory ${size.key}`;
+  let server: Running | null = null;
+  const pages = await guardedContext(ctx.browser, ctx.config.width, ctx.config.height);
+  try {
+    server = await startServer([gen.dir]);
+    const base = server.url;
+    const entry = (await listing(base)).find((e) => e.trajectory.endsWith(`synthetic-${size.atoms}.dcd`));
+    if (!entry) throw new Error(`${tag}: the server does not list synthetic-${size.atoms}.dcd`);
+    if (entry.atoms !== size.atoms || entry.frames !== size.frames) ctx.fail(`${tag}: listed ${entry.atoms} atoms × ${entry.frames} frames, expected ${size.atoms} × ${size.frames}`);
+    const res: SizeResult = { key: size.key, atoms: size.atoms, frames: size.frames, dcdBytes: gen.dcdBytes, trajectoryId: entry.id, bytes: {}, best: null, transfer: {}, playback: {}, coverage: null, wireSpeed: null };
+    const p = await openTrajectoryPage(pages.context, base, { trajectory: entry.id, tformat: '2' }, ctx.config.width, ctx.config.height, b.openCapMs);
+    try {
+      const loopFrames = Math.min(size.frames, b.loopFrames);
+      for (const c of Object.keys(CONFIGS) as ConfigId[]) {
+        res.bytes[c] = await probeConfig(ctx, p, base, entry.id, size.atoms, c, loopFrames, Math.min(10, loopFrames), b.loopCapMs, tag);
+      }
+      res.best = DELTA_CONFIGS.reduce((x, y) => ((res.bytes[y]?.bytesMean ?? Infinity) < (res.bytes[x]?.bytesMean ?? Infinity) ? y : x));
+      res.transfer.loopback = { f1: res.bytes.f1!, f2raw: res.bytes.f2raw!, f2best: res.bytes[res.best]! };
+      for (const net of NETWORKS.filter((n) => n.id !== 'loopback')) {
+        await setNetwork(p, net);
+        try {
+          const t: SizeResult['transfer'][string] = {};
+          for (const [k, c] of [['f1', 'f1'], ['f2raw', 'f2raw'], ['f2best', res.best]] as const) {
+            t[k] = await probeConfig(ctx, p, base, entry.id, size.atoms, c, b.netFrames, b.netMinFrames, b.netCapMs, `${tag} ${net.id}`);
+          }
+          res.transfer[net.id] = t;
+        } finally {
+          await setNetwork(p, NETWORKS[0]!);
+        }
+      }
+      ctx.log(`${tag}: B/frame f1 ${res.bytes.f1!.bytesMean.toFixed(0)}, f2 raw ${res.bytes.f2raw!.bytesMean.toFixed(0)}, ${res.best} ${res.bytes[res.best]!.bytesMean.toFixed(0)}; wifi f2best ${res.transfer.wifi?.f2best?.msMedian.toFixed(1)} ms/frame`);
+      for (const [k, c] of [['f1', 'f1'], ['f2raw', 'f2raw'], ['f2best', res.best]] as const) {
+        const cfg = CONFIGS[c];
+        try {
+          const r = await everyFrame(p, { trajectory: entry.id, format: cfg.format, delta: cfg.delta, snappy: cfg.snappy, ...b.play });
+          if (!Number.isFinite(r.fps) || r.frames === 0) ctx.fail(`${tag} playback ${c}: no frames drawn`);
+          if (r.framesSkipped !== 0) ctx.fail(`${tag} playback ${c}: ${r.framesSkipped} frames skipped in every-frame mode`);
+          res.playback[k] = r;
+          ctx.log(`${tag} playback ${c}: ${r.fps.toFixed(1)} fps over ${r.frames} frames (${r.msPerFrame.toFixed(1)} ms request→draw, longest task ${r.longestTaskMs.toFixed(0)} ms)`);
+        } catch (e) {
+          res.playback[k] = { error: (e as Error).message };
+          ctx.fail(`${tag} playback ${c}: ${(e as Error).message}`);
+        }
+      }
+      res.coverage = await coveredShare(p, ctx.config.width, ctx.config.height);
+      if (res.coverage < 0.002) ctx.fail(`${tag}: blank canvas after playback (${(res.coverage * 100).toFixed(2)} % covered)`);
+      const last = await p.page.evaluate(() => window.vizstream.lastError());
+      if (last !== null) ctx.fail(`${tag}: page error: ${last}`);
+      if (p.errors.length) ctx.fail(`${tag}: uncaught page errors: ${p.errors.join('; ')}`);
+    } finally {
+      await p.page.close();
+    }
+    if (size.key === wireKey) res.wireSpeed = await measureWireSpeed(ctx, pages.context, base, entry, tag);
+    return res;
+  } finally {
+    await pages.context.close();
+    await server?.stop();
+  }
+}
+
+async function measureWireSpeed(ctx: BenchContext, context: Parameters<typeof openTrajectoryPage>[0], base: string, entry: Listed, tag: string): Promise<SizeResult['wireSpeed']> {
+  const b = budgets(ctx);
+  const p = await openTrajectoryPage(context, base, { trajectory: entry.id, top: entry.topology, mode: 'wire-speed', tformat: '2' }, ctx.config.width, ctx.config.height, b.openCapMs);
+  try {
+    if (!(await hasWireSpeed(p))) {
+      const why = 'the page has no window.vizstream.setMode()/trajectory() (the mode=wire-speed contract is on another branch): not measured';
+      ctx.log(`${tag} wire speed: skipped, ${why}`);
+      return { skipped: why };
+    }
+    const r = await wireSpeed(p, b.wire);
+    if ('skipped' in r) return r;
+    if (!Number.isFinite(r.receivedFps) || r.received === 0 || r.decoded === 0) ctx.fail(`${tag} wire speed: no frames received/decoded`);
+    ctx.log(`${tag} wire speed: ${r.receivedFps.toFixed(1)} received, ${r.decodedFps.toFixed(1)} decoded, ${r.drawnFps.toFixed(1)} drawn frames/s; longest task ${r.longestTaskMs.toFixed(0)} ms`);
+    return r;
+  } finally {
+    await p.page.close();
+  }
+}
+
+/** Format 2 over the real MD files (every frame, loopback). */
+async function measureReal(ctx: BenchContext): Promise<RealResult[] | string> {
+  const dir = join(ctx.repoRoot, '..', 'shared', 'data', 'trajectories');
+  if (!existsSync(join(dir, 'adk_dims.dcd')) && !existsSync(join(dir, 'md.xtc'))) return `${dir} is absent: adk/md not measured`;
+  const server = await startServer([dir]);
+  const pages = await guardedContext(ctx.browser, ctx.config.width, ctx.config.height);
+  try {
+    const list = await listing(server.url);
+    const out: RealResult[] = [];
+    const first = list.find((e) => /adk_dims\.dcd$|md\.xtc$/.test(e.trajectory));
+    if (!first) return 'neither adk_dims.dcd nor md.xtc is listed by the server';
+    const p = await openTrajectoryPage(pages.context, server.url, { trajectory: first.id, tformat: '2' }, ctx.config.width, ctx.config.height, 60_000);
+    try {
+      for (const name of ['adk_dims.dcd', 'md.xtc']) {
+        const e = list.find((x) => x.trajectory.endsWith(name));
+        if (!e) continue;
+        const r: RealResult = { name, atoms: e.atoms, frames: e.frames, fileBytes: statSync(join(dir, name)).size, format: e.format, bytes: {} };
+        for (const c of ['f2raw', 'f2delta', 'f2deltaSnappy'] as ConfigId[]) r.bytes[c] = await probeConfig(ctx, p, server.url, e.id, e.atoms, c, e.frames, e.frames, 30_000, name);
+        out.push(r);
+      }
+    } finally {
+      await p.page.close();
+    }
+    return out;
+  } finally {
+    await pages.context.close();
+    await server.stop();
+  }
+}
+
+const suite: BenchSuite = {
+  id: 'trajectories',
+  title: 'Trajectories',
+  order: 50,
+  async run(ctx): Promise<Section> {
+    const quick = ctx.config.mode === 'quick';
+    const sizes = LADDER.filter((s) => !quick || QUICK_LADDER.includes(s.key));
+    const wireKey = quick ? sizes[sizes.length - 1]!.key : WIRE_SPEED_KEY;
+    const source = ladderSource(ctx.repoRoot);
+    ctx.log(`trajectories: ${sizes.map((s) => s.key).join(', ')} atoms from ${source.label}; cache ${trajectoryCache}`);
+    const results: SizeResult[] = [];
+    for (const s of sizes) {
+      try {
+        const r = await measureSize(ctx, s, source, wireKey);
+        if (r) results.push(r);
+      } catch (e) {
+        ctx.fail(`trajectory ${s.key}: ${(e as Error).stack ?? (e as Error).message}`);
+      }
+    }
+    let real: RealResult[] | string;
+    try {
+      real = await measureReal(ctx);
+    } catch (e) {
+      real = `adk/md probe failed: ${(e as Error).message}`;
+      ctx.fail(real);
+    }
+    for (const r of results) for (const k of ['f1', 'f2raw', 'f2best'] as const) if (!isPlayback(r.playback[k])) ctx.log(`trajectory ${r.key}: no ${k} playback figure`);
+    return buildSection({ ctx, quick, source: source.label, results, real, wireKey });
+  },
+};
+
+export default suite;

@@ -1,0 +1,185 @@
+/**
+ * Trajectory measurements in the page (apps/bench/src/suites/trajectories.ts): a raw-socket probe
+ * (bytes and request→receipt time per frame, no player), every-frame playback through
+ * `window.vizstream` (thesis mode: frame k+1 is requested once frame k's draw call is issued), the
+ * wire-speed contract (feature-detected), and network emulation through CDP.
+ */
+import type { BrowserContext, CDPSession, Page } from '@playwright/test';
+import type {} from '../../web/src/vizstream-global.ts';
+import { coverage, viewImage, within } from './browser.ts';
+import { pinCss } from './ours.ts';
+import { TRAJECTORY_PAGE_SCRIPT, type ProbeOptions, type ProbeResult } from './trajectory-page-script.ts';
+
+export interface Network { id: string; label: string; latencyMs: number; bytesPerSecond: number }
+
+/** Loopback = no emulation. CDP's `latency` is added once per request/round trip (RTT). */
+export const NETWORKS: Network[] = [
+  { id: 'loopback', label: 'loopback', latencyMs: 0, bytesPerSecond: -1 },
+  { id: 'lan', label: 'gigabit LAN (1 Gbit/s, 0.5 ms RTT)', latencyMs: 0.5, bytesPerSecond: 1e9 / 8 },
+  { id: 'wifi', label: 'Wi-Fi (72 Mbit/s, 20 ms RTT)', latencyMs: 20, bytesPerSecond: 72e6 / 8 },
+];
+
+export interface TrajectoryPage { page: Page; errors: string[]; cdp: CDPSession }
+
+/** Opens `/?PARAMS` with the bench helpers injected; resolves once a trajectory frame is on screen. */
+export async function openTrajectoryPage(context: BrowserContext, base: string, params: Record<string, string>, width: number, height: number, capMs: number): Promise<TrajectoryPage> {
+  // The document is not rewritten through page.route (as ours.ts does for structures): a fulfilled
+  // document has no address space, and Chromium's local-network-access checks then block the
+  // page's own WebSocket to 127.0.0.1. The pin style goes in from an init script instead.
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.addInitScript({ content: `${TRAJECTORY_PAGE_SCRIPT}
+(function () {
+  var css = ${JSON.stringify(pinCss(width, height))};
+  // The app's module scripts run once the document is parsed: the style is in before they start.
+  function add() {
+    if (document.getElementById('bench-pin') || !document.documentElement) return;
+    var s = document.createElement('style'); s.id = 'bench-pin'; s.textContent = css;
+    (document.head || document.documentElement).appendChild(s);
+  }
+  add();
+  document.addEventListener('readystatechange', add);
+})();` });
+  await page.goto(`${base}/?${new URLSearchParams(params).toString()}`);
+  await within(capMs, `trajectory page ${params.trajectory}`, page.waitForFunction(
+    () => typeof window.vizstream !== 'undefined' && (window.vizstream.trajectoryStats().frame >= 0 || window.vizstream.lastError() !== null),
+    undefined, { timeout: capMs, polling: 100 },
+  ));
+  const err = await page.evaluate(() => window.vizstream.lastError());
+  if (err !== null) throw new Error(`trajectory page ${params.trajectory}: ${err}`);
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Network.enable');
+  return { page, errors, cdp };
+}
+
+/** Network emulation for everything the page sends and receives (its WebSockets included). */
+export async function setNetwork(p: TrajectoryPage, n: Network): Promise<void> {
+  await p.cdp.send('Network.emulateNetworkConditions', {
+    offline: false,
+    latency: n.latencyMs,
+    downloadThroughput: n.bytesPerSecond,
+    uploadThroughput: n.bytesPerSecond,
+  });
+}
+
+export function wsUrl(base: string): string {
+  return `${base.replace(/^http/, 'ws')}/ws/trajectory`;
+}
+
+export async function probe(p: TrajectoryPage, o: ProbeOptions): Promise<ProbeResult> {
+  return within(o.capMs + 60_000, `probe of ${o.trajectory}`, p.page.evaluate((opts) => window.__vzTrajBench.probe(opts), o));
+}
+
+export interface PlaybackOptions { trajectory: string; format: 1 | 2; delta: boolean; snappy: boolean; warmMs: number; minMs: number; minFrames: number; capMs: number }
+
+export interface PlaybackResult {
+  fps: number;
+  frames: number;
+  ms: number;
+  /** Mean request → draw call over the recent frames (the player's own figure). */
+  msPerFrame: number;
+  bytesPerFrame: number;
+  decodeMs: number;
+  chain: string;
+  framesSkipped: number;
+  distinctFrames: number;
+  longestTaskMs: number;
+}
+
+/** Every-frame playback (no rate limit, no skipping), frames counted by the player's receive counter. */
+export async function everyFrame(p: TrajectoryPage, o: PlaybackOptions): Promise<PlaybackResult> {
+  return within(o.capMs + o.warmMs + 90_000, `playback of ${o.trajectory}`, p.page.evaluate(async (opts) => {
+    const v = window.vizstream;
+    await v.openTrajectory({ trajectory: opts.trajectory, format: opts.format, delta: opts.delta, snappy: opts.snappy });
+    v.setLoop(true);
+    v.setPlaybackRate(0, false);
+    v.play();
+    try {
+      await new Promise((r) => setTimeout(r, opts.warmMs));
+      const s0 = v.trajectoryStats();
+      const t0 = performance.now();
+      const seen = new Set<number>();
+      let s1 = s0;
+      for (;;) {
+        await new Promise((r) => setTimeout(r, 50));
+        s1 = v.trajectoryStats();
+        seen.add(s1.frame);
+        const el = performance.now() - t0;
+        if ((el >= opts.minMs && s1.framesReceived - s0.framesReceived >= opts.minFrames) || el >= opts.capMs) break;
+      }
+      const ms = performance.now() - t0;
+      const frames = s1.framesReceived - s0.framesReceived;
+      return {
+        fps: (frames * 1000) / ms, frames, ms, msPerFrame: s1.msPerFrame, bytesPerFrame: s1.bytesPerFrame, decodeMs: s1.decodeMs,
+        chain: s1.chain, framesSkipped: s1.framesSkipped - s0.framesSkipped, distinctFrames: seen.size, longestTaskMs: window.__vzTrajBench.longestSince(t0),
+      };
+    } finally {
+      v.pause();
+    }
+  }, o));
+}
+
+/** Share of the canvas covered by the molecule (after a synced frame). */
+export async function coveredShare(p: TrajectoryPage, width: number, height: number): Promise<number> {
+  await p.page.evaluate(() => window.vizstream.frame());
+  return coverage((await viewImage(p.page, width, height)).image).share;
+}
+
+/** The other branch's contract: `/?trajectory=&top=&mode=`, `setMode`, `setRate`, `trajectory()`. */
+interface WireSpeedApi {
+  setMode(mode: 'every-frame' | 'wire-speed'): unknown;
+  setRate?(r: number): unknown;
+  trajectory(): { frame: number; frames: number; framesReceived: number; framesDecoded: number; framesDrawn: number; bytesReceived: number; mode: string; longestTaskMs?: number };
+  play(): void;
+  pause(): void;
+}
+
+export type WireSpeedResult =
+  | { skipped: string }
+  | {
+    ms: number; received: number; decoded: number; drawn: number; bytes: number; receivedFps: number; decodedFps: number; drawnFps: number;
+    /** Longest main-thread task that started in the window (the bench's PerformanceObserver). */
+    longestTaskMs: number;
+    /** The page's own `trajectory().longestTaskMs`, when it reports one (its own window). */
+    pageLongestTaskMs: number | null;
+    mode: string;
+  };
+
+/** Whether the page offers the wire-speed contract. */
+export async function hasWireSpeed(p: TrajectoryPage): Promise<boolean> {
+  return p.page.evaluate(() => {
+    const v = window.vizstream as unknown as Partial<WireSpeedApi>;
+    return typeof v.setMode === 'function' && typeof v.trajectory === 'function';
+  });
+}
+
+/** Wire speed: frames received, decoded and uploaded as fast as they come, over ≥ minMs. */
+export async function wireSpeed(p: TrajectoryPage, o: { warmMs: number; minMs: number; capMs: number }): Promise<WireSpeedResult> {
+  return within(o.capMs + o.warmMs + 60_000, 'wire-speed playback', p.page.evaluate(async (opts) => {
+    const v = window.vizstream as unknown as WireSpeedApi;
+    await v.setMode('wire-speed');
+    v.play();
+    try {
+      await new Promise((r) => setTimeout(r, opts.warmMs));
+      const s0 = v.trajectory();
+      const t0 = performance.now();
+      let s1 = s0;
+      for (;;) {
+        await new Promise((r) => setTimeout(r, 100));
+        s1 = v.trajectory();
+        if (performance.now() - t0 >= opts.minMs) break;
+      }
+      const ms = performance.now() - t0;
+      const received = s1.framesReceived - s0.framesReceived, decoded = s1.framesDecoded - s0.framesDecoded, drawn = s1.framesDrawn - s0.framesDrawn;
+      return {
+        ms, received, decoded, drawn, bytes: s1.bytesReceived - s0.bytesReceived,
+        receivedFps: (received * 1000) / ms, decodedFps: (decoded * 1000) / ms, drawnFps: (drawn * 1000) / ms,
+        longestTaskMs: window.__vzTrajBench.longestSince(t0), pageLongestTaskMs: typeof s1.longestTaskMs === 'number' ? s1.longestTaskMs : null, mode: s1.mode,
+      };
+    } finally {
+      v.pause();
+      await v.setMode('every-frame');
+    }
+  }, o));
+}

@@ -1,0 +1,160 @@
+/** The trajectory suite's section: Tables 5.2–5.4, wire speed, real MD files, plots, summary, targets. */
+import { bytesText, fmt } from './stats.ts';
+import type { BenchContext, Cell, LinePlot, Section, Table } from './suite.ts';
+import { NETWORKS } from './trajectory-measure.ts';
+import { CONFIGS, isPlayback, isWireMeasured, type RealResult, type SizeResult } from './trajectory-results.ts';
+
+const n = (x: number | undefined | null): Cell => (x === undefined || x === null || !Number.isFinite(x) ? null : x);
+
+function bytesTable(results: SizeResult[]): Table {
+  return {
+    id: 'trajectory-bytes', title: 'Bytes per frame (Table 5.2)',
+    note: 'Mean size of the binary frame message over frames 0… of the trajectory (a key frame every 10 in format 2; format 1 frames are all self-contained and also carry radius and colour per atom). "best delta" = the smaller of delta + zigzag-varint with and without Snappy. DCD = the source file\'s own bytes/atom/frame.',
+    columns: [
+      { key: 'atoms', label: 'atoms', digits: 0 }, { key: 'frames', label: 'frames measured', digits: 0 },
+      { key: 'f1', label: 'format 1 B/frame', digits: 0 }, { key: 'f1a', label: 'f1 B/atom', digits: 2 },
+      { key: 'raw', label: 'f2 raw B/frame', digits: 0 }, { key: 'rawa', label: 'raw B/atom', digits: 2 },
+      { key: 'chain', label: 'best delta chain' }, { key: 'best', label: 'best B/frame', digits: 0 }, { key: 'besta', label: 'best B/atom', digits: 3 },
+      { key: 'dcd', label: 'DCD B/atom', digits: 2 },
+    ],
+    rows: results.map((r) => {
+      const best = r.best ? r.bytes[r.best] : undefined;
+      return {
+        atoms: r.atoms, frames: r.bytes.f1?.frames ?? null,
+        f1: n(r.bytes.f1?.bytesMean), f1a: n(r.bytes.f1?.bytesPerAtom), raw: n(r.bytes.f2raw?.bytesMean), rawa: n(r.bytes.f2raw?.bytesPerAtom),
+        chain: best?.chains.find((c) => c.includes('delta')) ?? best?.chains[0] ?? null, best: n(best?.bytesMean), besta: n(best?.bytesPerAtom),
+        dcd: r.dcdBytes / (r.atoms * r.frames),
+      };
+    }),
+  };
+}
+
+function transferTable(results: SizeResult[]): Table {
+  const rows: Record<string, Cell>[] = [];
+  for (const r of results) for (const net of NETWORKS) {
+    const t = r.transfer[net.id];
+    if (!t) continue;
+    // What the emulated link alone would give (RTT + bytes / throughput): a yardstick for the emulation, not a measurement.
+    const model = net.bytesPerSecond > 0 && t.f2best ? net.latencyMs + (1000 * t.f2best.bytesMean) / net.bytesPerSecond : null;
+    rows.push({ atoms: r.atoms, network: net.label, f1: n(t.f1?.msMedian), raw: n(t.f2raw?.msMedian), best: n(t.f2best?.msMedian), model: n(model), rate: n(t.f2raw?.mbps) });
+  }
+  return {
+    id: 'trajectory-transfer', title: 'Transfer ms per frame (Table 5.3)',
+    note: 'Median over the frames of request (`next`) → binary frame message received, from a raw WebSocket client in the page (server read + encode + transfer; no decode, no draw). LAN and Wi-Fi are Chromium\'s CDP `Network.emulateNetworkConditions` (latency per round trip, throughput both ways), which in this Chromium also throttles WebSocket traffic; loopback is unthrottled. "link model" = RTT + bytes / throughput of the emulated link for the f2 best frame, computed, not measured: where the measured time is far above it, Chromium\'s WebSocket throttling (which paces the socket\'s reads) is the bottleneck, not the link it emulates. MB/s = raw-format bytes over request→receipt time.',
+    columns: [
+      { key: 'atoms', label: 'atoms', digits: 0 }, { key: 'network', label: 'network' },
+      { key: 'f1', label: 'format 1 ms', digits: 1 }, { key: 'raw', label: 'f2 raw ms', digits: 1 }, { key: 'best', label: 'f2 best delta ms', digits: 1 },
+      { key: 'model', label: 'link model ms (f2 best)', digits: 1 }, { key: 'rate', label: 'f2 raw MB/s', digits: 1 },
+    ],
+    rows,
+  };
+}
+
+function playbackTable(results: SizeResult[]): Table {
+  return {
+    id: 'trajectory-playback', title: 'Playback in every-frame mode (Table 5.4)',
+    note: 'Loopback. Thesis mode: the player requests frame k+1 once frame k\'s draw call is issued; no rate limit, no frame skipped; looping. fps = frames received per second over the window; ms = the player\'s mean request → draw call; longest = longest main-thread task (PerformanceObserver) in the window.',
+    columns: [
+      { key: 'atoms', label: 'atoms', digits: 0 },
+      { key: 'f1', label: 'format 1 fps', digits: 1 }, { key: 'f1ms', label: 'f1 ms', digits: 1 },
+      { key: 'raw', label: 'f2 raw fps', digits: 1 }, { key: 'rawms', label: 'raw ms', digits: 1 },
+      { key: 'best', label: 'f2 best delta fps', digits: 1 }, { key: 'bestms', label: 'best ms', digits: 1 },
+      { key: 'long', label: 'longest task ms', digits: 0 }, { key: 'cov', label: 'screen covered %', digits: 1 },
+    ],
+    rows: results.map((r) => {
+      const p = r.playback;
+      const ok = (k: 'f1' | 'f2raw' | 'f2best') => (isPlayback(p[k]) ? p[k] : null);
+      return {
+        atoms: r.atoms, f1: n(ok('f1')?.fps), f1ms: n(ok('f1')?.msPerFrame), raw: n(ok('f2raw')?.fps), rawms: n(ok('f2raw')?.msPerFrame),
+        best: n(ok('f2best')?.fps), bestms: n(ok('f2best')?.msPerFrame),
+        long: n(Math.max(...(['f1', 'f2raw', 'f2best'] as const).map((k) => ok(k)?.longestTaskMs ?? NaN).filter(Number.isFinite))),
+        cov: r.coverage === null ? null : r.coverage * 100,
+      };
+    }),
+  };
+}
+
+function wireTable(results: SizeResult[], wireKey: string): Table {
+  const r = results.find((x) => x.key === wireKey);
+  const w = r?.wireSpeed ?? null;
+  return {
+    id: 'trajectory-wire', title: 'Wire speed (format 2, loopback)',
+    note: 'Page mode `wire-speed` (`/?trajectory=&top=&mode=wire-speed`, `setMode`, `trajectory()`): frames requested as fast as the socket delivers them, each received, decoded and uploaded; frames drawn at the display\'s pace. Target: ≥ 30 frames/s received + decoded + uploaded with the longest main-thread task < 50 ms.',
+    columns: [
+      { key: 'atoms', label: 'atoms', digits: 0 }, { key: 'status', label: 'status' },
+      { key: 'rec', label: 'received /s', digits: 1 }, { key: 'dec', label: 'decoded /s', digits: 1 }, { key: 'drawn', label: 'drawn /s', digits: 1 },
+      { key: 'mbs', label: 'MB/s', digits: 1 }, { key: 'long', label: 'longest task ms', digits: 0 },
+    ],
+    rows: r ? [isWireMeasured(w)
+      ? { atoms: r.atoms, status: `measured (${w.mode})`, rec: w.receivedFps, dec: w.decodedFps, drawn: w.drawnFps, mbs: w.bytes / 1000 / w.ms, long: w.longestTaskMs }
+      : { atoms: r.atoms, status: w ? `skipped: ${w.skipped}` : 'not run', rec: null, dec: null, drawn: null, mbs: null, long: null }] : [],
+  };
+}
+
+function realTable(real: RealResult[]): Table {
+  return {
+    id: 'trajectory-real', title: 'Real MD: format 2 bytes/atom/frame beside the file\'s own',
+    note: 'Every frame of the file over loopback through the real server (a key frame every 10). File = file bytes / (atoms × frames): DCD is float32, XTC is GROMACS\'s own lossy compression (0.001 nm precision).',
+    columns: [
+      { key: 'name', label: 'trajectory' }, { key: 'atoms', label: 'atoms', digits: 0 }, { key: 'frames', label: 'frames', digits: 0 },
+      { key: 'raw', label: 'f2 raw', digits: 3 }, { key: 'delta', label: 'f2 delta', digits: 3 }, { key: 'snappy', label: 'f2 delta + Snappy', digits: 3 },
+      { key: 'file', label: 'file B/atom', digits: 3 }, { key: 'fmt', label: 'file format' },
+    ],
+    rows: real.map((r) => ({
+      name: r.name, atoms: r.atoms, frames: r.frames, raw: n(r.bytes.f2raw?.bytesPerAtom), delta: n(r.bytes.f2delta?.bytesPerAtom), snappy: n(r.bytes.f2deltaSnappy?.bytesPerAtom),
+      file: r.fileBytes / (r.atoms * r.frames), fmt: r.format,
+    })),
+  };
+}
+
+function line(id: string, title: string, yLabel: string, series: { name: string; pts: [number, number][] }[]): LinePlot {
+  return { kind: 'line', id, title, xLabel: 'atoms', yLabel, xLog: true, yLog: true, series: series.map((s) => ({ name: s.name, points: s.pts.filter(([x, y]) => Number.isFinite(x) && Number.isFinite(y) && y > 0).map(([x, y]) => ({ x, y })) })) };
+}
+
+export function buildSection(o: { ctx: BenchContext; quick: boolean; source: string; results: SizeResult[]; real: RealResult[] | string; wireKey: string }): Section {
+  const { results, real } = o;
+  const fps = (r: SizeResult, k: 'f1' | 'f2raw' | 'f2best') => { const p = r.playback[k]; return isPlayback(p) ? p.fps : NaN; };
+  const plots: LinePlot[] = [
+    line('trajectory-bytes', 'Bytes per frame', 'bytes / frame', [
+      { name: 'format 1', pts: results.map((r) => [r.atoms, r.bytes.f1?.bytesMean ?? NaN]) },
+      { name: 'format 2 raw', pts: results.map((r) => [r.atoms, r.bytes.f2raw?.bytesMean ?? NaN]) },
+      { name: 'format 2 best delta', pts: results.map((r) => [r.atoms, r.best ? r.bytes[r.best]?.bytesMean ?? NaN : NaN]) },
+    ]),
+    line('trajectory-transfer', 'Transfer ms per frame, format 2 best delta', 'ms / frame', NETWORKS.map((net) => ({ name: net.label, pts: results.map((r) => [r.atoms, r.transfer[net.id]?.f2best?.msMedian ?? NaN] as [number, number]) }))),
+    line('trajectory-fps', 'Every-frame playback', 'frames / s', [
+      { name: 'format 1', pts: results.map((r) => [r.atoms, fps(r, 'f1')]) },
+      { name: 'format 2 raw', pts: results.map((r) => [r.atoms, fps(r, 'f2raw')]) },
+      { name: 'format 2 best delta', pts: results.map((r) => [r.atoms, fps(r, 'f2best')]) },
+    ]),
+  ];
+  const tables = [bytesTable(results), transferTable(results), playbackTable(results), wireTable(results, o.wireKey)];
+  if (typeof real !== 'string') tables.push(realTable(real));
+  const wr = results.find((r) => r.key === o.wireKey);
+  const w = wr?.wireSpeed ?? null;
+  const onTarget = !o.quick;
+  const targets: NonNullable<Section['targets']> = [];
+  if (isWireMeasured(w)) {
+    const rate = Math.min(w.receivedFps, w.decodedFps);
+    targets.push({ name: `wire speed ≥ 30 frames/s received+decoded+uploaded, ${wr!.atoms.toLocaleString('en-US')} atoms, loopback`, value: `${rate.toFixed(1)} frames/s${onTarget ? '' : ' (quick run: not the ~1 M-atom case)'}`, met: onTarget ? rate >= 30 : null });
+    targets.push({ name: 'main thread\'s longest task during wire-speed playback < 50 ms', value: `${w.longestTaskMs.toFixed(0)} ms`, met: onTarget ? w.longestTaskMs < 50 : null });
+  } else {
+    targets.push({ name: 'wire speed ≥ 30 frames/s at ~1 M atoms with longest task < 50 ms', value: w ? `skipped: ${w.skipped}` : 'not run', met: null });
+  }
+  const summaryRows = results.map((r) => {
+    const best = r.best ? r.bytes[r.best] : undefined;
+    return [r.atoms.toLocaleString('en-US'), bytesText(r.bytes.f1?.bytesMean), bytesText(r.bytes.f2raw?.bytesMean), fmt(best?.bytesPerAtom, 3),
+      fmt(r.transfer.loopback?.f2best?.msMedian, 1), fmt(r.transfer.wifi?.f2best?.msMedian, 1), fmt(fps(r, 'f1'), 1), fmt(fps(r, 'f2raw'), 1), fmt(fps(r, 'f2best'), 1)];
+  });
+  if (typeof real !== 'string') for (const r of real) summaryRows.push([r.name, '', bytesText(r.bytes.f2raw?.bytesMean), fmt(Math.min(r.bytes.f2delta?.bytesPerAtom ?? NaN, r.bytes.f2deltaSnappy?.bytesPerAtom ?? NaN), 3), '', '', '', '', `file ${fmt(r.fileBytes / (r.atoms * r.frames), 2)} B/atom`]);
+  return {
+    id: 'trajectories',
+    title: 'Trajectories (Tables 5.2–5.4)',
+    description: `Synthetic trajectories from ${o.source}, truncated or tiled to each size, rigid motion per chain + 3 low-frequency modes + a per-atom oscillation (fixtures/generate-trajectory.ts; 0.1–0.5 Å between frames), written as CHARMM DCD + PDB and served by a fresh \`vizstream serve\` per size. ${o.quick ? 'Quick run: the small sizes only.' : 'Full ladder.'} Frame formats: ${Object.values(CONFIGS).map((c) => c.label).join('; ')}.${typeof real === 'string' ? ` Real MD: ${real}.` : ''}`,
+    tables,
+    plots,
+    images: [],
+    summary: { columns: ['atoms', 'f1 B/frame', 'f2 raw B/frame', 'best B/atom', 'loop ms', 'wifi ms', 'f1 fps', 'raw fps', 'best fps'], rows: summaryRows },
+    targets,
+    data: { results, real, wireKey: o.wireKey, networks: NETWORKS, quick: o.quick, configs: CONFIGS, mode: o.ctx.config.mode },
+  };
+}
