@@ -21,6 +21,17 @@ export const LADDER: LadderSize[] = [
 ];
 
 export const QUICK_LADDER = ['100', '6.6k', '39k'];
+
+/** The sizes of a run: VIZSTREAM_BENCH_TRAJECTORY_SIZES=KEY,... (e.g. 214k,959k) overrides the mode's set. */
+export function ladderSizes(quick: boolean): LadderSize[] {
+  const env = process.env.VIZSTREAM_BENCH_TRAJECTORY_SIZES?.split(',').map((k) => k.trim()).filter(Boolean);
+  if (env?.length) {
+    const unknown = env.filter((k) => !LADDER.some((s) => s.key === k));
+    if (unknown.length) throw new Error(`VIZSTREAM_BENCH_TRAJECTORY_SIZES: unknown size ${unknown.join(', ')} (known: ${LADDER.map((s) => s.key).join(', ')})`);
+    return LADDER.filter((s) => env.includes(s.key));
+  }
+  return LADDER.filter((s) => !quick || QUICK_LADDER.includes(s.key));
+}
 /** The ~1 M-atom case of the wire-speed target (full run). */
 export const WIRE_SPEED_KEY = '959k';
 

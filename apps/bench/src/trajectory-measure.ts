@@ -68,7 +68,7 @@ export function wsUrl(base: string): string {
 }
 
 export async function probe(p: TrajectoryPage, o: ProbeOptions): Promise<ProbeResult> {
-  return within(o.capMs + 60_000, `probe of ${o.trajectory}`, p.page.evaluate((opts) => window.__vzTrajBench.probe(opts), o));
+  return within(o.capMs + (o.minFrames + 2) * o.idleMs, `probe of ${o.trajectory}`, p.page.evaluate((opts) => window.__vzTrajBench.probe(opts), o));
 }
 
 export interface PlaybackOptions { trajectory: string; format: 1 | 2; delta: boolean; snappy: boolean; warmMs: number; minMs: number; minFrames: number; capMs: number }

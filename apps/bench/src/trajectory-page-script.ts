@@ -9,7 +9,8 @@
  *   probe(o)           a raw /ws/trajectory client, no player, no decode: open a trajectory in
  *                      format/codec `o`, ask for frames one at a time with `next` (the next request
  *                      leaves once the previous frame's binary message is in), record per frame the
- *                      binary message's size, the chain in its header and request→receipt ms.
+ *                      binary message's size, the chain in its header and request→receipt ms;
+ *                      stops after `frames`, or after `minFrames` once `capMs` has passed.
  */
 export const TRAJECTORY_PAGE_SCRIPT = String.raw`
 (function () {
@@ -41,7 +42,13 @@ export const TRAJECTORY_PAGE_SCRIPT = String.raw`
       ws.binaryType = 'arraybuffer';
       var state = 'opening', res = { opened: null, atomTableBytes: 0, bytes: [], headerBytes: [], ms: [], chains: [], ended: false, error: null };
       var sentAt = 0, t0 = 0, pendingHeader = 0;
-      var timer = setTimeout(function () { finish('no answer within ' + Math.round(o.capMs / 1000 + 30) + ' s'); }, o.capMs + 30000);
+      // Bounded by silence, not by total time: one frame over an emulated link can take many seconds.
+      var timer = 0;
+      function alive() {
+        clearTimeout(timer);
+        timer = setTimeout(function () { finish('nothing received for ' + Math.round(o.idleMs / 1000) + ' s'); }, o.idleMs);
+      }
+      alive();
       function finish(err) {
         clearTimeout(timer);
         if (ws.readyState === 1) ws.send(JSON.stringify({ op: 'close' }));
@@ -60,6 +67,7 @@ export const TRAJECTORY_PAGE_SCRIPT = String.raw`
         ws.send(JSON.stringify({ op: 'open', trajectory: o.trajectory, format: o.format, codec: { delta: o.delta, snappy: o.snappy, keyInterval: o.keyInterval }, loop: true }));
       };
       ws.onmessage = function (e) {
+        alive();
         if (typeof e.data === 'string') {
           var m = JSON.parse(e.data);
           if (m.op === 'opened') { res.opened = m; return; }
@@ -101,6 +109,8 @@ export interface ProbeOptions {
   /** ...and at least, even past capMs. */
   minFrames: number;
   capMs: number;
+  /** Gives up when nothing arrives for this long. */
+  idleMs: number;
 }
 
 export interface ProbeResult {

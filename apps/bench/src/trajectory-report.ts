@@ -1,6 +1,7 @@
 /** The trajectory suite's section: Tables 5.2–5.4, wire speed, real MD files, plots, summary, targets. */
 import { bytesText, fmt } from './stats.ts';
 import type { BenchContext, Cell, LinePlot, Section, Table } from './suite.ts';
+import { WIRE_SPEED_KEY } from './trajectory-ladder.ts';
 import { NETWORKS } from './trajectory-measure.ts';
 import { CONFIGS, isPlayback, isWireMeasured, type RealResult, type SizeResult } from './trajectory-results.ts';
 
@@ -131,11 +132,11 @@ export function buildSection(o: { ctx: BenchContext; quick: boolean; source: str
   if (typeof real !== 'string') tables.push(realTable(real));
   const wr = results.find((r) => r.key === o.wireKey);
   const w = wr?.wireSpeed ?? null;
-  const onTarget = !o.quick;
+  const onTarget = o.wireKey === WIRE_SPEED_KEY;
   const targets: NonNullable<Section['targets']> = [];
   if (isWireMeasured(w)) {
     const rate = Math.min(w.receivedFps, w.decodedFps);
-    targets.push({ name: `wire speed ≥ 30 frames/s received+decoded+uploaded, ${wr!.atoms.toLocaleString('en-US')} atoms, loopback`, value: `${rate.toFixed(1)} frames/s${onTarget ? '' : ' (quick run: not the ~1 M-atom case)'}`, met: onTarget ? rate >= 30 : null });
+    targets.push({ name: `wire speed ≥ 30 frames/s received+decoded+uploaded, ${wr!.atoms.toLocaleString('en-US')} atoms, loopback`, value: `${rate.toFixed(1)} frames/s${onTarget ? '' : ' (not the ~1 M-atom case: target not judged)'}`, met: onTarget ? rate >= 30 : null });
     targets.push({ name: 'main thread\'s longest task during wire-speed playback < 50 ms', value: `${w.longestTaskMs.toFixed(0)} ms`, met: onTarget ? w.longestTaskMs < 50 : null });
   } else {
     targets.push({ name: 'wire speed ≥ 30 frames/s at ~1 M atoms with longest task < 50 ms', value: w ? `skipped: ${w.skipped}` : 'not run', met: null });

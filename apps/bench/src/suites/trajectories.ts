@@ -19,7 +19,7 @@ import { join } from 'node:path';
 import { startServer, type Running } from '../../../../e2e/server-process.ts';
 import { guardedContext } from '../browser.ts';
 import type { BenchContext, BenchSuite, Section } from '../suite.ts';
-import { ensureLadderSize, LADDER, ladderSource, QUICK_LADDER, trajectoryCache, WIRE_SPEED_KEY, type LadderSize } from '../trajectory-ladder.ts';
+import { ensureLadderSize, ladderSizes, ladderSource, trajectoryCache, WIRE_SPEED_KEY, type LadderSize } from '../trajectory-ladder.ts';
 import { coveredShare, everyFrame, hasWireSpeed, NETWORKS, openTrajectoryPage, probe, setNetwork, wireSpeed, wsUrl, type TrajectoryPage } from '../trajectory-measure.ts';
 import { buildSection } from '../trajectory-report.ts';
 import { CONFIGS, DELTA_CONFIGS, isPlayback, summarizeProbe, type ConfigId, type ProbeSummary, type RealResult, type SizeResult } from '../trajectory-results.ts';
@@ -45,7 +45,7 @@ function budgets(ctx: BenchContext) {
 
 async function probeConfig(ctx: BenchContext, p: TrajectoryPage, base: string, id: string, atoms: number, c: ConfigId, frames: number, minFrames: number, capMs: number, tag: string): Promise<ProbeSummary> {
   const cfg = CONFIGS[c];
-  const r = await probe(p, { url: wsUrl(base), trajectory: id, format: cfg.format, delta: cfg.delta, snappy: cfg.snappy, keyInterval: 10, frames, minFrames, capMs });
+  const r = await probe(p, { url: wsUrl(base), trajectory: id, format: cfg.format, delta: cfg.delta, snappy: cfg.snappy, keyInterval: 10, frames, minFrames, capMs, idleMs: 90_000 });
   const s = summarizeProbe(r, atoms);
   if (r.error) ctx.fail(`${tag} ${c}: ${r.error}`);
   else if (s.frames === 0 || !Number.isFinite(s.bytesMean) || !Number.isFinite(s.msMedian)) ctx.fail(`${tag} ${c}: no frames received`);
@@ -79,7 +79,7 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
         try {
           const t: SizeResult['transfer'][string] = {};
           for (const [k, c] of [['f1', 'f1'], ['f2raw', 'f2raw'], ['f2best', res.best]] as const) {
-            t[k] = await probeConfig(ctx, p, base, entry.id, size.atoms, c, b.netFrames, b.netMinFrames, b.netCapMs, `${tag} ${net.id}`);
+            t[k] = await probeConfig(ctx, p, base, entry.id, size.atoms, c, b.netFrames, size.atoms >= 500_000 ? 2 : b.netMinFrames, b.netCapMs, `${tag} ${net.id}`);
           }
           res.transfer[net.id] = t;
         } finally {
@@ -171,8 +171,9 @@ const suite: BenchSuite = {
   order: 50,
   async run(ctx): Promise<Section> {
     const quick = ctx.config.mode === 'quick';
-    const sizes = LADDER.filter((s) => !quick || QUICK_LADDER.includes(s.key));
-    const wireKey = quick ? sizes[sizes.length - 1]!.key : WIRE_SPEED_KEY;
+    const sizes = ladderSizes(quick);
+    // The wire-speed target is for the ~1 M-atom case; a run without it measures its largest size.
+    const wireKey = sizes.some((s) => s.key === WIRE_SPEED_KEY) ? WIRE_SPEED_KEY : sizes[sizes.length - 1]!.key;
     const source = ladderSource(ctx.repoRoot);
     ctx.log(`trajectories: ${sizes.map((s) => s.key).join(', ')} atoms from ${source.label}; cache ${trajectoryCache}`);
     const results: SizeResult[] = [];
