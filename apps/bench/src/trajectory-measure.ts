@@ -96,7 +96,12 @@ export async function everyFrame(p: TrajectoryPage, o: PlaybackOptions): Promise
     v.setPlaybackRate(0, false);
     v.play();
     try {
-      await new Promise((r) => setTimeout(r, opts.warmMs));
+      // Warm-up: at least warmMs and two frames played, so the window holds playback, not the open.
+      const w0 = v.trajectoryStats().framesReceived;
+      const tw = performance.now();
+      while ((performance.now() - tw < opts.warmMs || v.trajectoryStats().framesReceived - w0 < 2) && performance.now() - tw < opts.capMs) {
+        await new Promise((r) => setTimeout(r, 25));
+      }
       const s0 = v.trajectoryStats();
       const t0 = performance.now();
       const seen = new Set<number>();
