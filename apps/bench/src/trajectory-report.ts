@@ -146,7 +146,7 @@ export function buildSection(o: { ctx: BenchContext; quick: boolean; source: str
     return [r.atoms.toLocaleString('en-US'), bytesText(r.bytes.f1?.bytesMean), bytesText(r.bytes.f2raw?.bytesMean), fmt(best?.bytesPerAtom, 3),
       fmt(r.transfer.loopback?.f2best?.msMedian, 1), fmt(r.transfer.wifi?.f2best?.msMedian, 1), fmt(fps(r, 'f1'), 1), fmt(fps(r, 'f2raw'), 1), fmt(fps(r, 'f2best'), 1)];
   });
-  if (typeof real !== 'string') for (const r of real) summaryRows.push([r.name, '', bytesText(r.bytes.f2raw?.bytesMean), fmt(Math.min(r.bytes.f2delta?.bytesPerAtom ?? NaN, r.bytes.f2deltaSnappy?.bytesPerAtom ?? NaN), 3), '', '', '', '', `file ${fmt(r.fileBytes / (r.atoms * r.frames), 2)} B/atom`]);
+  if (typeof real !== 'string') for (const r of real) summaryRows.push([`${r.name} (file ${fmt(r.fileBytes / (r.atoms * r.frames), 2)} B/atom)`, '', bytesText(r.bytes.f2raw?.bytesMean), fmt(Math.min(r.bytes.f2delta?.bytesPerAtom ?? NaN, r.bytes.f2deltaSnappy?.bytesPerAtom ?? NaN), 3), '', '', '', '', '']);
   return {
     id: 'trajectories',
     title: 'Trajectories (Tables 5.2–5.4)',

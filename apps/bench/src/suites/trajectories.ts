@@ -39,7 +39,7 @@ function budgets(ctx: BenchContext) {
     netFrames: quick ? 6 : 10, netMinFrames: 3, netCapMs: quick ? 3_000 : 20_000,
     play: { warmMs: 500, minMs: quick ? 2_000 : 5_000, minFrames: 5, capMs: quick ? 6_000 : 30_000 },
     wire: { warmMs: 1_000, minMs: quick ? 3_000 : 5_000, capMs: quick ? 10_000 : 20_000 },
-    openCapMs: quick ? 60_000 : 240_000,
+    openCapMs: quick ? 60_000 : 120_000,
   };
 }
 
@@ -66,7 +66,8 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
     if (!entry) throw new Error(`${tag}: the server does not list synthetic-${size.atoms}.dcd`);
     if (entry.atoms !== size.atoms || entry.frames !== size.frames) ctx.fail(`${tag}: listed ${entry.atoms} atoms × ${entry.frames} frames, expected ${size.atoms} × ${size.frames}`);
     const res: SizeResult = { key: size.key, atoms: size.atoms, frames: size.frames, dcdBytes: gen.dcdBytes, trajectoryId: entry.id, bytes: {}, best: null, transfer: {}, playback: {}, coverage: null, wireSpeed: null };
-    const p = await openTrajectoryPage(pages.context, base, { trajectory: entry.id, tformat: '2' }, ctx.config.width, ctx.config.height, b.openCapMs);
+    const openCapMs = b.openCapMs + Math.round(size.atoms / 1e6 * 180_000);
+    const p = await openTrajectoryPage(pages.context, base, { trajectory: entry.id, tformat: '2' }, ctx.config.width, ctx.config.height, openCapMs);
     try {
       const loopFrames = Math.min(size.frames, b.loopFrames);
       for (const c of Object.keys(CONFIGS) as ConfigId[]) {
@@ -108,7 +109,7 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
     } finally {
       await p.page.close();
     }
-    if (size.key === wireKey) res.wireSpeed = await measureWireSpeed(ctx, pages.context, base, entry, tag);
+    if (size.key === wireKey) res.wireSpeed = await measureWireSpeed(ctx, pages.context, base, entry, tag, openCapMs);
     return res;
   } finally {
     await pages.context.close();
@@ -116,9 +117,9 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
   }
 }
 
-async function measureWireSpeed(ctx: BenchContext, context: Parameters<typeof openTrajectoryPage>[0], base: string, entry: Listed, tag: string): Promise<SizeResult['wireSpeed']> {
+async function measureWireSpeed(ctx: BenchContext, context: Parameters<typeof openTrajectoryPage>[0], base: string, entry: Listed, tag: string, openCapMs: number): Promise<SizeResult['wireSpeed']> {
   const b = budgets(ctx);
-  const p = await openTrajectoryPage(context, base, { trajectory: entry.id, top: entry.topology, mode: 'wire-speed', tformat: '2' }, ctx.config.width, ctx.config.height, b.openCapMs);
+  const p = await openTrajectoryPage(context, base, { trajectory: entry.id, top: entry.topology, mode: 'wire-speed', tformat: '2' }, ctx.config.width, ctx.config.height, openCapMs);
   try {
     if (!(await hasWireSpeed(p))) {
       const why = 'the page has no window.vizstream.setMode()/trajectory() (the mode=wire-speed contract is on another branch): not measured';
