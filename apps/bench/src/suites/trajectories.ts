@@ -45,7 +45,8 @@ function budgets(ctx: BenchContext) {
 
 async function probeConfig(ctx: BenchContext, p: TrajectoryPage, base: string, id: string, atoms: number, c: ConfigId, frames: number, minFrames: number, capMs: number, tag: string): Promise<ProbeSummary> {
   const cfg = CONFIGS[c];
-  const r = await probe(p, { url: wsUrl(base), trajectory: id, format: cfg.format, delta: cfg.delta, snappy: cfg.snappy, keyInterval: 10, frames, minFrames, capMs, idleMs: 90_000 });
+  // Silence bound: a format 1 frame (13 B/atom) at 100 kB/s, at least 90 s (emulated links can be that slow).
+  const r = await probe(p, { url: wsUrl(base), trajectory: id, format: cfg.format, delta: cfg.delta, snappy: cfg.snappy, keyInterval: 10, frames, minFrames, capMs, idleMs: Math.max(90_000, (atoms * 13) / 100) });
   const s = summarizeProbe(r, atoms);
   if (r.error) ctx.fail(`${tag} ${c}: ${r.error}`);
   else if (s.frames === 0 || !Number.isFinite(s.bytesMean) || !Number.isFinite(s.msMedian)) ctx.fail(`${tag} ${c}: no frames received`);
