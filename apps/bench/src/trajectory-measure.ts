@@ -63,6 +63,28 @@ export async function setNetwork(p: TrajectoryPage, n: Network): Promise<void> {
   });
 }
 
+export interface HttpCheck { url: string; bytes: number; ms: number[] }
+
+/**
+ * The emulation itself, over HTTP: fetches the app's own module script (`cache: 'no-store'`)
+ * `reps` times and times each, so a table can show what the emulated link gives a plain fetch.
+ */
+export async function httpCheck(p: TrajectoryPage, reps: number): Promise<HttpCheck> {
+  return within(120_000, 'HTTP emulation check', p.page.evaluate(async (n) => {
+    const src = (document.querySelector('script[type="module"][src]') as HTMLScriptElement | null)?.src;
+    if (!src) throw new Error('the page has no module script to fetch');
+    const ms: number[] = [];
+    let bytes = 0;
+    for (let i = 0; i < n; i++) {
+      const t = performance.now();
+      const buf = await (await fetch(src, { cache: 'no-store' })).arrayBuffer();
+      ms.push(performance.now() - t);
+      bytes = buf.byteLength;
+    }
+    return { url: src, bytes, ms };
+  }, reps));
+}
+
 export function wsUrl(base: string): string {
   return `${base.replace(/^http/, 'ws')}/ws/trajectory`;
 }

@@ -51,6 +51,20 @@ function transferTable(results: SizeResult[]): Table {
   };
 }
 
+function httpTable(results: SizeResult[]): Table | null {
+  const h = results.find((r) => r.http)?.http;
+  if (!h) return null;
+  return {
+    id: 'trajectory-emulation', title: 'Emulation check: HTTP fetch under the same conditions',
+    note: 'The app\'s module script fetched with `cache: \'no-store\'` (median of 3) under each emulated network, beside the link model (RTT + bytes / throughput): how faithfully CDP emulates the link for plain HTTP, to read the WebSocket rows above against.',
+    columns: [{ key: 'network', label: 'network' }, { key: 'bytes', label: 'bytes', digits: 0 }, { key: 'ms', label: 'fetch ms', digits: 1 }, { key: 'model', label: 'link model ms', digits: 1 }, { key: 'mbs', label: 'MB/s', digits: 1 }],
+    rows: NETWORKS.filter((net) => h[net.id]).map((net) => {
+      const x = h[net.id]!;
+      return { network: net.label, bytes: x.bytes, ms: n(x.msMedian), model: net.bytesPerSecond > 0 ? net.latencyMs + (1000 * x.bytes) / net.bytesPerSecond : null, mbs: n(x.bytes / 1000 / x.msMedian) };
+    }),
+  };
+}
+
 function playbackTable(results: SizeResult[]): Table {
   return {
     id: 'trajectory-playback', title: 'Playback in every-frame mode (Table 5.4)',
@@ -128,7 +142,8 @@ export function buildSection(o: { ctx: BenchContext; quick: boolean; source: str
       { name: 'format 2 best delta', pts: results.map((r) => [r.atoms, fps(r, 'f2best')]) },
     ]),
   ];
-  const tables = [bytesTable(results), transferTable(results), playbackTable(results), wireTable(results, o.wireKey)];
+  const http = httpTable(results);
+  const tables = [bytesTable(results), transferTable(results), ...(http ? [http] : []), playbackTable(results), wireTable(results, o.wireKey)];
   if (typeof real !== 'string') tables.push(realTable(real));
   const wr = results.find((r) => r.key === o.wireKey);
   const w = wr?.wireSpeed ?? null;

@@ -39,6 +39,8 @@ export interface SizeResult {
   playback: Partial<Record<'f1' | 'f2raw' | 'f2best', PlaybackResult | { error: string }>>;
   coverage: number | null;
   wireSpeed: WireSpeedResult | null;
+  /** HTTP fetch of the app bundle per network (the emulation check), first size only. */
+  http: Record<string, { bytes: number; msMedian: number }> | null;
 }
 
 export interface RealResult { name: string; atoms: number; frames: number; fileBytes: number; format: string; bytes: Partial<Record<ConfigId, ProbeSummary>> }

@@ -20,9 +20,9 @@ import { startServer, type Running } from '../../../../e2e/server-process.ts';
 import { guardedContext } from '../browser.ts';
 import type { BenchContext, BenchSuite, Section } from '../suite.ts';
 import { ensureLadderSize, ladderSizes, ladderSource, trajectoryCache, WIRE_SPEED_KEY, type LadderSize } from '../trajectory-ladder.ts';
-import { coveredShare, everyFrame, hasWireSpeed, NETWORKS, openTrajectoryPage, probe, setNetwork, wireSpeed, wsUrl, type TrajectoryPage } from '../trajectory-measure.ts';
+import { coveredShare, everyFrame, hasWireSpeed, httpCheck, NETWORKS, openTrajectoryPage, probe, setNetwork, wireSpeed, wsUrl, type TrajectoryPage } from '../trajectory-measure.ts';
 import { buildSection } from '../trajectory-report.ts';
-import { CONFIGS, DELTA_CONFIGS, isPlayback, summarizeProbe, type ConfigId, type ProbeSummary, type RealResult, type SizeResult } from '../trajectory-results.ts';
+import { CONFIGS, DELTA_CONFIGS, isPlayback, median, summarizeProbe, type ConfigId, type ProbeSummary, type RealResult, type SizeResult } from '../trajectory-results.ts';
 
 interface Listed { id: string; topology: string; trajectory: string; atoms: number; frames: number; format: string }
 
@@ -54,7 +54,7 @@ async function probeConfig(ctx: BenchContext, p: TrajectoryPage, base: string, i
   return s;
 }
 
-async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: string; assembly: string }, wireKey: string): Promise<SizeResult | null> {
+async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: string; assembly: string }, wireKey: string, withHttpCheck: boolean): Promise<SizeResult | null> {
   const b = budgets(ctx);
   const gen = ensureLadderSize(size, source, ctx.log);
   const tag = `trajectory ${size.key}`;
@@ -66,7 +66,7 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
     const entry = (await listing(base)).find((e) => e.trajectory.endsWith(`synthetic-${size.atoms}.dcd`));
     if (!entry) throw new Error(`${tag}: the server does not list synthetic-${size.atoms}.dcd`);
     if (entry.atoms !== size.atoms || entry.frames !== size.frames) ctx.fail(`${tag}: listed ${entry.atoms} atoms × ${entry.frames} frames, expected ${size.atoms} × ${size.frames}`);
-    const res: SizeResult = { key: size.key, atoms: size.atoms, frames: size.frames, dcdBytes: gen.dcdBytes, trajectoryId: entry.id, bytes: {}, best: null, transfer: {}, playback: {}, coverage: null, wireSpeed: null };
+    const res: SizeResult = { key: size.key, atoms: size.atoms, frames: size.frames, dcdBytes: gen.dcdBytes, trajectoryId: entry.id, bytes: {}, best: null, transfer: {}, playback: {}, coverage: null, wireSpeed: null, http: null };
     const openCapMs = b.openCapMs + Math.round(size.atoms / 1e6 * 180_000);
     const p = await openTrajectoryPage(pages.context, base, { trajectory: entry.id, tformat: '2' }, ctx.config.width, ctx.config.height, openCapMs);
     try {
@@ -76,9 +76,14 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
       }
       res.best = DELTA_CONFIGS.reduce((x, y) => ((res.bytes[y]?.bytesMean ?? Infinity) < (res.bytes[x]?.bytesMean ?? Infinity) ? y : x));
       res.transfer.loopback = { f1: res.bytes.f1!, f2raw: res.bytes.f2raw!, f2best: res.bytes[res.best]! };
-      for (const net of NETWORKS.filter((n) => n.id !== 'loopback')) {
+      for (const net of NETWORKS) {
         await setNetwork(p, net);
         try {
+          if (withHttpCheck) {
+            const h = await httpCheck(p, 3);
+            (res.http ??= {})[net.id] = { bytes: h.bytes, msMedian: median(h.ms) };
+          }
+          if (net.id === 'loopback') continue;
           const t: SizeResult['transfer'][string] = {};
           for (const [k, c] of [['f1', 'f1'], ['f2raw', 'f2raw'], ['f2best', res.best]] as const) {
             t[k] = await probeConfig(ctx, p, base, entry.id, size.atoms, c, b.netFrames, size.atoms >= 500_000 ? 2 : b.netMinFrames, b.netCapMs, `${tag} ${net.id}`);
@@ -181,7 +186,7 @@ const suite: BenchSuite = {
     const results: SizeResult[] = [];
     for (const s of sizes) {
       try {
-        const r = await measureSize(ctx, s, source, wireKey);
+        const r = await measureSize(ctx, s, source, wireKey, results.length === 0);
         if (r) results.push(r);
       } catch (e) {
         ctx.fail(`trajectory ${s.key}: ${(e as Error).stack ?? (e as Error).message}`);
