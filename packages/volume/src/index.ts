@@ -19,3 +19,5 @@ export { parseVariant, variantName, checkVariant, DEFAULT_VARIANT, BRICK_SIZES, 
 export { encodeBrickRegion, encodingInfo, checkEncodable, type EncodingInfo } from './encode.ts';
 export { volumeMeta, metaJson, importanceDoc, importanceJson, packEntries, brickPath, PACK_FORMAT, PACK_VERSION, type VolumeMeta, type ImportanceDoc, type PackEntry } from './pack.ts';
 export { syntheticVolume, fillSyntheticSlab, prng, type SyntheticSpec } from './synthetic.ts';
+export { fillTurbulentSlab, turbulentValue, type TurbulentSpec } from './turbulent.ts';
+export { AtomDensity, type DensityAtoms, type AtomDensityOptions, type AtomDensityGrid } from './atom-density.ts';
