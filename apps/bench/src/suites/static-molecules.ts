@@ -15,7 +15,6 @@ import type { Page } from '@playwright/test';
 import { decodeMolecule } from '@vizstream/codec';
 import { OrbitCamera } from '../../../../packages/render/src/camera.ts';
 import { coverageMask, spheresOfMolecule, type Spheres } from '../../../../e2e/analytic.ts';
-import { encodePng, type Image } from '../../../../e2e/png.ts';
 import { startServer } from '../../../../e2e/server-process.ts';
 import { coverage, guardedContext, iou, TimeoutError, viewImage, within } from '../browser.ts';
 import { DATASETS, datasetPath, ensureGenerated, type Dataset } from '../datasets.ts';
@@ -23,6 +22,7 @@ import { peerVersion, startFileServer } from '../file-server.ts';
 import { openOurs, ourChange, ourSpin, ourStill } from '../ours.ts';
 import { PEERS, openPeer, peerLoad, peerSpin, type PeerSpec } from '../peers.ts';
 import { bytesText, figure, fmt } from '../stats.ts';
+import { thumbnail } from '../thumbnail.ts';
 import type { BenchContext, BenchSuite, Cell, Figure, LinePlot, Section, SectionImage, Table } from '../suite.ts';
 
 const RENDERERS = ['impostor', 'grid', 'grid-webgl1', 'polygon'] as const;
@@ -47,21 +47,6 @@ interface PeerRun {
 interface DatasetResult { dataset: Dataset; ours: OurRun[]; peers: PeerRun[]; gridDims: [number, number, number] | null; fileBytes: number; unavailable: Record<string, string> }
 
 const LARGE = 500_000;
-
-/** A box-filtered copy at most 320 pixels wide, as an embedded PNG (keeps the report small). */
-function thumbnail(caption: string, img: Image): SectionImage {
-  const f = Math.max(1, Math.ceil(img.width / 320));
-  const w = Math.floor(img.width / f), h = Math.floor(img.height / f);
-  const data = new Uint8Array(w * h * 4);
-  for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) {
-    for (let ch = 0; ch < 4; ch++) {
-      let sum = 0;
-      for (let dy = 0; dy < f; dy++) for (let dx = 0; dx < f; dx++) sum += img.data[((y * f + dy) * img.width + x * f + dx) * 4 + ch]!;
-      data[(y * w + x) * 4 + ch] = Math.round(sum / (f * f));
-    }
-  }
-  return { caption: `${caption} (${img.width}×${img.height}, shown at 1/${f})`, pngBase64: encodePng({ width: w, height: h, data }).toString('base64'), width: w, height: h };
-}
 
 function isFrame(r: FrameRun | { error: string } | undefined): r is FrameRun {
   return !!r && 'fps' in r;

@@ -1,0 +1,79 @@
+/**
+ * Per volume: time to first image for each residency scheme (emulated Wi-Fi, empty browser cache,
+ * warm server), then the fully refined volume unthrottled: a still (blank-canvas check, report
+ * thumbnail) and frame rates while spinning — MIP and transfer function, or for the molecule
+ * density the transfer function with and without empty-space skipping + early termination.
+ * Frames follow the report's rule (ours.ts ourSpin: 1-pixel read-back after each frame, ≥ minMs
+ * and ≥ minFrames, at most capMs).
+ */
+import type { CDPSession, Page } from '@playwright/test';
+import type { BenchConfig, SectionImage } from './suite.ts';
+import { decodePng } from '../../../e2e/png.ts';
+import { coverage } from './browser.ts';
+import { clearCache, emulate, type NetworkProfile } from './network.ts';
+import { ourSpin } from './ours.ts';
+import { thumbnail } from './thumbnail.ts';
+import { loadVolume } from './volume-page.ts';
+import { warmVariant } from './volume-server.ts';
+
+export const FRAME_VARIANT = '64-thesis';
+
+export interface FirstImage { scheme: 'thesis' | 'mip'; firstImageMs: number | null; firstBrickMs: number | null }
+export interface FrameRate { label: string; mode: 'mip' | 'tf'; accel: boolean; fps: number; frames: number; ms: number; frameMsMedian: number }
+export interface VolumeFrames { first: FirstImage[]; refineMs: number | null; coverage: number; rates: FrameRate[] }
+
+export interface FramesOptions {
+  server: string;
+  id: string;
+  label: string;
+  molecule: boolean;
+  wifi: NetworkProfile;
+  config: BenchConfig;
+  log(m: string): void;
+}
+
+function median(xs: number[]): number {
+  const v = [...xs].sort((a, b) => a - b);
+  return v.length ? (v.length % 2 ? v[v.length >> 1]! : (v[v.length / 2 - 1]! + v[v.length / 2]!) / 2) : NaN;
+}
+
+export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOptions, images: SectionImage[]): Promise<VolumeFrames> {
+  const c = o.config;
+  await warmVariant(o.server, o.id, FRAME_VARIANT, false);
+  const first: FirstImage[] = [];
+  for (const scheme of ['thesis', 'mip'] as const) {
+    await clearCache(cdp);
+    await emulate(cdp, o.wifi);
+    try {
+      const r = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme, mode: 'mip' }, c.loadCapMs);
+      first.push({ scheme, firstImageMs: r.stats.firstImageMs, firstBrickMs: r.stats.firstBrickMs });
+      o.log(`${o.label} ${scheme}: first image ${r.stats.firstImageMs?.toFixed(0)} ms on ${o.wifi.id} (first brick ${r.stats.firstBrickMs?.toFixed(0)} ms)`);
+    } finally {
+      await emulate(cdp, null);
+    }
+  }
+  const full = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme: 'thesis', mode: 'tf' }, c.loadCapMs);
+  o.log(`${o.label}: refined (thesis scheme, unthrottled) in ${full.stats.refinementMs?.toFixed(0)} ms`);
+  await page.evaluate(() => window.vizstream.frame());
+  // The element itself (as e2e/page-helpers.ts canvasImage): the volume canvas sits below the
+  // hidden molecule canvas in #viewport's flow, outside the pinned top-left rectangle.
+  const image = decodePng(await page.locator('[data-testid=volume-canvas]').screenshot({ animations: 'disabled', timeout: c.loadCapMs }));
+  const cov = coverage(image).share;
+  images.push(thumbnail(`${o.label}: transfer function, ${FRAME_VARIANT}, thesis scheme`, image));
+  const rates: FrameRate[] = [];
+  const spin = async (label: string, mode: 'mip' | 'tf', accel: boolean) => {
+    await page.evaluate(({ mode, accel }) => window.vizstream.setRendering({ mode, skipping: accel, earlyTermination: accel }), { mode, accel });
+    const s = await ourSpin(page, { minMs: c.minMs, minFrames: c.minFrames, capMs: c.capMs, dps: c.spinDps });
+    rates.push({ label, mode, accel, fps: s.fps, frames: s.frames, ms: s.ms, frameMsMedian: median(s.frameMs) });
+    o.log(`${o.label} ${label}: ${s.fps.toFixed(2)} fps over ${s.frames} frames`);
+  };
+  if (o.molecule) {
+    await spin('TF, skipping + early termination', 'tf', true);
+    await spin('TF, plain marching', 'tf', false);
+  } else {
+    await spin('MIP', 'mip', true);
+    await spin('TF', 'tf', true);
+  }
+  await page.evaluate(() => window.vizstream.setRendering({ skipping: true, earlyTermination: true }));
+  return { first, refineMs: full.stats.refinementMs, coverage: cov, rates };
+}
