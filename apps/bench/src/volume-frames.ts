@@ -27,6 +27,7 @@ export interface FramesOptions {
   id: string;
   label: string;
   molecule: boolean;
+  voxels: number;
   wifi: NetworkProfile;
   config: BenchConfig;
   log(m: string): void;
@@ -39,20 +40,22 @@ function median(xs: number[]): number {
 
 export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOptions, images: SectionImage[]): Promise<VolumeFrames> {
   const c = o.config;
+  // Loads of volumes above 512³ get proportionally longer (1024³: 8× the load cap).
+  const capMs = c.loadCapMs * Math.max(1, o.voxels / 512 ** 3);
   await warmVariant(o.server, o.id, FRAME_VARIANT, false);
   const first: FirstImage[] = [];
   for (const scheme of ['thesis', 'mip'] as const) {
     await clearCache(cdp);
     await emulate(cdp, o.wifi);
     try {
-      const r = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme, mode: 'mip' }, c.loadCapMs);
+      const r = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme, mode: 'mip' }, capMs);
       first.push({ scheme, firstImageMs: r.stats.firstImageMs, firstBrickMs: r.stats.firstBrickMs });
       o.log(`${o.label} ${scheme}: first image ${r.stats.firstImageMs?.toFixed(0)} ms on ${o.wifi.id} (first brick ${r.stats.firstBrickMs?.toFixed(0)} ms)`);
     } finally {
       await emulate(cdp, null);
     }
   }
-  const full = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme: 'thesis', mode: 'tf' }, c.loadCapMs);
+  const full = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme: 'thesis', mode: 'tf' }, capMs);
   o.log(`${o.label}: refined (thesis scheme, unthrottled) in ${full.stats.refinementMs?.toFixed(0)} ms`);
   await page.evaluate(() => window.vizstream.frame());
   // The element itself (as e2e/page-helpers.ts canvasImage): the volume canvas sits below the

@@ -48,8 +48,10 @@ export async function measureTransfer(page: Page, cdp: CDPSession, o: TransferOp
       for (const net of o.networks) {
         await clearCache(cdp);
         await emulate(cdp, net);
+        // Bounded by the link: four times bytes ÷ rate plus one round trip per 6 bricks, over the base cap.
+        const capMs = o.capMs + 4 * (idealMs(net, info.bytes) + (info.bricks * net.rttMs) / 6);
         try {
-          const r = await loadVolume(page, { volume: o.id, variant, scheme: 'mip', mode: 'mip' }, o.capMs);
+          const r = await loadVolume(page, { volume: o.id, variant, scheme: 'mip', mode: 'mip' }, capMs);
           const s = r.stats;
           if (s.bricksLoaded !== info.bricks) throw new Error(`${s.bricksLoaded} of ${info.bricks} bricks delivered`);
           const totalMs = s.refinementMs ?? NaN;

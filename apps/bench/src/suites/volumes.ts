@@ -67,7 +67,8 @@ async function run(ctx: BenchContext): Promise<Section> {
   const { ready, skipped } = ensureVolumes(volumeDatasets(c.mode, structure), ctx.log);
   for (const s of skipped) ctx.log(`${s.label}: skipped (${s.reason})`);
   const transfer = ready.find((d) => d.role === 'transfer');
-  const framesSets = ready.filter((d) => d.role !== 'transfer');
+  // The molecule first, then ascending sizes: a 1 GiB volume that takes the page down comes last.
+  const framesSets = ready.filter((d) => d.role !== 'transfer').sort((a, b) => (a.role === 'molecule' ? -1 : b.role === 'molecule' ? 1 : voxels(a) - voxels(b)));
   const images: SectionImage[] = [];
   let runs: TransferRun[] = [];
   const framesResults: FramesResult[] = [];
@@ -96,7 +97,7 @@ async function run(ctx: BenchContext): Promise<Section> {
     const cdp = await cdpSession(vp.page);
     for (const d of framesSets) {
       try {
-        const frames = await measureFrames(vp.page, cdp, { server: server.url, id: d.file!, label: d.label, molecule: d.role === 'molecule', wifi: NETWORKS.find((n) => n.id === 'wifi')!, config: cfg, log: ctx.log }, images);
+        const frames = await measureFrames(vp.page, cdp, { server: server.url, id: d.file!, label: d.label, molecule: d.role === 'molecule', voxels: voxels(d), wifi: NETWORKS.find((n) => n.id === 'wifi')!, config: cfg, log: ctx.log }, images);
         for (const r of frames.rates) if (!Number.isFinite(r.fps) || r.frames === 0) ctx.fail(`volumes: ${d.label} ${r.label}: no finished frames`);
         if (frames.coverage < 0.002) ctx.fail(`volumes: ${d.label}: blank canvas (${(frames.coverage * 100).toFixed(2)} % covered)`);
         for (const f of frames.first) if (f.firstImageMs === null || !Number.isFinite(f.firstImageMs)) ctx.fail(`volumes: ${d.label} ${f.scheme}: no time to first image`);
@@ -104,7 +105,7 @@ async function run(ctx: BenchContext): Promise<Section> {
       } catch (e) {
         const msg = (e as Error).message.split('\n')[0]!;
         // The 1 GiB volume may exceed what the browser or the GPU holds: a limit, reported.
-        if (voxels(d) >= 1024 ** 3) { framesResults.push({ dataset: d, error: msg }); ctx.log(`${d.label}: not measured (${msg})`); }
+        if (voxels(d) >= 1024 ** 3) { framesResults.push({ dataset: d, error: msg }); ctx.log(`${d.label}: not measured (${msg})`); break; }
         else ctx.fail(`volumes: ${d.label}: ${msg}`);
       }
     }
@@ -169,7 +170,8 @@ function summarize(ctx: BenchContext, r: Results): Section {
   const mol = ok.find((f) => f.dataset.role === 'molecule');
   const acc = mol ? rate(mol, 'TF, skipping + early termination') : null, plain = mol ? rate(mol, 'TF, plain marching') : null;
   targets.push({ name: 'empty-space skipping + early termination ≥ 2× plain marching on the 3J6R density', value: acc && plain ? `${fmt(acc.fps / plain.fps, 2)}× (${fmt(acc.fps, 2)} vs ${fmt(plain.fps, 2)} fps, ${mol!.dataset.label})` : (r.skipped.find((s) => s.label.startsWith('3J6R'))?.reason ?? 'not measured'), met: acc && plain ? acc.fps / plain.fps >= 2 : null });
-  const mipFirst = sized.map((f) => ({ f, ms: f.frames!.first.find((x) => x.scheme === 'mip')?.firstImageMs ?? NaN })).filter((x) => Number.isFinite(x.ms));
+  // Full run: 256³ to 1024³ (256×256×128 is below the range); quick: every size measured.
+  const mipFirst = sized.filter((f) => quick || Math.min(...f.dataset.dims!) >= 256).map((f) => ({ f, ms: f.frames!.first.find((x) => x.scheme === 'mip')?.firstImageMs ?? NaN })).filter((x) => Number.isFinite(x.ms));
   const flat = mipFirst.length >= 2 ? Math.max(...mipFirst.map((x) => x.ms)) / Math.min(...mipFirst.map((x) => x.ms)) : null;
   targets.push({ name: `no-upsampling (mip) scheme: time to first image flat from ${quick ? 'the smallest to the largest size measured (quick; full: 256³ to 1024³)' : '256³ to 1024³'} (max ÷ min ≤ 1.25)`, value: flat !== null ? `${fmt(flat, 2)}× (${mipFirst.map((x) => `${dimsText(x.f.dataset.dims!)} ${fmt(x.ms, 0)} ms`).join(', ')})` : 'fewer than two sizes measured', met: flat !== null ? flat <= 1.25 : null });
 
