@@ -7,14 +7,15 @@
  * `window.vizstream` only (src/volume-page.ts); links are emulated over CDP (src/network.ts).
  */
 import { join } from 'node:path';
-import type { BrowserContext } from '@playwright/test';
+import type { BrowserContext, Page } from '@playwright/test';
 import { startServer } from '../../../../e2e/server-process.ts';
 import { NETWORKS, cdpSession } from '../network.ts';
 import { bytesText, fmt } from '../stats.ts';
 import type { BenchContext, BenchSuite, Cell, LinePlot, Section, SectionImage, Table } from '../suite.ts';
 import { dimsText, ensureVolumes, volumeDatasets, VOLUME_CACHE, type VolumeDataset } from '../volume-datasets.ts';
 import { FRAME_VARIANT, measureFrames, type VolumeFrames } from '../volume-frames.ts';
-import { openVolumePage } from '../volume-page.ts';
+import { loadVolume, openVolumePage } from '../volume-page.ts';
+import { warmVariant } from '../volume-server.ts';
 import { measureTransfer, type TransferRun } from '../volume-transfer.ts';
 
 const SIZES = [128, 64, 32];
@@ -58,6 +59,12 @@ function transferSection(transfer: VolumeDataset, runs: TransferRun[]): { tables
   };
 }
 
+/** One unmeasured first image per scheme, so no measured load pays for compiling the page's shaders. */
+async function warmPage(page: Page, server: string, id: string, schemes: ('thesis' | 'mip')[], capMs: number): Promise<void> {
+  await warmVariant(server, id, FRAME_VARIANT, false);
+  for (const scheme of schemes) await loadVolume(page, { volume: id, variant: FRAME_VARIANT, scheme, mode: 'mip', refine: false }, capMs);
+}
+
 async function run(ctx: BenchContext): Promise<Section> {
   const c = ctx.config;
   const quick = c.mode === 'quick';
@@ -83,6 +90,7 @@ async function run(ctx: BenchContext): Promise<Section> {
       contexts.push(context);
       const vp = await openVolumePage(context, server.url, 64, 48, c.loadCapMs);
       const cdp = await cdpSession(vp.page);
+      await warmPage(vp.page, server.url, transfer.file!, ['mip'], c.loadCapMs);
       runs = await measureTransfer(vp.page, cdp, { server: server.url, id: transfer.file!, sizes: SIZES, networks: NETWORKS, capMs: c.loadCapMs, log: ctx.log });
       for (const r of runs) if (!Number.isFinite(r.totalMs) || r.totalMs <= 0 || r.bytes <= 0) ctx.fail(`volumes: transfer ${r.variant} on ${r.network}: no time or no bytes`);
       // A throttle that did not apply would make every link row a loopback figure.
@@ -95,6 +103,7 @@ async function run(ctx: BenchContext): Promise<Section> {
     contexts.push(context);
     const vp = await openVolumePage(context, server.url, width, height, c.loadCapMs);
     const cdp = await cdpSession(vp.page);
+    if (framesSets[0]) await warmPage(vp.page, server.url, framesSets[0].file!, ['thesis', 'mip'], c.loadCapMs);
     for (const d of framesSets) {
       try {
         const frames = await measureFrames(vp.page, cdp, { server: server.url, id: d.file!, label: d.label, molecule: d.role === 'molecule', voxels: voxels(d), wifi: NETWORKS.find((n) => n.id === 'wifi')!, config: cfg, log: ctx.log }, images);
