@@ -35,11 +35,11 @@ const USAGE = `usage: vizstream <command>
                                               API + built web app (apps/web/dist)
   dev [--port 5173] [--host 127.0.0.1] [--data DIR ...]
                                               API + web app through Vite
-  bricks pack FILE --out DIR [--brick 32|64|128] [--encoding thesis|u8|u16|native] [--snappy]
+  bricks pack FILE --out DIR [--brick 32|64|128|256|512] [--encoding thesis|u8|u16|native] [--snappy]
         [--dims XxYxZ --type uint8|int8|uint16|int16|float32 --endian little|big --spacing SX,SY,SZ] [--json]
                                               static brick pyramid of a volume (as /api/volumes serves it)
   bricks info FILE [--brick 64] [--json]      volume dims, levels, bricks, build times
-  bricks FILE [--brick 32|64|128] [--encoding thesis|u8|u16|native] [--importance entropy|variance|gradient] [--json]
+  bricks FILE [--brick 32|64|128|256|512] [--encoding thesis|u8|u16|native] [--importance entropy|variance|gradient] [--json]
                                               levels, bricks per level, raw/Snappy bytes, first 10 by importance
   volume FILE [--dims XxYxZ --type T --endian E --spacing SX,SY,SZ] [--json]
                                               format, dims, type, spacing, origin, min/max/mean

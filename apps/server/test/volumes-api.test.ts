@@ -128,7 +128,7 @@ describe('listing and metadata', () => {
     const before = srv.app.locals.volumes.stats.loads;
     const s = await json(await fetch(url('sub/map.ccp4')));
     expect(s).toMatchObject({ id: 'sub/map.ccp4', name: 'map.ccp4', defaultVariant: '64-thesis', base: `/api/volumes/${enc('sub/map.ccp4')}/64-thesis/` });
-    expect(s.variants.brickSizes).toEqual([32, 64, 128]);
+    expect(s.variants.brickSizes).toEqual([32, 64, 128, 256, 512]);
     expect(srv.app.locals.volumes.stats.loads).toBe(before);
   });
 

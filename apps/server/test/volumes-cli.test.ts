@@ -113,7 +113,7 @@ describe('vizstream bricks pack', () => {
     const cases: [string[], number, RegExp][] = [
       [['bricks'], 2, /bricks needs a subcommand/],
       [['bricks', 'pack', path.join(root, 'syn_70x40x33_uint16.raw')], 2, /needs --out DIR/],
-      [['bricks', 'pack', path.join(root, 'syn_70x40x33_uint16.raw'), '--out', tmp.dir + '/x', '--brick', '48'], 2, /--brick must be one of 32, 64, 128/],
+      [['bricks', 'pack', path.join(root, 'syn_70x40x33_uint16.raw'), '--out', tmp.dir + '/x', '--brick', '48'], 2, /--brick must be one of 32, 64, 128, 256, 512/],
       [['bricks', 'info', path.join(root, 'missing.mrc')], 1, /missing\.mrc: cannot read \(no such file\)/],
       [['bricks', 'pack', path.join(root, 'syn_70x40x33_uint16.raw'), '--out', root], 1, /not empty and not a previous pack/],
       [['bricks', 'info', path.join(root, 'syn_70x40x33_uint16.raw'), '--dims', '10x10x10'], 1, /size mismatch: 10x10x10 uint16 needs 2000 bytes/],

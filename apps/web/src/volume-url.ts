@@ -19,7 +19,7 @@ export interface VolumeLink {
 
 export const DEFAULT_VARIANT = '64-thesis';
 const KEYS = ['volume', 'vmode', 'step', 'importance', 'scheme', 'variant', 'tf'] as const;
-const VARIANT_RE = /^(32|64|128)-(thesis|u8|u16|native)(-snappy)?$/;
+const VARIANT_RE = /^(32|64|128|256|512)-(thesis|u8|u16|native)(-snappy)?$/;
 
 export function isVariant(s: unknown): s is string {
   return typeof s === 'string' && VARIANT_RE.test(s);

@@ -1,6 +1,6 @@
 /**
- * Bricks: each level is cut into cubic bricks of S³ voxels (S a power of two, 4…256; the server
- * offers 32, 64, 128). Edge bricks are CLIPPED, not padded: brick (bx, by, bz) of level l holds
+ * Bricks: each level is cut into cubic bricks of S³ voxels (S a power of two, 4…512; the server
+ * offers 32, 64, 128, 256, 512). Edge bricks are CLIPPED, not padded: brick (bx, by, bz) of level l holds
  * exactly the level-l voxels
  *
  *     [bx·S, min((bx+1)·S, nx)) × [by·S, min((by+1)·S, ny)) × [bz·S, min((bz+1)·S, nz))
@@ -38,11 +38,11 @@ export interface BrickRegion {
 }
 
 export function isBrickSize(s: number): boolean {
-  return Number.isInteger(s) && s >= 4 && s <= 256 && (s & (s - 1)) === 0;
+  return Number.isInteger(s) && s >= 4 && s <= 512 && (s & (s - 1)) === 0;
 }
 
 export function brickLayout(pyramid: Pyramid, brickSize: number): BrickLayout {
-  if (!isBrickSize(brickSize)) throw new VolumeError(pyramid.volume.name, `brick size ${brickSize} must be a power of two in [4, 256]`);
+  if (!isBrickSize(brickSize)) throw new VolumeError(pyramid.volume.name, `brick size ${brickSize} must be a power of two in [4, 512]`);
   const levels: LevelLayout[] = [];
   let first = 0;
   for (const l of pyramid.levels) {

@@ -23,8 +23,8 @@ export interface Variant {
 
 export const DEFAULT_VARIANT: Variant = { brickSize: 64, encoding: 'thesis', snappy: false };
 
-/** Brick sizes the server and the CLI offer. */
-export const BRICK_SIZES: readonly number[] = [32, 64, 128];
+/** Brick sizes the server and the CLI offer (256 and 512: whole-volume bricks for the transfer benchmark). */
+export const BRICK_SIZES: readonly number[] = [32, 64, 128, 256, 512];
 
 export function variantName(v: Variant): string {
   return `${v.brickSize}-${v.encoding}${v.snappy ? '-snappy' : ''}`;

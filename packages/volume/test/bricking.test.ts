@@ -51,14 +51,14 @@ describe('bricks', () => {
     expect(brickLayout(one, 32).brickCount).toBe(1);
   });
 
-  it('out-of-range regions are null; only powers of two in [4, 256] are brick sizes', () => {
+  it('out-of-range regions are null; only powers of two in [4, 512] are brick sizes', () => {
     const p = buildPyramid(syntheticVolume({ dims: [70, 40, 33], seed: 1 }));
     const l = brickLayout(p, 32);
     expect(brickRegion(l, 0, [3, 0, 0])).toBeNull();
     expect(brickRegion(l, 3, [0, 0, 0])).toBeNull();
     expect(brickRegion(l, -1, [0, 0, 0])).toBeNull();
     expect(brickRegion(l, 0, [0.5, 0, 0])).toBeNull();
-    expect([2, 4, 32, 48, 64, 128, 256, 512].map(isBrickSize)).toEqual([false, true, true, false, true, true, true, false]);
+    expect([2, 4, 32, 48, 64, 128, 256, 512, 1024].map(isBrickSize)).toEqual([false, true, true, false, true, true, true, true, false]);
     expect(() => brickLayout(p, 48)).toThrow(/power of two/);
   });
 });

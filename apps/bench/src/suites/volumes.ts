@@ -8,6 +8,7 @@
  */
 import { join } from 'node:path';
 import type { BrowserContext, Page } from '@playwright/test';
+import { BRICK_SIZES } from '../../../../packages/volume/src/index.ts';
 import { startServer } from '../../../../e2e/server-process.ts';
 import { NETWORKS, cdpSession } from '../network.ts';
 import { bytesText, fmt } from '../stats.ts';
@@ -18,8 +19,13 @@ import { loadVolume, openVolumePage } from '../volume-page.ts';
 import { warmVariant } from '../volume-server.ts';
 import { measureTransfer, type TransferRun } from '../volume-transfer.ts';
 
-const SIZES = [128, 64, 32];
-const SERVER_SIZES = 'the server offers bricks of 32, 64 and 128';
+/** Brick edges from the whole volume in one brick (the first offered size ≥ its largest dimension) down to 32. */
+function brickSizes(dims: readonly number[]): number[] {
+  const max = Math.max(...dims);
+  const out: number[] = [];
+  for (const s of BRICK_SIZES) if (s >= 32) { out.push(s); if (s >= max) break; }
+  return out.sort((a, b) => b - a);
+}
 
 interface FramesResult { dataset: VolumeDataset; frames?: VolumeFrames; error?: string }
 
@@ -47,7 +53,7 @@ function transferSection(transfer: VolumeDataset, runs: TransferRun[]): { tables
   return {
     tables: [{
       id: 'volume-transfer', title: `Figures 6.6 / 6.7: transfer + decompression of ${transfer.label} (${bytesText(voxels(transfer))} u8) by brick size`,
-      note: `Total = request (openVolume) to the last brick decoded in the worker and uploaded (VolumeStats.refinementMs), every level of the pyramid included, per-level scheme (no upsampling), browser cache emptied before each load, every brick encoded on the server beforehand; per brick = total ÷ bricks. Links emulated with CDP Network.emulateNetworkConditions on the page, which here throttles the page's and its brick worker's fetches (checked: total ≥ bytes ÷ rate on the slow links); latency is added per request, 6 bricks in flight. Ideal = received bytes ÷ link rate. ${maxDim > 128 ? `One brick (${maxDim}³) is not measured: ${SERVER_SIZES}.` : ''}`,
+      note: `Total = request (openVolume) to the last brick decoded in the worker and uploaded (VolumeStats.refinementMs), every level of the pyramid included, per-level scheme (no upsampling), browser cache emptied before each load, every brick encoded on the server beforehand; per brick = total ÷ bricks. Links emulated with CDP Network.emulateNetworkConditions on the page, which here throttles the page's and its brick worker's fetches (checked: total ≥ bytes ÷ rate on the slow links); latency is added per request, 6 bricks in flight. Ideal = received bytes ÷ link rate.`,
       columns: [col('network', 'link'), col('brick', 'brick'), col('snappy', 'Snappy'), col('bricks', 'bricks', 0), col('bytes', 'received'), col('totalMs', 'total ms', 0), col('perBrickMs', 'ms / brick', 2), col('idealMs', 'bytes ÷ rate ms', 0), col('ratio', 'total ÷ ideal', 2), col('firstImageMs', 'first image ms', 0)],
       rows,
     }],
@@ -91,7 +97,7 @@ async function run(ctx: BenchContext): Promise<Section> {
       const vp = await openVolumePage(context, server.url, 64, 48, c.loadCapMs);
       const cdp = await cdpSession(vp.page);
       await warmPage(vp.page, server.url, transfer.file!, ['mip'], c.loadCapMs);
-      runs = await measureTransfer(vp.page, cdp, { server: server.url, id: transfer.file!, sizes: SIZES, networks: NETWORKS, capMs: c.loadCapMs, log: ctx.log });
+      runs = await measureTransfer(vp.page, cdp, { server: server.url, id: transfer.file!, sizes: brickSizes(transfer.dims!), networks: NETWORKS, capMs: c.loadCapMs, log: ctx.log });
       for (const r of runs) if (!Number.isFinite(r.totalMs) || r.totalMs <= 0 || r.bytes <= 0) ctx.fail(`volumes: transfer ${r.variant} on ${r.network}: no time or no bytes`);
       // A throttle that did not apply would make every link row a loopback figure.
       for (const r of runs) if (r.network !== 'lan' && r.totalMs < 0.9 * r.idealMs) ctx.fail(`volumes: ${r.variant} on ${r.network} took ${r.totalMs.toFixed(0)} ms, less than bytes ÷ rate ${r.idealMs.toFixed(0)} ms: the link emulation did not apply`);

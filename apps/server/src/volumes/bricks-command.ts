@@ -1,7 +1,7 @@
 /**
  * `vizstream bricks <pack|info> FILE ...`:
  *
- *   bricks pack FILE --out DIR [--brick 32|64|128] [--encoding thesis|u8|u16|native] [--snappy]
+ *   bricks pack FILE --out DIR [--brick 32|64|128|256|512] [--encoding thesis|u8|u16|native] [--snappy]
  *                    [--dims XxYxZ --type uint8|int8|uint16|int16|float32 --endian little|big --spacing SX,SY,SZ] [--json]
  *   bricks info FILE [--brick 64] [--dims ... --type ... --endian ...] [--json]
  *   bricks FILE [--brick 64] [--encoding ...] [--importance entropy|variance|gradient] [--json]   (bricks-summary.ts)

@@ -1,5 +1,5 @@
 /**
- * `vizstream bricks FILE [--brick 32|64|128] [--encoding thesis|u8|u16|native]
+ * `vizstream bricks FILE [--brick 32|64|128|256|512] [--encoding thesis|u8|u16|native]
  *  [--importance entropy|variance|gradient] [--dims ... --type ... --endian ... --spacing ...] [--json]`:
  * the bricked pyramid of a volume as the server would serve it —
  *

@@ -8,7 +8,7 @@
  *   <id>/<variant>/importance.json            → importance.json
  *   <id>/<variant>/bricks/<level>/<x>_<y>_<z>.bin → one brick
  *
- * A variant segment that is not `<32|64|128>-<thesis|u8|u16|native>[-snappy]` is a 400.
+ * A variant segment that is not `<32|64|128|256|512>-<thesis|u8|u16|native>[-snappy]` is a 400.
  */
 import { BRICK_SIZES, parseVariant, type Variant } from '@vizstream/volume';
 import { HttpError } from '../http-error.ts';
