@@ -56,6 +56,7 @@ export async function loadVolume(page: Page, o: LoadOptions, capMs: number): Pro
       if (ms > capMs) return { ok: false as const, error: `${refine ? 'not refined' : 'no first image'} within ${capMs} ms (${s.bricksLoaded}/${s.bricksTotal} bricks)` };
     }
   }, { ...o, pollMs: o.pollMs ?? 20, refine: o.refine ?? true, capMs }));
-  if (!r.ok) throw new Error(`volume ${o.volume} ${o.variant}: ${r.error}`);
+  // The bench builds apps/web/dist only when it is missing: an older build may not know a variant.
+  if (!r.ok) throw new Error(`volume ${o.volume} ${o.variant}: ${r.error}${/unknown variant/.test(r.error) ? ' (apps/web/dist predates this variant: run pnpm run build)' : ''}`);
   return { stats: r.stats, curve: r.curve, wallMs: r.wallMs };
 }
