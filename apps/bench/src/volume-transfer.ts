@@ -48,8 +48,9 @@ export async function measureTransfer(page: Page, cdp: CDPSession, o: TransferOp
       for (const net of o.networks) {
         await clearCache(cdp);
         await emulate(cdp, net);
-        // Bounded by the link: four times bytes ÷ rate plus one round trip per 6 bricks, over the base cap.
-        const capMs = o.capMs + 4 * (idealMs(net, info.bytes) + (info.bricks * net.rttMs) / 6);
+        // Bounded by the link (four times bytes ÷ rate plus one round trip per 6 bricks) and by the
+        // client's work per brick (30 ms each: decode, upload, a frame), over the base cap.
+        const capMs = o.capMs + 4 * (idealMs(net, info.bytes) + (info.bricks * net.rttMs) / 6) + 30 * info.bricks;
         try {
           const r = await loadVolume(page, { volume: o.id, variant, scheme: 'mip', mode: 'mip' }, capMs);
           const s = r.stats;
