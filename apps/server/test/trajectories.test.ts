@@ -286,6 +286,47 @@ describe('format 2 over /ws/trajectory', () => {
   });
 });
 
+describe('open with a topology', () => {
+  it('pairs the named topology file; bad names get an error naming them and the socket stays usable', async () => {
+    const other = await TestClient.connect(srv.wsUrl);
+    await open(other, { trajectory: 'tiny_run.dcd' });
+    const otherDec = new FrameDecoder();
+    let otherIndex = 0;
+    const otherNext = async (): Promise<void> => {
+      expect((await nextFrame2(other, otherDec)).frameIndex).toBe(otherIndex++);
+    };
+    const c = await TestClient.connect(srv.wsUrl);
+    const { opened, table } = await open(c, { trajectory: 'tiny_run.dcd', topology: 'tiny.pdb' });
+    expect(opened).toMatchObject({ trajectory: 'tiny_run.dcd', topology: 'tiny.pdb', atoms: TINY_ATOMS });
+    expect(table.atomCount).toBe(TINY_ATOMS);
+    const f = await nextFrame2(c, new FrameDecoder());
+    expectWithin(dequantizePositions(f.positions, f.bboxMin, f.bboxMax), tinyFrames[0]!, frameError(f), 'frame 0 with tiny.pdb');
+    await otherNext();
+    const cases: [unknown, RegExp][] = [
+      ['nope.psf', /unknown topology "nope\.psf"/],
+      ['../tiny.psf', /invalid path segment/],
+      ['notes.txt', /topology "notes\.txt" is not a topology file/],
+      ['other/wrong.psf', /topology "other\/wrong\.psf" has 30 atoms, trajectory "tiny_run\.dcd" has 40/],
+      ['', /topology must be a topology file name/],
+      [7, /topology must be a topology file name/],
+    ];
+    for (const [topology, re] of cases) {
+      c.send({ op: 'open', trajectory: 'tiny_run.dcd', topology });
+      const e = await c.json('error');
+      expect(e.request).toBe('open');
+      expect(e.message).toMatch(re);
+      await otherNext();
+    }
+    // The same socket opens again; null means the catalog's pairing.
+    const again = await open(c, { trajectory: 'tiny_run.dcd', topology: null });
+    expect(again.opened.topology).toBe('tiny.psf');
+    expect((await nextFrame2(c, new FrameDecoder())).frameIndex).toBe(0);
+    await otherNext();
+    c.close();
+    other.close();
+  });
+});
+
 describe('format 1 (thesis layout)', () => {
   it('sends a frame header and the Figure 5.2 body, radii and colours from the topology', async () => {
     const c = await TestClient.connect(srv.wsUrl);

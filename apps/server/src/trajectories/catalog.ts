@@ -45,6 +45,9 @@ export interface TrajectoryEntry extends TrajectoryListing {
   /** File-version key of the trajectory (realpath, size, mtime) and of the topology. */
   trajectoryKey: string;
   topologyKey: string;
+  /** Data root of the trajectory and its directory below it (segments), for topology names. */
+  rootIndex: number;
+  dir: string[];
 }
 
 export interface CatalogLimits {
@@ -235,7 +238,7 @@ export class TrajectoryCatalog {
           const t = byName.get(cand)!;
           const atoms = await this.topologyAtoms(t);
           if (atoms !== info.atoms) continue;
-          out.push(this.entry(idOf(f.name), idOf(t.name), f, t, info, topologyFormatOf(t.name)!));
+          out.push(this.entry(idOf(f.name), idOf(t.name), f, t, info, topologyFormatOf(t.name)!, rootIndex, rel));
           paired = true;
           break;
         }
@@ -245,13 +248,22 @@ export class TrajectoryCatalog {
         if ((format !== 'pdb' && format !== 'gro') || f.size > this.limits.maxScanBytes) continue;
         const info = await this.trajectoryInfo(f);
         if (info === null || info.frames < 2) continue;
-        out.push(this.entry(idOf(f.name), idOf(f.name), f, f, info, format));
+        out.push(this.entry(idOf(f.name), idOf(f.name), f, f, info, format, rootIndex, rel));
       }
     }
     return out;
   }
 
-  private entry(id: string, topology: string, traj: DirFile, topo: DirFile, info: TrajectoryInfo, topologyFormat: TopologyFormat): TrajectoryEntry {
+  private entry(
+    id: string,
+    topology: string,
+    traj: DirFile,
+    topo: DirFile,
+    info: TrajectoryInfo,
+    topologyFormat: TopologyFormat,
+    rootIndex: number,
+    dir: string[],
+  ): TrajectoryEntry {
     return {
       id,
       topology,
@@ -264,7 +276,54 @@ export class TrajectoryCatalog {
       trajectoryFile: traj.real,
       trajectoryKey: fileKey(traj),
       topologyKey: fileKey(topo),
+      rootIndex,
+      dir,
     };
+  }
+
+  /**
+   * `entry` with another topology: `name` is a topology file in the trajectory's directory
+   * (`adk.psf`, `sub/adk.pdb`) or a topology id (`adk.psf`, `1/adk.psf` with several roots), a
+   * served file (same jail as every id: realpath'd, inside its root, no dot files) with a
+   * topology extension and the trajectory's atom count. Throws HttpError (400 bad syntax or
+   * wrong kind of file, 404 unknown, 422 other atom count).
+   */
+  async withTopology(entry: TrajectoryEntry, name: string): Promise<TrajectoryEntry> {
+    const segments = checkRelativePath(name);
+    const base = segments[segments.length - 1]!;
+    const format = topologyFormatOf(base);
+    if (format === null) throw new HttpError(400, `topology "${name}" is not a topology file (.psf, .pdb, .ent or .gro)`);
+    const reals = await realRoots(this.roots);
+    const candidates: { root: number; rel: string[] }[] = [{ root: entry.rootIndex, rel: [...entry.dir, ...segments] }];
+    if (reals.length > 1 && /^(0|[1-9][0-9]*)$/.test(segments[0]!) && segments.length > 1 && Number(segments[0]) < reals.length) {
+      candidates.push({ root: Number(segments[0]), rel: segments.slice(1) });
+    } else {
+      candidates.push({ root: entry.rootIndex, rel: segments });
+    }
+    for (const c of candidates) {
+      const root = reals[c.root];
+      if (root === null || root === undefined || c.rel.some((s) => s.startsWith('.') || s === 'node_modules')) continue;
+      let real: string;
+      let st: Awaited<ReturnType<typeof fs.stat>>;
+      try {
+        real = await fs.realpath(path.join(root, ...c.rel));
+        if (!isInside(root, real)) continue;
+        st = await fs.stat(real);
+      } catch {
+        continue;
+      }
+      if (!st.isFile()) continue;
+      const f: DirFile = { name: base, real, size: st.size, mtimeMs: st.mtimeMs };
+      let atoms: number;
+      try {
+        atoms = (await this.topologies.load(real, base, fileKey(f))).atomCount;
+      } catch (err) {
+        throw new HttpError(422, `topology "${name}" does not parse: ${(err as Error).message}`);
+      }
+      if (atoms !== entry.atoms) throw new HttpError(422, `topology "${name}" has ${atoms} atoms, trajectory "${entry.id}" has ${entry.atoms}`);
+      return { ...entry, topology: this.idFor(c.root, c.rel.join('/')), topologyFormat: format, topologyFile: real, topologyKey: fileKey(f) };
+    }
+    throw new HttpError(404, `unknown topology "${name}" (no such topology file next to trajectory "${entry.id}")`);
   }
 
   private async topologyAtoms(f: DirFile): Promise<number> {

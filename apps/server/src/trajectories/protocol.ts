@@ -19,6 +19,11 @@ export interface CodecRequest {
 export interface OpenRequest {
   op: 'open';
   trajectory: string;
+  /**
+   * Topology file to pair with the trajectory instead of the catalog's pairing: a name in the
+   * trajectory's directory (`adk.psf`) or a topology id (`1/adk.psf`); null = the catalog's pair.
+   */
+  topology: string | null;
   format: 1 | 2;
   codec: CodecRequest;
   color: ColorScheme;
@@ -47,6 +52,8 @@ export class ProtocolError extends Error {
 const COLORS: readonly ColorScheme[] = ['element', 'chain', 'residue', 'bfactor'];
 export const MAX_KEY_INTERVAL = 10_000;
 export const MAX_FPS = 1000;
+/** Longest `topology` name accepted (the path jail's limit). */
+export const MAX_TOPOLOGY_NAME = 1024;
 
 type Json = Record<string, unknown>;
 
@@ -91,8 +98,12 @@ export function parseClientMessage(text: string): ClientMessage {
   if (typeof op !== 'string') throw new ProtocolError('missing "op"');
   switch (op) {
     case 'open': {
-      only(m, op, ['trajectory', 'format', 'codec', 'color', 'loop']);
+      only(m, op, ['trajectory', 'topology', 'format', 'codec', 'color', 'loop']);
       if (typeof m.trajectory !== 'string' || m.trajectory.length === 0) throw new ProtocolError('open: trajectory must be a non-empty string id', op);
+      const topology = m.topology ?? null;
+      if (topology !== null && (typeof topology !== 'string' || topology.length === 0 || topology.length > MAX_TOPOLOGY_NAME)) {
+        throw new ProtocolError(`open: topology must be a topology file name of 1..${MAX_TOPOLOGY_NAME} characters, got ${describe(topology)}`, op);
+      }
       const format = m.format ?? 2;
       if (format !== 1 && format !== 2) throw new ProtocolError(`open: format must be 1 or 2, got ${describe(format)}`, op);
       const c = m.codec ?? {};
@@ -113,6 +124,7 @@ export function parseClientMessage(text: string): ClientMessage {
       return {
         op,
         trajectory: m.trajectory,
+        topology: topology as string | null,
         format,
         codec: { delta: bool(c.delta, 'codec.delta', op, true), snappy: bool(c.snappy, 'codec.snappy', op, false), keyInterval, errorBound: eb as number | null },
         color: color as ColorScheme,

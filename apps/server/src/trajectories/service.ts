@@ -88,11 +88,15 @@ export class TrajectoryService {
     return this.catalog.list();
   }
 
-  /** The open trajectory for an id, with one more reference (pair with `release`). */
-  async acquire(id: string): Promise<TrajectoryHandle> {
+  /**
+   * The open trajectory for an id, with one more reference (pair with `release`); `topology`
+   * names another topology than the catalog's pairing (TrajectoryCatalog.withTopology).
+   */
+  async acquire(id: string, topology: string | null = null): Promise<TrajectoryHandle> {
     if (this.closed) throw new HttpError(503, 'server is shutting down');
-    const entry = await this.catalog.resolve(id);
-    if (entry === null) throw unknownTrajectory(id);
+    const paired = await this.catalog.resolve(id);
+    if (paired === null) throw unknownTrajectory(id);
+    const entry = topology === null ? paired : await this.catalog.withTopology(paired, topology);
     const key = `${entry.trajectoryKey}\n${entry.topologyKey}`;
     for (let attempt = 0; attempt < 3; attempt++) {
       let p = this.handles.get(key);

@@ -124,7 +124,7 @@ export class Connection {
     // A new open replaces the current session.
     this.session?.close();
     this.session = null;
-    const handle = await this.service.acquire(m.trajectory);
+    const handle = await this.service.acquire(m.trajectory, m.topology);
     if (this.disposed) {
       this.service.release(handle);
       return;
