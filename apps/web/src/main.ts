@@ -322,7 +322,9 @@ async function start(): Promise<void> {
   if (link) {
     // The link names a trajectory: play that instead of a structure.
     pendingTrajectoryCamera = initial.camera;
-    void trajectories.open({ trajectory: link.trajectory, format: link.format }, link.frame).catch(() => undefined);
+    for (const problem of link.problems) app.reportError(problem);
+    const l = link.link;
+    void trajectories.open({ trajectory: l.trajectory, format: l.format, mode: l.mode, ...(l.top !== null ? { top: l.top } : {}) }, l.frame).catch(() => undefined);
     return;
   }
   const structure = initial.structure ? resolveStructureParam(initial.structure, list) : pickDefaultStructure(list);

@@ -24,6 +24,8 @@ export interface TrajectoryListener {
 
 export interface TrajectoryOpenOptions {
   trajectory: string;
+  /** Topology file name instead of the server's pairing. */
+  topology?: string;
   format: TrajectoryFormat;
   codec: TrajectoryCodecOptions;
   color: ColorScheme;
@@ -52,13 +54,36 @@ export class TrajectoryClient {
   open(o: TrajectoryOpenOptions): number {
     const session = ++this.session;
     this.open_ = true;
-    this.send({ type: 'open', session, url: trajectorySocketUrl(), trajectory: o.trajectory, format: o.format, codec: o.codec, color: o.color });
+    this.send({
+      type: 'open',
+      session,
+      url: trajectorySocketUrl(),
+      trajectory: o.trajectory,
+      ...(o.topology !== undefined ? { topology: o.topology } : {}),
+      format: o.format,
+      codec: o.codec,
+      color: o.color,
+    });
     return session;
   }
 
   /** Ask for frame `index` (one frame in flight at a time: the player's flow control). */
   requestFrame(index: number): void {
     if (this.open_) this.send({ type: 'frame', session: this.session, index });
+  }
+
+  /** Wire speed: the worker keeps up to `window` requests in flight from frame `from` on. */
+  stream(o: { from: number; frames: number; loop: boolean; window: number; fps: number }): void {
+    if (this.open_) this.send({ type: 'stream', session: this.session, ...o });
+  }
+
+  stopStream(): void {
+    if (this.open_) this.send({ type: 'stop', session: this.session });
+  }
+
+  /** A stream frame is on the GPU: its request leaves the worker's window. */
+  uploaded(index: number): void {
+    if (this.open_) this.send({ type: 'uploaded', session: this.session, index });
   }
 
   rate(fps: number, realtime: boolean): void {

@@ -7,7 +7,7 @@ import type { TrajectoryEntry } from './api.ts';
 import { byId, formatBytes, formatCount, formatMs } from './dom.ts';
 import type { PlayerView } from './trajectory-player.ts';
 import type { TrajectoryFormat } from './trajectory-protocol.ts';
-import type { TrajectoryStats } from './trajectory-stats.ts';
+import { isPlaybackMode, type PlaybackMode, type TrajectoryStats } from './trajectory-stats.ts';
 
 export interface TrajectoryHandlers {
   /** A trajectory picked ("" = none: back to structures). */
@@ -19,11 +19,13 @@ export interface TrajectoryHandlers {
   seek(frame: number): void;
   loop(on: boolean): void;
   rate(fps: number, realtime: boolean): void;
+  mode(m: PlaybackMode): void;
 }
 
 export class TrajectoryControls {
   private readonly select = byId<HTMLSelectElement>('trajectory-select');
   private readonly formatRadios = Array.from(document.querySelectorAll<HTMLInputElement>('input[name="tformat"]'));
+  private readonly modeRadios = Array.from(document.querySelectorAll<HTMLInputElement>('input[name="tmode"]'));
   private readonly delta = byId<HTMLInputElement>('delta-check');
   private readonly snappy = byId<HTMLInputElement>('snappy-check');
   private readonly play = byId<HTMLButtonElement>('play-button');
@@ -43,6 +45,7 @@ export class TrajectoryControls {
     const codec = () => h.codec(this.format(), this.delta.checked, this.snappy.checked);
     for (const r of this.formatRadios) r.addEventListener('change', () => r.checked && codec());
     this.delta.addEventListener('change', codec);
+    for (const r of this.modeRadios) r.addEventListener('change', () => r.checked && isPlaybackMode(r.value) && h.mode(r.value));
     this.snappy.addEventListener('change', codec);
     this.play.addEventListener('click', () => (this.play.getAttribute('aria-pressed') === 'true' ? h.pause() : h.play()));
     this.back.addEventListener('click', () => h.step(-1));
@@ -106,6 +109,7 @@ export class TrajectoryControls {
     this.slider.max = String(Math.max(0, v.frames - 1));
     if (!this.dragging && v.frame >= 0) this.slider.value = String(v.frame);
     this.loop.checked = v.loop;
+    for (const r of this.modeRadios) r.checked = r.value === v.mode;
     this.realtime.checked = v.realtime;
     if (document.activeElement !== this.rate) this.rate.value = String(v.fps);
   }
@@ -127,11 +131,16 @@ export class TrajectoryControls {
     const rows: [string, string][] = [
       ['frame', s.frame >= 0 ? `${formatCount(s.frame)} / ${formatCount(Math.max(0, s.frames - 1))}` : '—'],
       ['time', Number.isFinite(v.time) ? `${v.time.toFixed(1)} ps` : '—'],
+      ['mode', s.mode],
       ['delivered', `${s.deliveredFps.toFixed(1)} fps`],
+      ['drawn', `${s.drawnFps.toFixed(1)} fps`],
       ['bytes/frame', s.framesReceived ? formatBytes(Math.round(s.bytesPerFrame)) : '—'],
       ['ms/frame', s.framesReceived ? formatMs(s.msPerFrame) : '—'],
       ['decode', s.framesReceived ? formatMs(s.decodeMs) : '—'],
       ['received', formatCount(s.framesReceived)],
+      ['decoded', formatCount(s.framesDecoded)],
+      ['frames drawn', formatCount(s.framesDrawn)],
+      ['longest task', formatMs(s.longestTaskMs)],
       ['skipped', formatCount(s.framesSkipped)],
       ['codec', s.chain ? `${s.chain}${s.zeroCopy ? ' (view)' : ''}` : '—'],
     ];

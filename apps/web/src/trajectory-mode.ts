@@ -10,7 +10,8 @@ import { TrajectoryClient } from './trajectory-client.ts';
 import { TrajectoryControls } from './trajectory-controls.ts';
 import { TrajectoryPlayer, type PlayerView, type TrajectoryOptions } from './trajectory-player.ts';
 import type { TrajectoryFormat } from './trajectory-protocol.ts';
-import { readTrajectoryFromUrl, TrajectoryUrlSync, type TrajectoryLink } from './trajectory-url.ts';
+import type { PlaybackMode } from './trajectory-stats.ts';
+import { parseTrajectoryLink, TrajectoryUrlSync, type ParsedTrajectoryLink } from './trajectory-url.ts';
 import type { ViewerHost } from './viewer-host.ts';
 
 export interface TrajectoryModeDeps {
@@ -29,6 +30,10 @@ export interface TrajectoryModeDeps {
 
 export interface OpenTrajectoryOptions {
   trajectory: string;
+  /** Topology file name (`adk.psf`) instead of the server's pairing. */
+  top?: string;
+  /** Playback mode from now on (unchanged when absent). */
+  mode?: PlaybackMode;
   format?: TrajectoryFormat;
   delta?: boolean;
   snappy?: boolean;
@@ -76,6 +81,7 @@ export class TrajectoryMode {
       seek: (k) => void this.player.seek(k).catch(() => undefined),
       loop: (on) => this.player.setLoop(on),
       rate: (fps, realtime) => this.player.setRate(fps, realtime),
+      mode: (m) => this.player.setMode(m),
     });
   }
 
@@ -83,9 +89,9 @@ export class TrajectoryMode {
     return this.player.active;
   }
 
-  /** The trajectory named by the page's link, if any. */
-  linked(): TrajectoryLink | null {
-    return readTrajectoryFromUrl();
+  /** The trajectory named by the page's link, if any (with its parameters' problems). */
+  linked(): ParsedTrajectoryLink | null {
+    return parseTrajectoryLink();
   }
 
   async refreshList(): Promise<void> {
@@ -95,8 +101,10 @@ export class TrajectoryMode {
 
   /** Opens a trajectory; resolves once `startFrame` is drawn. */
   open(o: OpenTrajectoryOptions, startFrame = 0): Promise<void> {
+    if (o.mode !== undefined) this.player.setMode(o.mode);
     const opts: TrajectoryOptions = {
       trajectory: o.trajectory,
+      ...(o.top !== undefined ? { topology: o.top } : {}),
       format: o.format ?? 2,
       delta: o.delta ?? false,
       snappy: o.snappy ?? false,
@@ -130,7 +138,11 @@ export class TrajectoryMode {
     this.controls.show(v);
     if (v.options && !v.playing) this.d.status(v);
     this.controls.readoutStats(v, v.options ? this.player.stats() : null);
-    this.url.write(v.options ? { trajectory: v.options.trajectory, frame: Math.max(0, v.frame), format: v.options.format } : null);
+    this.url.write(
+      v.options
+        ? { trajectory: v.options.trajectory, top: v.options.topology ?? null, mode: v.mode, frame: Math.max(0, v.frame), format: v.options.format }
+        : null,
+    );
   }
 
   flushUrl(): void {

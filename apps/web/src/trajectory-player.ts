@@ -6,18 +6,27 @@
  * flooded and every frame is shown, unless real-time pace is asked for (then frames the pipeline
  * could not deliver in time are passed over). Pausing stops requests; the render loop keeps
  * drawing on demand, so rotating stays live whether playing or not.
+ *
+ * Wire-speed mode instead lets the worker keep a bounded window of requests in flight
+ * (trajectory-window.ts): every frame is received, decoded and uploaded (double-buffered, in
+ * the message handler, outside the render loop) and acknowledged, and the render loop draws the
+ * newest uploaded frame at whatever rate it manages.
  */
 import type { SceneData } from '@vizstream/render';
+import { MainThreadMonitor } from './main-thread-monitor.ts';
 import type { RenderLoop } from './render-loop.ts';
 import type { TrajectoryClient } from './trajectory-client.ts';
 import { nextFrame, type PaceState } from './trajectory-pacing.ts';
 import type { AtomsReply, FrameReply, OpenedReply, TrajectoryFormat } from './trajectory-protocol.ts';
-import { PlaybackCounters, type TrajectoryStats } from './trajectory-stats.ts';
+import { PlaybackCounters, type PlaybackMode, type TrajectoryStats } from './trajectory-stats.ts';
+import { DEFAULT_WINDOW } from './trajectory-window.ts';
 import type { ColorScheme } from './view-state.ts';
 import type { ViewerHost } from './viewer-host.ts';
 
 export interface TrajectoryOptions {
   trajectory: string;
+  /** Topology file name instead of the server's pairing (undefined: the pairing). */
+  topology?: string;
   format: TrajectoryFormat;
   delta: boolean;
   snappy: boolean;
@@ -35,6 +44,7 @@ export interface PlayerView {
   loop: boolean;
   fps: number;
   realtime: boolean;
+  mode: PlaybackMode;
   /** Simulation time of the frame on screen, ps (NaN when unknown). */
   time: number;
 }
@@ -81,9 +91,17 @@ export class TrajectoryPlayer {
   private lastRequestAt = 0;
   private anchorTime = 0;
   private anchorFrame = 0;
+  private mode: PlaybackMode = 'every-frame';
+  /** Wire speed: the worker's window is running. */
+  private streaming = false;
+  /** Wire speed: a frame was uploaded and not drawn yet. */
+  private undrawn = false;
   private openWaiter: { resolve(): void; reject(e: Error): void } | null = null;
   private seekWaiters: Waiter[] = [];
   readonly counters = new PlaybackCounters();
+  readonly monitor = new MainThreadMonitor();
+  /** Wire speed: requests in flight at most. */
+  window = DEFAULT_WINDOW;
 
   constructor(
     private readonly host: ViewerHost,
@@ -112,6 +130,7 @@ export class TrajectoryPlayer {
       loop: this.loop,
       fps: this.fps,
       realtime: this.realtime,
+      mode: this.mode,
       time: this.shownTime,
     };
   }
@@ -122,11 +141,18 @@ export class TrajectoryPlayer {
       frame: this.shown,
       frames: this.frames,
       playing: this.playing,
+      mode: this.mode,
       deliveredFps: c.deliveredFps(now),
+      drawnFps: c.drawnFps(now),
       bytesPerFrame: c.mean('bytes'),
       msPerFrame: c.mean('latencyMs'),
       decodeMs: c.mean('decodeMs'),
-      framesReceived: c.framesReceived,
+      framesReceived: c.worker.framesReceived,
+      framesDecoded: c.worker.framesDecoded,
+      framesUploaded: c.framesUploaded,
+      framesDrawn: c.framesDrawn,
+      bytesReceived: c.worker.bytesReceived,
+      longestTaskMs: this.monitor.longestTaskMs,
       framesSkipped: c.framesSkipped,
       chain: c.chain,
       zeroCopy: c.zeroCopy,
@@ -143,7 +169,13 @@ export class TrajectoryPlayer {
     this.options = { ...o };
     this.startFrame = Math.max(0, Math.floor(startFrame));
     this.counters.reset();
-    this.client.open({ trajectory: o.trajectory, format: o.format, codec: { delta: o.delta, snappy: o.snappy }, color: o.color });
+    this.client.open({
+      trajectory: o.trajectory,
+      ...(o.topology !== undefined ? { topology: o.topology } : {}),
+      format: o.format,
+      codec: { delta: o.delta, snappy: o.snappy },
+      color: o.color,
+    });
     this.client.rate(this.fps, this.realtime);
     this.emit();
     return new Promise<void>((resolve, reject) => {
@@ -178,6 +210,9 @@ export class TrajectoryPlayer {
     this.uploading = null;
     this.queuedSeek = null;
     this.playing = false;
+    this.streaming = false;
+    this.undrawn = false;
+    this.monitor.stop();
     const err = new Error(`trajectory ${reason}`);
     this.openWaiter?.reject(err);
     this.openWaiter = null;
@@ -194,6 +229,7 @@ export class TrajectoryPlayer {
     }
     this.playing = true;
     this.resetClock();
+    this.monitor.start();
     this.emit();
     this.scheduleNext();
   }
@@ -201,12 +237,29 @@ export class TrajectoryPlayer {
   pause(): void {
     this.playing = false;
     this.stopTimer();
+    this.stopStream();
+    this.monitor.stop();
     this.emit();
   }
 
   setLoop(on: boolean): void {
     this.loop = on;
     this.emit();
+    this.restreamIfRunning();
+  }
+
+  /** every-frame or wire-speed; playing goes on in the new mode. */
+  setMode(mode: PlaybackMode): void {
+    if (mode === this.mode) return;
+    const wasPlaying = this.playing;
+    if (wasPlaying) this.pause();
+    this.mode = mode;
+    this.emit();
+    if (wasPlaying) this.play();
+  }
+
+  get playbackMode(): PlaybackMode {
+    return this.mode;
   }
 
   setRate(fps: number, realtime: boolean): void {
@@ -215,7 +268,8 @@ export class TrajectoryPlayer {
     this.resetClock();
     this.client.rate(this.fps, this.realtime);
     this.emit();
-    if (this.playing) {
+    if (this.streaming) this.restreamIfRunning();
+    else if (this.playing) {
       this.stopTimer();
       this.scheduleNext();
     }
@@ -241,6 +295,8 @@ export class TrajectoryPlayer {
     if (!Number.isFinite(index)) return Promise.reject(new Error(`frame ${String(k)} is not a number`));
     const p = new Promise<void>((resolve, reject) => this.seekWaiters.push({ index, resolve, reject }));
     this.stopTimer();
+    // Wire speed: the window stops; frames still in flight are dropped, the seek answer is shown.
+    this.stopStream();
     if (index === this.shown && !this.inflight && !this.pending) {
       this.settleSeeks(index);
       return p;
@@ -267,7 +323,11 @@ export class TrajectoryPlayer {
 
   onFrame(f: FrameReply): void {
     if (!this.options) return;
-    this.counters.received(f.chain, f.view);
+    this.counters.received(f.chain, f.view, f.totals);
+    if (f.stream) {
+      this.onStreamFrame(f);
+      return;
+    }
     const asked = this.inflight;
     this.inflight = null;
     const requestedAt = asked?.at ?? performance.now();
@@ -304,6 +364,10 @@ export class TrajectoryPlayer {
       this.queuedSeek = null;
       this.pause();
       for (const w of this.seekWaiters.splice(0)) w.reject(new Error(message));
+    } else if (this.streaming) {
+      // The worker stops its window when a stream request fails.
+      this.streaming = false;
+      this.pause();
     }
     this.events.error(message);
   }
@@ -338,6 +402,11 @@ export class TrajectoryPlayer {
 
   /** Right after the draw call was issued: count the frame and ask for the next one. */
   afterDraw(): void {
+    if (this.undrawn) {
+      this.undrawn = false;
+      this.counters.drawnOnce(performance.now());
+      this.emit();
+    }
     const u = this.uploading;
     if (!u) return;
     this.uploading = null;
@@ -416,7 +485,73 @@ export class TrajectoryPlayer {
     this.client.requestFrame(index);
   }
 
+  /**
+   * Wire speed: a frame the worker's window asked for. Uploaded at once (the renderer
+   * double-buffers positions) and acknowledged, so the window moves on without waiting for a
+   * draw; the render loop draws whichever frame is newest when it gets to it.
+   */
+  private onStreamFrame(f: FrameReply): void {
+    const t0 = performance.now();
+    try {
+      if (!this.streaming || !this.installed) return; // stopped (pause, seek, mode): in flight, dropped
+      try {
+        this.host.updatePositions(f.positions, f.bboxMin, f.bboxMax);
+      } catch (e) {
+        this.pause();
+        this.events.error((e as Error).message);
+        return;
+      }
+      const n = this.frames;
+      this.shownSeq += f.index >= this.shown ? f.index - this.shown : n - this.shown + f.index;
+      this.shown = f.index;
+      this.shownTime = f.time;
+      this.undrawn = true;
+      this.counters.uploaded(t0, f.requestMs, f.bytes, f.decodeMs);
+      this.loopRender.request();
+      if (!this.loop && f.index >= n - 1) {
+        // The last frame of a non-looping trajectory: playing ends here.
+        this.streaming = false;
+        this.pause();
+      }
+    } finally {
+      this.client.uploaded(f.index);
+      this.monitor.note(performance.now() - t0);
+    }
+  }
+
+  /** Wire speed: start the worker's window after the frame on screen. */
+  private startStream(): void {
+    if (!this.playing || this.streaming || !this.installed || this.inflight || this.pending || this.seekWaiters.length > 0) return;
+    const n = this.frames;
+    let from = this.shown + 1;
+    if (from >= n) {
+      if (!this.loop) {
+        this.pause();
+        return;
+      }
+      from = 0;
+    }
+    this.streaming = true;
+    this.client.stream({ from, frames: n, loop: this.loop, window: this.window, fps: this.fps });
+  }
+
+  private stopStream(): void {
+    if (!this.streaming) return;
+    this.streaming = false;
+    this.client.stopStream();
+  }
+
+  /** Wire speed: new rate or loop for the running window, continuing where it is (`from` -1). */
+  private restreamIfRunning(): void {
+    if (!this.streaming) return;
+    this.client.stream({ from: -1, frames: this.frames, loop: this.loop, window: this.window, fps: this.fps });
+  }
+
   private scheduleNext(): void {
+    if (this.mode === 'wire-speed') {
+      this.startStream();
+      return;
+    }
     if (!this.playing || this.inflight || this.pending || this.timer !== null || !this.installed) return;
     const now = performance.now();
     const next = nextFrame(this.paceState(), now);

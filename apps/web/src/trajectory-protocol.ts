@@ -25,6 +25,8 @@ export interface OpenRequest {
   /** ws:// URL of the trajectory socket. */
   url: string;
   trajectory: string;
+  /** Topology file name (`adk.psf`) instead of the server's pairing; absent = the pairing. */
+  topology?: string;
   format: TrajectoryFormat;
   codec: TrajectoryCodecOptions;
   color: ColorScheme;
@@ -33,6 +35,34 @@ export interface OpenRequest {
 /** Ask for one frame (`{"op":"frame","index"}`; the answer is one frame message, a key frame after a jump). */
 export interface FrameRequest {
   type: 'frame';
+  session: number;
+  index: number;
+}
+
+/**
+ * Wire-speed playback: the worker keeps up to `window` frame requests in flight from frame
+ * `from` on, each acknowledged by an `uploaded` message (trajectory-window.ts).
+ */
+export interface StreamRequest {
+  type: 'stream';
+  session: number;
+  from: number;
+  frames: number;
+  loop: boolean;
+  window: number;
+  /** Upper bound on frames per second; 0 = none. */
+  fps: number;
+}
+
+/** Stop issuing stream requests (those in flight are still answered). */
+export interface StopStreamRequest {
+  type: 'stop';
+  session: number;
+}
+
+/** A stream frame was uploaded to the GPU: its request leaves the window. */
+export interface UploadedRequest {
+  type: 'uploaded';
   session: number;
   index: number;
 }
@@ -49,7 +79,7 @@ export interface CloseRequest {
   session: number;
 }
 
-export type TrajectoryWorkerRequest = OpenRequest | FrameRequest | RateRequest | CloseRequest;
+export type TrajectoryWorkerRequest = OpenRequest | FrameRequest | StreamRequest | StopStreamRequest | UploadedRequest | RateRequest | CloseRequest;
 
 /** The server's `opened` answer. */
 export interface OpenedReply {
@@ -96,6 +126,21 @@ export interface FrameReply {
   chain: string[];
   /** True when the positions are a view into the received message (no decode copy). */
   view: boolean;
+  /** Answer to a wire-speed stream request (acknowledge it with `uploaded`). */
+  stream: boolean;
+  /** Worker time from the request to this reply, ms. */
+  requestMs: number;
+  /** Session totals in the worker when this frame was posted. */
+  totals: WorkerTotals;
+}
+
+export interface WorkerTotals {
+  /** Frame messages received from the socket. */
+  framesReceived: number;
+  /** Frame messages decoded. */
+  framesDecoded: number;
+  /** Bytes of all binary messages received (atom table included). */
+  bytesReceived: number;
 }
 
 export interface TrajectoryErrorReply {

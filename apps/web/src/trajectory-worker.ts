@@ -10,14 +10,21 @@
  * the session is delta-coded does the worker copy, because its FrameDecoder keeps the decoded
  * frame as the reference of the next one (a transferred buffer would be detached). Format 1 (the
  * thesis layout) is unaligned and always decodes into fresh arrays.
+ *
+ * Wire-speed playback (`stream`): the worker itself keeps a bounded window of frame requests in
+ * flight (trajectory-window.ts), each one leaving the window when the main thread reports its
+ * frame uploaded, so network, server and decode never wait on the rasterizer and never flood it.
  */
 import { CodecError, FrameDecoder, MessageKind, decodeAtomTable, ensureSnappy, peekHeader } from '@vizstream/codec';
 import type {
   FrameRequest,
   OpenRequest,
+  StreamRequest,
   TrajectoryWorkerReply,
   TrajectoryWorkerRequest,
+  WorkerTotals,
 } from './trajectory-protocol.ts';
+import { RequestWindow } from './trajectory-window.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -26,8 +33,13 @@ interface Session {
   ws: WebSocket;
   open: OpenRequest;
   decoder: FrameDecoder;
-  /** Frame indices requested and not answered yet, oldest first. */
-  expected: number[];
+  /** Frame requests not answered yet, oldest first (`stream`: sent by the wire-speed window). */
+  expected: { index: number; stream: boolean; at: number }[];
+  /** Wire-speed window (null when not streaming) and its requests not yet uploaded by the main thread. */
+  window: RequestWindow | null;
+  streamInFlight: number;
+  pumpTimer: ReturnType<typeof setTimeout> | null;
+  totals: WorkerTotals;
   /** Format 1 frames carry no index: the server announces each one in a JSON `frame` message. */
   announced: { index: number; time: number } | null;
   /** Requests made before the socket opened. */
@@ -87,7 +99,14 @@ function onText(s: Session, text: string): void {
     case 'error': {
       // An error answering a frame request takes that request's place in the queue.
       const req = typeof m.request === 'string' ? m.request : '';
-      if (req === 'frame' || req === 'next') s.expected.shift();
+      if (req === 'frame' || req === 'next') {
+        const e = s.expected.shift();
+        if (e?.stream) {
+          // A failed stream request stops the stream: the main thread is told by the error.
+          s.streamInFlight = Math.max(0, s.streamInFlight - 1);
+          stopStream(s);
+        }
+      }
       fail(s, `Trajectory server: ${String(m.message ?? 'unknown error')}`);
       break;
     }
@@ -121,12 +140,14 @@ async function onBinary(s: Session, data: ArrayBuffer): Promise<void> {
     return;
   }
   if (h.kind !== MessageKind.frame) throw new CodecError('wrong-kind', 4, `expected a frame or atom table, got message kind ${h.kind}`);
-  const asked = s.expected.shift();
+  const entry = s.expected.shift();
+  const asked = entry?.index;
   const t0 = performance.now();
   // Snappy is loaded once, on the first message that needs it.
   if (s.open.codec.snappy) await ensureSnappy();
   const f = s.decoder.decode(data);
   const decodeMs = performance.now() - t0;
+  s.totals.framesDecoded++;
   let index: number;
   let chain: string[];
   let time = NaN;
@@ -159,6 +180,9 @@ async function onBinary(s: Session, data: ArrayBuffer): Promise<void> {
       decodeMs,
       chain,
       view: view && positions === f.positions,
+      stream: entry?.stream ?? false,
+      requestMs: entry ? performance.now() - entry.at : 0,
+      totals: { ...s.totals },
     },
     [positions.buffer as ArrayBuffer],
   );
@@ -174,14 +198,30 @@ function open(req: OpenRequest): void {
     return;
   }
   ws.binaryType = 'arraybuffer';
-  const s: Session = { id: req.session, ws, open: req, decoder: new FrameDecoder(), expected: [], announced: null, queued: [], chain: Promise.resolve(), closed: false };
+  const s: Session = {
+    id: req.session,
+    ws,
+    open: req,
+    decoder: new FrameDecoder(),
+    expected: [],
+    window: null,
+    streamInFlight: 0,
+    pumpTimer: null,
+    totals: { framesReceived: 0, framesDecoded: 0, bytesReceived: 0 },
+    announced: null,
+    queued: [],
+    chain: Promise.resolve(),
+    closed: false,
+  };
   current = s;
   if (req.codec.snappy) void ensureSnappy().catch((e: unknown) => fail(s, `Cannot load the Snappy decoder: ${(e as Error).message}`));
   ws.onopen = () => {
     const codec: Record<string, unknown> = { delta: req.codec.delta, snappy: req.codec.snappy };
     if (req.codec.keyInterval !== undefined) codec.keyInterval = req.codec.keyInterval;
     if (req.codec.errorBound !== undefined) codec.errorBound = req.codec.errorBound;
-    ws.send(JSON.stringify({ op: 'open', trajectory: req.trajectory, format: req.format, codec, color: req.color }));
+    const open: Record<string, unknown> = { op: 'open', trajectory: req.trajectory, format: req.format, codec, color: req.color };
+    if (req.topology !== undefined) open.topology = req.topology;
+    ws.send(JSON.stringify(open));
     for (const q of s.queued.splice(0)) ws.send(q);
   };
   ws.onmessage = (ev: MessageEvent<ArrayBuffer | string>) => {
@@ -192,6 +232,8 @@ function open(req: OpenRequest): void {
       s.chain = s.chain.then(() => onText(s, data));
       return;
     }
+    s.totals.bytesReceived += data.byteLength;
+    if (peekKind(data) === MessageKind.frame) s.totals.framesReceived++;
     s.chain = s.chain.then(() => onBinary(s, data)).catch((e: unknown) => {
       const what = e instanceof CodecError ? `${e.code} at byte ${e.offset}: ${e.message}` : (e as Error).message;
       fail(s, `Could not decode a trajectory message (${data.byteLength} bytes): ${what}`);
@@ -201,17 +243,74 @@ function open(req: OpenRequest): void {
   ws.onclose = (ev: CloseEvent) => {
     if (s.closed) return;
     s.closed = true;
+    stopStream(s);
     if (current === s) current = null;
     post({ type: 'closed', session: s.id, reason: ev.reason || `socket closed (code ${ev.code})` });
   };
+}
+
+/** Message kind of a binary message (byte 4 of the common header), -1 when too short. */
+function peekKind(data: ArrayBuffer): number {
+  try {
+    return peekHeader(new Uint8Array(data)).kind;
+  } catch {
+    return -1;
+  }
 }
 
 function request(req: FrameRequest): void {
   const s = current;
   if (!s || s.id !== req.session || s.closed) return;
   // No decoder reset on a jump: the server answers a jump with a key frame, which replaces the reference.
-  s.expected.push(req.index);
+  s.expected.push({ index: req.index, stream: false, at: performance.now() });
   send(s, { op: 'frame', index: req.index });
+}
+
+function startStream(req: StreamRequest): void {
+  const s = current;
+  if (!s || s.id !== req.session || s.closed) return;
+  // from -1: the same stream with another rate or loop, going on from where its window is.
+  if (req.from < 0 && !s.window) return; // nothing running to go on with
+  const from = req.from < 0 && s.window ? s.window.nextIndex : req.from;
+  const wasDone = req.from < 0 && s.window?.done === true && !req.loop;
+  stopStream(s);
+  if (wasDone) return;
+  try {
+    s.window = new RequestWindow({ frames: req.frames, loop: req.loop, window: req.window, fps: req.fps }, from);
+  } catch (e) {
+    fail(s, `Cannot play at wire speed: ${(e as Error).message}`);
+    return;
+  }
+  pump(s);
+}
+
+function stopStream(s: Session): void {
+  s.window = null;
+  if (s.pumpTimer !== null) clearTimeout(s.pumpTimer);
+  s.pumpTimer = null;
+}
+
+/** Sends what the window allows now; wakes itself when the rate lets the next request out. */
+function pump(s: Session): void {
+  if (s.pumpTimer !== null) clearTimeout(s.pumpTimer);
+  s.pumpTimer = null;
+  const w = s.window;
+  if (!w || s.closed) return;
+  const now = performance.now();
+  const take = w.take(now, s.streamInFlight);
+  for (const index of take.indices) {
+    s.streamInFlight++;
+    s.expected.push({ index, stream: true, at: now });
+    send(s, { op: 'frame', index });
+  }
+  if (take.wakeAt !== null) s.pumpTimer = setTimeout(() => pump(s), Math.max(0, take.wakeAt - now));
+}
+
+function uploaded(session: number): void {
+  const s = current;
+  if (!s || s.id !== session || s.closed) return;
+  s.streamInFlight = Math.max(0, s.streamInFlight - 1);
+  pump(s);
 }
 
 function closeCurrent(reason: string): void {
@@ -219,6 +318,7 @@ function closeCurrent(reason: string): void {
   if (!s) return;
   current = null;
   s.closed = true;
+  stopStream(s);
   try {
     if (s.ws.readyState === WebSocket.OPEN) s.ws.send(JSON.stringify({ op: 'close' }));
     s.ws.close(1000, reason.slice(0, 100));
@@ -235,6 +335,15 @@ self.onmessage = (ev: MessageEvent<TrajectoryWorkerRequest>) => {
       break;
     case 'frame':
       request(req);
+      break;
+    case 'stream':
+      startStream(req);
+      break;
+    case 'stop':
+      if (current && current.id === req.session) stopStream(current);
+      break;
+    case 'uploaded':
+      uploaded(req.session);
       break;
     case 'rate':
       if (current && current.id === req.session) send(current, { op: 'rate', fps: req.fps, realtime: req.realtime });

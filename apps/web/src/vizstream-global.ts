@@ -11,7 +11,7 @@ import { isColorScheme, isPreprocess, isRenderer, parseAssembly, type ColorSchem
 import type { ViewerHost } from './viewer-host.ts';
 import type { SurfaceInfo, SurfaceMode } from './surface-mode.ts';
 import type { OpenTrajectoryOptions, TrajectoryMode } from './trajectory-mode.ts';
-import type { TrajectoryStats } from './trajectory-stats.ts';
+import { isPlaybackMode, PLAYBACK_MODES, type PlaybackMode, type TrajectoryStats } from './trajectory-stats.ts';
 import type { OpenVolumeOptions, RenderingChange, VolumeMode } from './volume-mode.ts';
 import type { VolumeStats } from './volume-stats.ts';
 
@@ -76,6 +76,12 @@ export interface VizstreamApi {
   setPlaybackRate(fps: number, realtime?: boolean): void;
   setLoop(on: boolean): void;
   trajectoryStats(): TrajectoryStats;
+  /** Upper bound on the playback rate in fps (0 = none); keeps the real-time setting. */
+  setRate(fps: number): void;
+  /** 'every-frame' (frame k+1 asked for once k is drawn) or 'wire-speed' (a window of requests in flight, newest frame drawn); playing goes on in the new mode. */
+  setMode(mode: PlaybackMode): void;
+  /** The open trajectory: frame on screen, frame count, counters (received / decoded by the worker, drawn), bytes, mode, longest main-thread task... */
+  trajectory(): TrajectoryStats;
   /** The volume on screen (`/?volume=ID`): bricks, bytes, first-image ms, share at full resolution, mode… */
   volume(): VolumeStats;
   /** Volume rendering settings (mode 'mip'|'tf', step in voxels, importance measure, and the acceleration flags); resolves once drawn. */
@@ -208,6 +214,8 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
     openTrajectory(opts) {
       if (!opts || typeof opts.trajectory !== 'string' || !opts.trajectory) return rejectWith('openTrajectory({ trajectory }) needs a trajectory id');
       if (opts.format !== undefined && opts.format !== 1 && opts.format !== 2) return rejectWith(`format must be 1 or 2, got ${String(opts.format)}`);
+      if (opts.mode !== undefined && !isPlaybackMode(opts.mode)) return rejectWith(`mode must be ${PLAYBACK_MODES.join(' or ')}, got ${String(opts.mode)}`);
+      if (opts.top !== undefined && (typeof opts.top !== 'string' || !opts.top.trim())) return rejectWith(`top must be a topology file name, got ${String(opts.top)}`);
       return trajectories.open(opts);
     },
     play: () => player.play(),
@@ -221,6 +229,16 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
     },
     setLoop: (on: boolean) => player.setLoop(!!on),
     trajectoryStats: () => player.stats(),
+    setRate(fps: number) {
+      const r = Number(fps);
+      if (!(r >= 0) || !Number.isFinite(r)) throw new Error(`setRate(fps): fps must be a number >= 0 (0 = no bound), got ${String(fps)}`);
+      player.setRate(r, player.view().realtime);
+    },
+    setMode(mode: PlaybackMode) {
+      if (!isPlaybackMode(mode)) throw new Error(`setMode(mode): mode must be ${PLAYBACK_MODES.join(' or ')}, got ${String(mode)}`);
+      player.setMode(mode);
+    },
+    trajectory: () => player.stats(),
     volume: () => d.volumes.stats(),
     setRendering(change) {
       if (!change || typeof change !== 'object') return rejectWith('setRendering({ mode, step, importance }) needs an object');

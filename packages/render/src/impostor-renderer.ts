@@ -61,6 +61,8 @@ export class ImpostorRenderer implements SceneRenderer {
   private readonly maxPointSize: number;
   private lastPrimitive: 'quads' | 'points' | 'mixed' = 'quads';
   private readonly buffers: { position: WebGLBuffer; radius: WebGLBuffer; color: WebGLBuffer };
+  /** Trajectory frames: the position buffer not drawn from (created by the first updatePositions). */
+  private backPosition: WebGLBuffer | null = null;
   private readonly background: [number, number, number, number];
   private readonly sortFrontToBack: boolean;
   private scene: SceneData | null = null;
@@ -132,6 +134,9 @@ export class ImpostorRenderer implements SceneRenderer {
     validateScene(scene, WHO);
     const gl = this.gl;
     const n = scene.atomCount;
+    // Another scene: the trajectory back buffer (sized for the old one) goes.
+    if (this.backPosition !== null) gl.deleteBuffer(this.backPosition);
+    this.backPosition = null;
     gl.bindBuffer(gl.ARRAY_BUFFER, this.buffers.position);
     gl.bufferData(gl.ARRAY_BUFFER, scene.positions.subarray(0, 3 * n), gl.STATIC_DRAW);
     gl.bindBuffer(gl.ARRAY_BUFFER, this.buffers.radius);
@@ -145,17 +150,32 @@ export class ImpostorRenderer implements SceneRenderer {
   }
 
   /**
-   * A new frame of the same atoms: re-uploads only the position buffer (`bufferSubData`, the
-   * buffer keeps its size) and takes the new quantization box, which the vertex shader uses to
-   * dequantize. Culling switches to spheres around the quantization box (no per-atom pass).
+   * A new frame of the same atoms: uploads only positions and takes the new quantization box,
+   * which the vertex shader uses to dequantize. Double-buffered: the frame goes into the position
+   * buffer the last draw did not read (`bufferSubData`, same size), which then becomes the one
+   * drawn, so an upload never has to wait for a draw still reading its buffer. Culling switches
+   * to spheres around the quantization box (no per-atom pass).
    */
   updatePositions(positions: Uint16Array, bboxMin: [number, number, number], bboxMax: [number, number, number]): void {
     if (!this.scene) throw new Error(`${WHO}: updatePositions before setScene`);
     validatePositions(this.scene, positions, bboxMin, bboxMax, WHO);
     const gl = this.gl;
     const n = this.scene.atomCount;
-    gl.bindBuffer(gl.ARRAY_BUFFER, this.buffers.position);
+    let back = this.backPosition;
+    if (back === null) {
+      back = gl.createBuffer()!;
+      gl.bindBuffer(gl.ARRAY_BUFFER, back);
+      gl.bufferData(gl.ARRAY_BUFFER, 6 * n, gl.DYNAMIC_DRAW);
+    }
+    gl.bindBuffer(gl.ARRAY_BUFFER, back);
     gl.bufferSubData(gl.ARRAY_BUFFER, 0, positions, 0, 3 * n);
+    this.backPosition = this.buffers.position;
+    this.buffers.position = back;
+    for (const vao of [this.vaoQuads, this.vaoPoints]) {
+      gl.bindVertexArray(vao);
+      this.pointAttributes(0);
+    }
+    gl.bindVertexArray(null);
     gl.bindBuffer(gl.ARRAY_BUFFER, null);
     this.scene = { ...this.scene, positions, bboxMin: [...bboxMin], bboxMax: [...bboxMax] };
     this.bounds = boxInstanceBounds(this.scene, this.maxRadius);
@@ -303,6 +323,8 @@ export class ImpostorRenderer implements SceneRenderer {
     gl.deleteVertexArray(this.vaoQuads);
     gl.deleteVertexArray(this.vaoPoints);
     for (const buf of Object.values(this.buffers)) gl.deleteBuffer(buf);
+    if (this.backPosition !== null) gl.deleteBuffer(this.backPosition);
+    this.backPosition = null;
     this.scene = null;
     this.bounds = null;
   }
