@@ -2,15 +2,64 @@
  * Trajectory playback end to end: the real server streams adk (PSF + DCD) over /ws/trajectory,
  * the page's worker decodes, the main thread draws. Checks what a user sees and what the player
  * reports: frames in order with none skipped, a seek that changes the picture, pause that stops
- * the requests, rotation while playing, both frame formats.
+ * the requests, rotation while playing, both frame formats; frame K on screen against frame K
+ * read from the file in Node, a second client beside a playing one, wire-speed playback, a
+ * topology chosen by name and a bad one.
  */
-import { existsSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
-import { baseUrl, canvasImage, foreground, fraction, imageDifference } from './page-helpers.ts';
+import { memoryByteSource, openTrajectory } from '../packages/structure/src/trajectory/index.ts';
+import { coverageMask, type Spheres } from './analytic.ts';
+import { baseUrl, canvasImage, foreground, fraction, imageDifference, intersectionOverUnion, pageCamera } from './page-helpers.ts';
 import { sharedData } from './server-process.ts';
 
-const hasTrajectories = existsSync(join(sharedData, 'trajectories', 'adk_dims.dcd'));
+const trajectoryDir = join(sharedData, 'trajectories');
+const hasTrajectories = existsSync(join(trajectoryDir, 'adk_dims.dcd')) && existsSync(join(trajectoryDir, 'adk.psf'));
+const shotDir = join(import.meta.dirname, 'test-results', 'trajectory-shots');
+
+/** Frame k of adk_dims.dcd read in Node with the project's own reader. */
+async function adkFrameInNode(k: number): Promise<Float32Array> {
+  const reader = await openTrajectory(memoryByteSource(new Uint8Array(readFileSync(join(trajectoryDir, 'adk_dims.dcd')))), 'adk_dims.dcd');
+  try {
+    return (await reader.readFrame(k)).positions;
+  } finally {
+    reader.close?.();
+  }
+}
+
+function spheresOf(xyz: ArrayLike<number>, radii: ArrayLike<number>): Spheres {
+  const count = radii.length;
+  const s: Spheres = { x: new Float32Array(count), y: new Float32Array(count), z: new Float32Array(count), r: Float32Array.from(radii), count };
+  for (let i = 0; i < count; i++) {
+    s.x[i] = xyz[3 * i]!;
+    s.y[i] = xyz[3 * i + 1]!;
+    s.z[i] = xyz[3 * i + 2]!;
+  }
+  return s;
+}
+
+/** Waits (bounded) until the worker's received count has not moved for `quietMs`; returns the stats then. */
+async function settle(page: Page, quietMs = 600, limitMs = 15_000) {
+  return page.evaluate(
+    async ({ quietMs, limitMs }) => {
+      const v = window.vizstream;
+      const t0 = performance.now();
+      let last = v.trajectory().framesReceived;
+      let since = performance.now();
+      while (performance.now() - t0 < limitMs) {
+        await new Promise((r) => setTimeout(r, 50));
+        const now = v.trajectory().framesReceived;
+        if (now !== last) {
+          last = now;
+          since = performance.now();
+        } else if (performance.now() - since >= quietMs) break;
+      }
+      return v.trajectory();
+    },
+    { quietMs, limitMs },
+  );
+}
 
 interface Listed { id: string; trajectory: string; atoms: number; frames: number }
 
@@ -33,6 +82,8 @@ async function openLink(page: Page, id: string, format: 1 | 2): Promise<void> {
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(`${baseUrl()}/?${new URLSearchParams({ trajectory: id, tformat: String(format) }).toString()}`);
   await page.waitForFunction(() => typeof window.vizstream !== 'undefined' && window.vizstream.trajectoryStats().frame === 0, undefined, { timeout: 30_000 });
+  // The frame is installed before its first draw: wait for a drawn frame.
+  await page.evaluate(() => window.vizstream.frame());
   expect(errors, 'uncaught page errors').toEqual([]);
   expect(await page.evaluate(() => window.vizstream.lastError())).toBeNull();
 }
@@ -127,4 +178,231 @@ test.describe('trajectories', () => {
       expect(await page.evaluate(() => window.vizstream.lastError())).toBeNull();
     });
   }
+});
+
+test.describe('trajectory view: frames against the file, clients, wire speed, topology', () => {
+  test.skip(!hasTrajectories, `${trajectoryDir} is absent: trajectory tests skipped`);
+
+  test('frame K on screen is frame K of the DCD read in Node (positions and pixels); seek lands on it', async ({ page }) => {
+    const adk = await adkId();
+    await openLink(page, adk.id, 2);
+    const K = 63;
+    const [fileK, file0] = await Promise.all([adkFrameInNode(K), adkFrameInNode(0)]);
+    // Frames 0 and K differ, so both checks below can fail.
+    let moved = 0;
+    for (let i = 0; i < fileK.length; i++) moved = Math.max(moved, Math.abs(fileK[i]! - file0[i]!));
+    expect(moved, 'largest coordinate change between frames 0 and K (Å)').toBeGreaterThan(2);
+
+    await page.evaluate((k) => window.vizstream.seek(k), K);
+    const t = await page.evaluate(() => window.vizstream.trajectory());
+    expect(t.frame).toBe(K);
+    const rb = await page.evaluate(() => window.vizstream.trajectoryFrame());
+    expect(rb.frame).toBe(K);
+    expect(rb.positions.length).toBe(fileK.length);
+    let worst = 0;
+    for (let i = 0; i < fileK.length; i++) {
+      const d = Math.abs(rb.positions[i]! - fileK[i]!);
+      const tol = (rb.step[i % 3]! / 2) * 1.001 + Math.abs(fileK[i]!) * 2 ** -20;
+      if (d > tol) throw new Error(`coordinate ${i} (atom ${Math.floor(i / 3)}) of frame ${K}: page ${rb.positions[i]}, file ${fileK[i]} (off by ${d} Å, bound ${tol})`);
+      worst = Math.max(worst, d);
+    }
+    expect(worst).toBeLessThanOrEqual(Math.max(...rb.step) / 2 * 1.001 + 1e-3);
+
+    // The pixels: the screenshot's coverage against the file's frame K projected with the page camera.
+    const img = await canvasImage(page);
+    const cam = await pageCamera(page, img);
+    const fg = foreground(img);
+    const iouK = intersectionOverUnion(fg, coverageMask(cam, spheresOf(fileK, rb.radii)));
+    const iou0 = intersectionOverUnion(fg, coverageMask(cam, spheresOf(file0, rb.radii)));
+    console.log(`frame ${K}: IoU with file frame ${K} ${iouK.toFixed(4)}, with file frame 0 ${iou0.toFixed(4)}`);
+    expect(iouK, 'screen vs file frame K').toBeGreaterThan(0.95);
+    expect(iouK - iou0, 'frame K matches better than frame 0').toBeGreaterThan(0.02);
+  });
+
+  test('a second client opening the same trajectory does not disturb one that plays', async ({ page, browser }) => {
+    const adk = await adkId();
+    await openLink(page, adk.id, 2);
+    await page.evaluate(() => {
+      const v = window.vizstream;
+      v.setLoop(true);
+      v.setRate(0);
+      v.play();
+    });
+    const watch = (ms: number) =>
+      page.evaluate(async (ms) => {
+        const v = window.vizstream;
+        const start = v.trajectory();
+        const frames: number[] = [];
+        const t0 = performance.now();
+        while (performance.now() - t0 < ms) {
+          frames.push(v.trajectory().frame);
+          await new Promise((r) => requestAnimationFrame(r));
+        }
+        const end = v.trajectory();
+        return { frames, start, end, seconds: (performance.now() - t0) / 1000 };
+      }, ms);
+    const before = await watch(2500);
+    const other = await browser.newContext();
+    try {
+      const page2 = await other.newPage();
+      const during = watch(4000);
+      await openLink(page2, adk.id, 2);
+      await page2.evaluate(() => {
+        // Capped: both pages rasterize on the same CPUs (SwiftShader); the server is what is under test.
+        window.vizstream.setRate(10);
+        window.vizstream.setLoop(true);
+        window.vizstream.play();
+      });
+      const d = await during;
+      const rate = (w: typeof before) => (w.end.framesReceived - w.start.framesReceived) / w.seconds;
+      console.log(`first client: ${rate(before).toFixed(1)} frames/s alone, ${rate(d).toFixed(1)} frames/s while a second client opened and played`);
+      const n = adk.frames;
+      for (const w of [before, d]) {
+        // In order, none skipped: the unwrapped advance of the frame on screen equals the frames drawn.
+        let advance = 0;
+        for (let i = 1; i < w.frames.length; i++) {
+          const step = (w.frames[i]! - w.frames[i - 1]! + n) % n;
+          expect(step, `frame ${w.frames[i - 1]} -> ${w.frames[i]} within one animation frame`).toBeLessThan(n / 2);
+          advance += step;
+        }
+        const drawn = w.end.framesDrawn - w.start.framesDrawn;
+        const firstToLast = (w.start.frame - w.frames[0]! + n) % n + advance + (w.end.frame - w.frames[w.frames.length - 1]! + n) % n;
+        expect(firstToLast, 'frames advanced = frames drawn: none skipped').toBe(drawn);
+        expect(w.end.framesSkipped).toBe(0);
+        expect(drawn).toBeGreaterThan(5);
+      }
+      expect(rate(d), 'delivered rate does not collapse').toBeGreaterThan(rate(before) * 0.25);
+      expect((await page2.evaluate(() => window.vizstream.trajectory())).framesReceived).toBeGreaterThan(1);
+      expect(await page.evaluate(() => window.vizstream.lastError())).toBeNull();
+      expect(await page2.evaluate(() => window.vizstream.lastError())).toBeNull();
+    } finally {
+      await other.close();
+    }
+  });
+
+  test('wire speed: ?mode=wire-speed&top=adk.psf opens in that mode; every frame received is decoded, the newest drawn; pause stops requests', async ({ page }) => {
+    const adk = await adkId();
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(`${baseUrl()}/?${new URLSearchParams({ trajectory: adk.id, top: 'adk.psf', mode: 'wire-speed' }).toString()}`);
+    await page.waitForFunction(() => typeof window.vizstream !== 'undefined' && window.vizstream.trajectory().frame === 0, undefined, { timeout: 30_000 });
+    expect(await page.evaluate(() => window.vizstream.lastError())).toBeNull();
+    const t0 = await page.evaluate(() => window.vizstream.trajectory());
+    expect(t0.mode).toBe('wire-speed');
+    expect(t0.frames).toBe(adk.frames);
+    await expect(page.getByTestId('tmode-wire-speed')).toBeChecked();
+    const url = new URL(await page.evaluate(() => window.vizstream.url()));
+    expect(url.searchParams.get('mode')).toBe('wire-speed');
+    expect(url.searchParams.get('top')).toBe('adk.psf');
+
+    const run = await page.evaluate(async () => {
+      const v = window.vizstream;
+      v.setLoop(true);
+      v.setRate(0);
+      v.play();
+      const samples: number[] = [];
+      const t = performance.now();
+      while (performance.now() - t < 4000) {
+        samples.push(v.trajectory().frame);
+        await new Promise((r) => requestAnimationFrame(r));
+      }
+      return { samples, stats: v.trajectory(), seconds: (performance.now() - t) / 1000 };
+    });
+    mkdirSync(shotDir, { recursive: true });
+    const shot = join(shotDir, 'adk-wire-speed-playing.png');
+    await page.screenshot({ path: shot });
+    const playing = await canvasImage(page);
+    expect(fraction(foreground(playing)), 'molecule on screen while playing').toBeGreaterThan(0.05);
+    const s = run.stats;
+    console.log(
+      `adk wire speed: ${(s.framesDecoded / run.seconds).toFixed(1)} frames/s received+decoded+uploaded (deliveredFps ${s.deliveredFps.toFixed(1)}, drawnFps ${s.drawnFps.toFixed(1)}), ` +
+        `drawn ${s.framesDrawn} of ${s.framesDecoded}, longest main-thread task ${s.longestTaskMs.toFixed(1)} ms`,
+    );
+    expect(s.playing).toBe(true);
+    expect(s.framesDecoded, 'frames advance').toBeGreaterThan(20);
+    expect(new Set(run.samples).size, 'the frame on screen changes').toBeGreaterThan(5);
+
+    await page.evaluate(() => window.vizstream.pause());
+    const paused = await settle(page);
+    expect(paused.playing).toBe(false);
+    expect(paused.framesReceived, 'every frame received is decoded').toBe(paused.framesDecoded);
+    expect(paused.framesDrawn).toBeLessThanOrEqual(paused.framesDecoded);
+    expect(paused.framesDrawn).toBeGreaterThan(0);
+    expect(paused.framesUploaded).toBeLessThanOrEqual(paused.framesDecoded);
+    expect(paused.bytesReceived).toBeGreaterThan(paused.framesReceived * 6 * adk.atoms);
+    expect(paused.longestTaskMs).toBeGreaterThanOrEqual(0);
+    // Paused: no requests, so nothing arrives over a bounded wait.
+    await page.waitForTimeout(1200);
+    expect((await page.evaluate(() => window.vizstream.trajectory())).framesReceived, 'no frames while paused').toBe(paused.framesReceived);
+
+    // Seek while playing at wire speed lands on the asked frame, the file's frame.
+    await page.evaluate(() => window.vizstream.play());
+    await page.waitForTimeout(500);
+    // Frames in flight at the seek are dropped: when the seek resolves, its frame is on screen...
+    const rb = await page.evaluate(async () => {
+      await window.vizstream.seek(20);
+      return window.vizstream.trajectoryFrame();
+    });
+    expect(rb.frame).toBe(20);
+    // ...and playing goes on from there.
+    const afterSeek = await page.evaluate(async () => {
+      const v = window.vizstream;
+      const seen: number[] = [];
+      const t = performance.now();
+      while (performance.now() - t < 400) {
+        seen.push(v.trajectory().frame);
+        await new Promise((r) => requestAnimationFrame(r));
+      }
+      v.pause();
+      return seen;
+    });
+    expect(afterSeek[0]!, 'first frame after the seek').toBeGreaterThanOrEqual(20);
+    expect(Math.max(...afterSeek), 'playing continued after the seek').toBeGreaterThan(20);
+    await settle(page);
+    const file20 = await adkFrameInNode(20);
+    let worst = 0;
+    for (let i = 0; i < file20.length; i++) worst = Math.max(worst, Math.abs(rb.positions[i]! - file20[i]!) - rb.step[i % 3]! / 2);
+    expect(worst, 'frame 20 positions within the quantization bound').toBeLessThanOrEqual(1e-3);
+
+    // The mode switch goes back to every frame, and the URL follows.
+    await page.getByTestId('tmode-every-frame').check();
+    expect((await page.evaluate(() => window.vizstream.trajectory())).mode).toBe('every-frame');
+    expect(new URL(await page.evaluate(() => window.vizstream.url())).searchParams.get('mode')).toBe('every-frame');
+    expect(errors).toEqual([]);
+    expect(await page.evaluate(() => window.vizstream.lastError())).toBeNull();
+  });
+
+  test('a bad topology name shows a clear error and the scene on screen stays', async ({ page }) => {
+    const adk = await adkId();
+    await openLink(page, adk.id, 2);
+    await page.evaluate(() => window.vizstream.seek(30));
+    const before = await canvasImage(page);
+    const failure = await page.evaluate(async (id) => {
+      try {
+        await window.vizstream.openTrajectory({ trajectory: id, top: 'nope.psf' });
+        return null;
+      } catch (e) {
+        return (e as Error).message;
+      }
+    }, adk.id);
+    expect(failure).toMatch(/unknown topology "nope\.psf"/);
+    expect(await page.evaluate(() => window.vizstream.lastError())).toMatch(/unknown topology "nope\.psf"/);
+    await expect(page.locator('#banner')).toBeVisible();
+    await expect(page.locator('#banner-text')).toContainText('unknown topology "nope.psf"');
+    const after = await canvasImage(page);
+    expect(fraction(foreground(after)), 'molecule still on screen').toBeGreaterThan(0.05);
+    expect(imageDifference(before, after).bigShare, 'the previous scene stays').toBeLessThan(0.001);
+    // A topology with the wrong atom count is refused with both counts.
+    const wrong = await page.evaluate(async (id) => window.vizstream.openTrajectory({ trajectory: id, top: 'ala3.psf' }).then(() => null, (e: Error) => e.message), adk.id);
+    expect(wrong).toMatch(/topology "ala3\.psf" has \d+ atoms, trajectory ".*adk_dims\.dcd" has 3341/);
+    // The page carries on: a good topology opens.
+    await page.evaluate((id) => window.vizstream.openTrajectory({ trajectory: id, top: 'adk.psf' }), adk.id);
+    expect((await page.evaluate(() => window.vizstream.trajectory())).frame).toBe(0);
+
+    // The same through the address bar.
+    await page.goto(`${baseUrl()}/?${new URLSearchParams({ trajectory: adk.id, top: 'missing.psf' }).toString()}`);
+    await page.waitForFunction(() => typeof window.vizstream !== 'undefined' && window.vizstream.lastError() !== null, undefined, { timeout: 30_000 });
+    expect(await page.evaluate(() => window.vizstream.lastError())).toMatch(/unknown topology "missing\.psf"/);
+    await expect(page.locator('#banner-text')).toContainText('missing.psf');
+  });
 });

@@ -176,7 +176,6 @@ export class TrajectoryPlayer {
       codec: { delta: o.delta, snappy: o.snappy },
       color: o.color,
     });
-    this.client.rate(this.fps, this.realtime);
     this.emit();
     return new Promise<void>((resolve, reject) => {
       this.openWaiter = { resolve, reject };
@@ -311,6 +310,8 @@ export class TrajectoryPlayer {
 
   onOpened(r: OpenedReply): void {
     this.opened = r;
+    // Only once the session exists: after a failed open the error reply stays the one shown.
+    this.client.rate(this.fps, this.realtime);
     this.maybeRequestFirst();
     this.emit();
   }

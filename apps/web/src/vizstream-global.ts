@@ -4,7 +4,7 @@
  */
 import type { LightingMode, LightingSettings, RendererKind } from '@vizstream/render';
 import { isTransferFunctionPreset } from '@vizstream/render/volume-core';
-import { decodeMesh } from '@vizstream/codec';
+import { decodeMesh, dequantizePositions, quantizationStep } from '@vizstream/codec';
 import type { App, LoadOutcome } from './app.ts';
 import type { FrameInfo, RenderLoop } from './render-loop.ts';
 import { isColorScheme, isPreprocess, isRenderer, parseAssembly, type ColorScheme, type Preprocess } from './view-state.ts';
@@ -82,6 +82,8 @@ export interface VizstreamApi {
   setMode(mode: PlaybackMode): void;
   /** The open trajectory: frame on screen, frame count, counters (received / decoded by the worker, drawn), bytes, mode, longest main-thread task... */
   trajectory(): TrajectoryStats;
+  /** Tests: the trajectory frame last uploaded to the GPU (positions dequantized as the shader does, Å; `step` the u16 step per axis) and the atom radii. */
+  trajectoryFrame(): TrajectoryFrameReadback;
   /** The volume on screen (`/?volume=ID`): bricks, bytes, first-image ms, share at full resolution, mode… */
   volume(): VolumeStats;
   /** Volume rendering settings (mode 'mip'|'tf', step in voxels, importance measure, and the acceleration flags); resolves once drawn. */
@@ -103,6 +105,15 @@ export interface VizstreamApi {
   clearSurface(): Promise<void>;
   /** The surface on screen, or null. */
   surface(): SurfaceInfo | null;
+}
+
+export interface TrajectoryFrameReadback {
+  frame: number;
+  positions: number[];
+  radii: number[];
+  bboxMin: number[];
+  bboxMax: number[];
+  step: number[];
 }
 
 declare global {
@@ -239,6 +250,19 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       player.setMode(mode);
     },
     trajectory: () => player.stats(),
+    trajectoryFrame() {
+      const scene = host.scene;
+      if (!player.active || !scene || player.view().frame < 0) throw new Error('trajectoryFrame(): no trajectory frame on screen');
+      const n = scene.atomCount;
+      return {
+        frame: player.view().frame,
+        positions: Array.from(dequantizePositions(scene.positions.subarray(0, 3 * n), scene.bboxMin, scene.bboxMax)),
+        radii: Array.from(scene.radii.subarray(0, n)),
+        bboxMin: [...scene.bboxMin],
+        bboxMax: [...scene.bboxMax],
+        step: Array.from(quantizationStep(scene.bboxMin, scene.bboxMax)),
+      };
+    },
     volume: () => d.volumes.stats(),
     setRendering(change) {
       if (!change || typeof change !== 'object') return rejectWith('setRendering({ mode, step, importance }) needs an object');
