@@ -316,7 +316,7 @@ test.describe('trajectory view: frames against the file, clients, wire speed, to
     const s = run.stats;
     console.log(
       `adk wire speed: ${(s.framesDecoded / run.seconds).toFixed(1)} frames/s received+decoded+uploaded (deliveredFps ${s.deliveredFps.toFixed(1)}, drawnFps ${s.drawnFps.toFixed(1)}), ` +
-        `drawn ${s.framesDrawn} of ${s.framesDecoded}, longest main-thread task ${s.longestTaskMs.toFixed(1)} ms`,
+        `drawn ${s.framesDrawn} of ${s.framesDecoded}, longest main-thread task ${s.longestTaskMs.toFixed(1)} ms (player's own frame work ${s.longestFrameWorkMs.toFixed(1)} ms)`,
     );
     expect(s.playing).toBe(true);
     expect(s.framesDecoded, 'frames advance').toBeGreaterThan(20);
@@ -330,7 +330,9 @@ test.describe('trajectory view: frames against the file, clients, wire speed, to
     expect(paused.framesDrawn).toBeGreaterThan(0);
     expect(paused.framesUploaded).toBeLessThanOrEqual(paused.framesDecoded);
     expect(paused.bytesReceived).toBeGreaterThan(paused.framesReceived * 6 * adk.atoms);
-    expect(paused.longestTaskMs).toBeGreaterThanOrEqual(0);
+    // The benchmark's bound is 50 ms at ~1M atoms; adk is small, the margin covers a busy shared CI machine.
+    expect(paused.longestTaskMs).toBeGreaterThan(0);
+    expect(paused.longestTaskMs, 'longest main-thread task while playing (ms)').toBeLessThan(100);
     // Paused: no requests, so nothing arrives over a bounded wait.
     await page.waitForTimeout(1200);
     expect((await page.evaluate(() => window.vizstream.trajectory())).framesReceived, 'no frames while paused').toBe(paused.framesReceived);
@@ -338,15 +340,13 @@ test.describe('trajectory view: frames against the file, clients, wire speed, to
     // Seek while playing at wire speed lands on the asked frame, the file's frame.
     await page.evaluate(() => window.vizstream.play());
     await page.waitForTimeout(500);
-    // Frames in flight at the seek are dropped: when the seek resolves, its frame is on screen...
-    const rb = await page.evaluate(async () => {
-      await window.vizstream.seek(20);
-      return window.vizstream.trajectoryFrame();
-    });
-    expect(rb.frame).toBe(20);
-    // ...and playing goes on from there.
-    const afterSeek = await page.evaluate(async () => {
+    // Frames in flight at the seek are dropped: when the seek resolves, its frame is on screen,
+    // and playing goes on from there (no loop, so the frames after it only grow).
+    const sought = await page.evaluate(async () => {
       const v = window.vizstream;
+      v.setLoop(false);
+      await v.seek(20);
+      const rb = v.trajectoryFrame();
       const seen: number[] = [];
       const t = performance.now();
       while (performance.now() - t < 400) {
@@ -354,10 +354,13 @@ test.describe('trajectory view: frames against the file, clients, wire speed, to
         await new Promise((r) => requestAnimationFrame(r));
       }
       v.pause();
-      return seen;
+      return { rb, seen };
     });
-    expect(afterSeek[0]!, 'first frame after the seek').toBeGreaterThanOrEqual(20);
-    expect(Math.max(...afterSeek), 'playing continued after the seek').toBeGreaterThan(20);
+    const rb = sought.rb;
+    expect(rb.frame).toBe(20);
+    for (let i = 1; i < sought.seen.length; i++) expect(sought.seen[i]!, 'frames after the seek in order').toBeGreaterThanOrEqual(sought.seen[i - 1]!);
+    expect(sought.seen[0]!, 'first frame after the seek').toBeGreaterThanOrEqual(20);
+    expect(Math.max(...sought.seen), 'playing continued after the seek').toBeGreaterThan(20);
     await settle(page);
     const file20 = await adkFrameInNode(20);
     let worst = 0;
@@ -404,5 +407,46 @@ test.describe('trajectory view: frames against the file, clients, wire speed, to
     await page.waitForFunction(() => typeof window.vizstream !== 'undefined' && window.vizstream.lastError() !== null, undefined, { timeout: 30_000 });
     expect(await page.evaluate(() => window.vizstream.lastError())).toMatch(/unknown topology "missing\.psf"/);
     await expect(page.locator('#banner-text')).toContainText('missing.psf');
+  });
+
+  test('md (GRO + XTC) at wire speed: every frame decoded, screenshot with the mode switch', async ({ page }) => {
+    test.skip(!existsSync(join(trajectoryDir, 'md.xtc')), 'md.xtc is absent');
+    const res = await fetch(`${baseUrl()}/api/trajectories`);
+    const md = ((await res.json()) as Listed[]).find((t) => t.trajectory.endsWith('md.xtc'));
+    if (!md) throw new Error('md.xtc is not listed');
+    await page.setViewportSize({ width: 1000, height: 760 });
+    await page.goto(`${baseUrl()}/?${new URLSearchParams({ trajectory: md.id, mode: 'wire-speed' }).toString()}`);
+    await page.waitForFunction(() => typeof window.vizstream !== 'undefined' && window.vizstream.trajectory().frame === 0, undefined, { timeout: 60_000 });
+    const run = await page.evaluate(async () => {
+      const v = window.vizstream;
+      const long: number[] = [];
+      const obs = new PerformanceObserver((l) => l.getEntries().forEach((e) => long.push(Math.round(e.duration))));
+      obs.observe({ type: 'longtask' });
+      v.setLoop(true);
+      v.setRate(0);
+      v.play();
+      const t = performance.now();
+      const start = v.trajectory();
+      while (performance.now() - t < 4000) await new Promise((r) => requestAnimationFrame(r));
+      const end = v.trajectory();
+      obs.disconnect();
+      return { start, end, seconds: (performance.now() - t) / 1000, long: long.sort((a, b) => b - a).slice(0, 8) };
+    });
+    mkdirSync(shotDir, { recursive: true });
+    await page.screenshot({ path: join(shotDir, 'md-wire-speed-playing.png') });
+    await page.evaluate(() => window.vizstream.pause());
+    const s = await settle(page);
+    const rate = (run.end.framesDecoded - run.start.framesDecoded) / run.seconds;
+    console.log(
+      `md (${md.atoms} atoms) wire speed: ${rate.toFixed(1)} frames/s received+decoded+uploaded, ${((run.end.framesDrawn - run.start.framesDrawn) / run.seconds).toFixed(1)} drawn/s, ` +
+        `${((run.end.bytesReceived - run.start.bytesReceived) / run.seconds / 1e6).toFixed(1)} MB/s, longest main-thread task ${run.end.longestTaskMs.toFixed(1)} ms (player's own frame work ${run.end.longestFrameWorkMs.toFixed(1)} ms)`,
+    );
+    console.log(`md: longest main-thread tasks while playing (ms): ${run.long.join(', ') || 'none over 50 ms'}`);
+    expect(s.mode).toBe('wire-speed');
+    expect(s.framesReceived).toBe(s.framesDecoded);
+    expect(s.framesDrawn).toBeLessThanOrEqual(s.framesDecoded);
+    expect(rate, 'frames advance').toBeGreaterThan(5);
+    expect(fraction(foreground(await canvasImage(page)))).toBeGreaterThan(0.02);
+    expect(await page.evaluate(() => window.vizstream.lastError())).toBeNull();
   });
 });

@@ -7,10 +7,12 @@
 
 export class MainThreadMonitor {
   private longest = 0;
+  private ownLongest = 0;
   private observer: PerformanceObserver | null = null;
   private raf = 0;
   private lastRaf = 0;
   private measuring = false;
+  private startedAt = Infinity;
   readonly source: 'longtask' | 'raf-gap';
 
   constructor() {
@@ -19,10 +21,16 @@ export class MainThreadMonitor {
     if (supported) {
       this.observer = new PerformanceObserver((list) => {
         if (!this.measuring) return;
-        for (const e of list.getEntries()) this.longest = Math.max(this.longest, e.duration);
+        // Entries arrive after their task: one that started before `start` is not this measurement's.
+        for (const e of list.getEntries()) if (e.startTime >= this.startedAt) this.longest = Math.max(this.longest, e.duration);
       });
       this.observer.observe({ type: 'longtask', buffered: false });
     }
+  }
+
+  /** Longest piece of work the page timed itself (`note`) since `start` (ms): the page's own share. */
+  get longestOwnMs(): number {
+    return this.ownLongest;
   }
 
   /** Longest task seen since `start` (ms). */
@@ -33,7 +41,9 @@ export class MainThreadMonitor {
   /** Starts a measurement (playing started): forgets what was seen before. */
   start(): void {
     this.longest = 0;
+    this.ownLongest = 0;
     this.measuring = true;
+    this.startedAt = performance.now();
     if (this.source === 'raf-gap' && this.raf === 0) {
       this.lastRaf = performance.now();
       const tick = (t: number): void => {
@@ -58,7 +68,9 @@ export class MainThreadMonitor {
 
   /** A piece of main-thread work the page timed itself (ms). */
   note(ms: number): void {
-    if (this.measuring && ms > this.longest) this.longest = ms;
+    if (!this.measuring) return;
+    if (ms > this.longest) this.longest = ms;
+    if (ms > this.ownLongest) this.ownLongest = ms;
   }
 
   dispose(): void {

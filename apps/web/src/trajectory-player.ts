@@ -153,6 +153,7 @@ export class TrajectoryPlayer {
       framesDrawn: c.framesDrawn,
       bytesReceived: c.worker.bytesReceived,
       longestTaskMs: this.monitor.longestTaskMs,
+      longestFrameWorkMs: this.monitor.longestOwnMs,
       framesSkipped: c.framesSkipped,
       chain: c.chain,
       zeroCopy: c.zeroCopy,

@@ -42,6 +42,8 @@ export interface TrajectoryStats {
   bytesReceived: number;
   /** Longest main-thread task while playing since the last play() (ms; longtask entries or own timing). */
   longestTaskMs: number;
+  /** Longest frame handler of the player itself (upload included) since the last play() (ms): its share of longestTaskMs. */
+  longestFrameWorkMs: number;
   /** Frames passed over to keep real-time pace (never counts seeks or steps). */
   framesSkipped: number;
   /** Codec chain of the last frame, e.g. "quantize-u16" or "quantize-u16 > delta > zigzag-varint". */

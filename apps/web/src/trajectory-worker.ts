@@ -141,6 +141,19 @@ async function onBinary(s: Session, data: ArrayBuffer): Promise<void> {
   }
   if (h.kind !== MessageKind.frame) throw new CodecError('wrong-kind', 4, `expected a frame or atom table, got message kind ${h.kind}`);
   const entry = s.expected.shift();
+  try {
+    await decodeFrameMessage(s, data, entry);
+  } catch (e) {
+    if (entry?.stream) {
+      // Nothing will acknowledge this request: it leaves the window, and the stream stops.
+      s.streamInFlight = Math.max(0, s.streamInFlight - 1);
+      stopStream(s);
+    }
+    throw e;
+  }
+}
+
+async function decodeFrameMessage(s: Session, data: ArrayBuffer, entry: Session['expected'][number] | undefined): Promise<void> {
   const asked = entry?.index;
   const t0 = performance.now();
   // Snappy is loaded once, on the first message that needs it.
