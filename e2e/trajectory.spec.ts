@@ -289,6 +289,11 @@ test.describe('trajectory view: frames against the file, clients, wire speed, to
     expect(await page.evaluate(() => window.vizstream.lastError())).toBeNull();
     const t0 = await page.evaluate(() => window.vizstream.trajectory());
     expect(t0.mode).toBe('wire-speed');
+    expect(t0.window).toBe(3);
+    expect(await page.evaluate(() => { try { window.vizstream.setMode('wire-speed', { window: 99 }); return null; } catch (e) { return (e as Error).message; } })).toMatch(/window must be an integer in \[1, 8\], got 99/);
+    expect(await page.evaluate(() => { try { window.vizstream.setMode('fast' as never); return null; } catch (e) { return (e as Error).message; } })).toMatch(/mode must be every-frame or wire-speed, got fast/);
+    await page.evaluate(() => window.vizstream.setMode('wire-speed', { window: 4 }));
+    expect((await page.evaluate(() => window.vizstream.trajectory())).window).toBe(4);
     expect(t0.frames).toBe(adk.frames);
     await expect(page.getByTestId('tmode-wire-speed')).toBeChecked();
     const url = new URL(await page.evaluate(() => window.vizstream.url()));

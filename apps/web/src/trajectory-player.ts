@@ -142,6 +142,7 @@ export class TrajectoryPlayer {
       frames: this.frames,
       playing: this.playing,
       mode: this.mode,
+      window: this.mode === 'wire-speed' ? this.window : 1,
       deliveredFps: c.deliveredFps(now),
       drawnFps: c.drawnFps(now),
       bytesPerFrame: c.mean('bytes'),
@@ -248,12 +249,13 @@ export class TrajectoryPlayer {
     this.restreamIfRunning();
   }
 
-  /** every-frame or wire-speed; playing goes on in the new mode. */
-  setMode(mode: PlaybackMode): void {
-    if (mode === this.mode) return;
+  /** every-frame or wire-speed (with `window` requests in flight at most); playing goes on in the new mode. */
+  setMode(mode: PlaybackMode, window: number = this.window): void {
+    if (mode === this.mode && window === this.window) return;
     const wasPlaying = this.playing;
     if (wasPlaying) this.pause();
     this.mode = mode;
+    this.window = window;
     this.emit();
     if (wasPlaying) this.play();
   }

@@ -20,6 +20,8 @@ export interface TrajectoryStats {
   frames: number;
   playing: boolean;
   mode: PlaybackMode;
+  /** Frame requests in flight at most (every-frame: 1). */
+  window: number;
   /** Trajectory frames received, decoded and uploaded to the GPU over the last second (every-frame: each is drawn too). */
   deliveredFps: number;
   /** Trajectory frames that reached the screen over the last second. */

@@ -12,6 +12,7 @@ import type { ViewerHost } from './viewer-host.ts';
 import type { SurfaceInfo, SurfaceMode } from './surface-mode.ts';
 import type { OpenTrajectoryOptions, TrajectoryMode } from './trajectory-mode.ts';
 import { isPlaybackMode, PLAYBACK_MODES, type PlaybackMode, type TrajectoryStats } from './trajectory-stats.ts';
+import { MAX_WINDOW } from './trajectory-window.ts';
 import type { OpenVolumeOptions, RenderingChange, VolumeMode } from './volume-mode.ts';
 import type { VolumeStats } from './volume-stats.ts';
 
@@ -78,8 +79,8 @@ export interface VizstreamApi {
   trajectoryStats(): TrajectoryStats;
   /** Upper bound on the playback rate in fps (0 = none); keeps the real-time setting. */
   setRate(fps: number): void;
-  /** 'every-frame' (frame k+1 asked for once k is drawn) or 'wire-speed' (a window of requests in flight, newest frame drawn); playing goes on in the new mode. */
-  setMode(mode: PlaybackMode): void;
+  /** 'every-frame' (frame k+1 asked for once k is drawn) or 'wire-speed' (a window of requests in flight, 1..8, default 3; newest frame drawn); playing goes on in the new mode. */
+  setMode(mode: PlaybackMode, opts?: { window?: number }): void;
   /** The open trajectory: frame on screen, frame count, counters (received / decoded by the worker, drawn), bytes, mode, longest main-thread task... */
   trajectory(): TrajectoryStats;
   /** Tests: the trajectory frame last uploaded to the GPU (positions dequantized as the shader does, Å; `step` the u16 step per axis) and the atom radii. */
@@ -245,9 +246,11 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       if (!(r >= 0) || !Number.isFinite(r)) throw new Error(`setRate(fps): fps must be a number >= 0 (0 = no bound), got ${String(fps)}`);
       player.setRate(r, player.view().realtime);
     },
-    setMode(mode: PlaybackMode) {
+    setMode(mode: PlaybackMode, opts?: { window?: number }) {
       if (!isPlaybackMode(mode)) throw new Error(`setMode(mode): mode must be ${PLAYBACK_MODES.join(' or ')}, got ${String(mode)}`);
-      player.setMode(mode);
+      const w = opts?.window;
+      if (w !== undefined && (!Number.isInteger(w) || w < 1 || w > MAX_WINDOW)) throw new Error(`setMode(mode, { window }): window must be an integer in [1, ${MAX_WINDOW}], got ${String(w)}`);
+      player.setMode(mode, w);
     },
     trajectory: () => player.stats(),
     trajectoryFrame() {
