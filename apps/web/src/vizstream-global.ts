@@ -4,14 +4,15 @@
  */
 import type { LightingMode, LightingSettings, RendererKind } from '@vizstream/render';
 import { isTransferFunctionPreset } from '@vizstream/render/volume-core';
-import { decodeMesh } from '@vizstream/codec';
+import { decodeMesh, dequantizePositions, quantizationStep } from '@vizstream/codec';
 import type { App, LoadOutcome } from './app.ts';
 import type { FrameInfo, RenderLoop } from './render-loop.ts';
 import { isColorScheme, isPreprocess, isRenderer, parseAssembly, type ColorScheme, type Preprocess } from './view-state.ts';
 import type { ViewerHost } from './viewer-host.ts';
 import type { SurfaceInfo, SurfaceMode } from './surface-mode.ts';
 import type { OpenTrajectoryOptions, TrajectoryMode } from './trajectory-mode.ts';
-import type { TrajectoryStats } from './trajectory-stats.ts';
+import { isPlaybackMode, PLAYBACK_MODES, type PlaybackMode, type TrajectoryStats } from './trajectory-stats.ts';
+import { MAX_WINDOW } from './trajectory-window.ts';
 import type { OpenVolumeOptions, RenderingChange, VolumeMode } from './volume-mode.ts';
 import type { VolumeStats } from './volume-stats.ts';
 
@@ -76,6 +77,14 @@ export interface VizstreamApi {
   setPlaybackRate(fps: number, realtime?: boolean): void;
   setLoop(on: boolean): void;
   trajectoryStats(): TrajectoryStats;
+  /** Upper bound on the playback rate in fps (0 = none); keeps the real-time setting. */
+  setRate(fps: number): void;
+  /** 'every-frame' (frame k+1 asked for once k is drawn) or 'wire-speed' (a window of requests in flight, 1..8, default 3; newest frame drawn); playing goes on in the new mode. */
+  setMode(mode: PlaybackMode, opts?: { window?: number }): void;
+  /** The open trajectory: frame on screen, frame count, counters (received / decoded by the worker, drawn), bytes, mode, longest main-thread task... */
+  trajectory(): TrajectoryStats;
+  /** Tests: the trajectory frame last uploaded to the GPU (positions dequantized as the shader does, Å; `step` the u16 step per axis) and the atom radii. */
+  trajectoryFrame(): TrajectoryFrameReadback;
   /** The volume on screen (`/?volume=ID`): bricks, bytes, first-image ms, share at full resolution, mode… */
   volume(): VolumeStats;
   /** Volume rendering settings (mode 'mip'|'tf', step in voxels, importance measure, and the acceleration flags); resolves once drawn. */
@@ -101,6 +110,15 @@ export interface VizstreamApi {
   clearSurface(): Promise<void>;
   /** The surface on screen, or null. */
   surface(): SurfaceInfo | null;
+}
+
+export interface TrajectoryFrameReadback {
+  frame: number;
+  positions: number[];
+  radii: number[];
+  bboxMin: number[];
+  bboxMax: number[];
+  step: number[];
 }
 
 declare global {
@@ -213,6 +231,8 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
     openTrajectory(opts) {
       if (!opts || typeof opts.trajectory !== 'string' || !opts.trajectory) return rejectWith('openTrajectory({ trajectory }) needs a trajectory id');
       if (opts.format !== undefined && opts.format !== 1 && opts.format !== 2) return rejectWith(`format must be 1 or 2, got ${String(opts.format)}`);
+      if (opts.mode !== undefined && !isPlaybackMode(opts.mode)) return rejectWith(`mode must be ${PLAYBACK_MODES.join(' or ')}, got ${String(opts.mode)}`);
+      if (opts.top !== undefined && (typeof opts.top !== 'string' || !opts.top.trim())) return rejectWith(`top must be a topology file name, got ${String(opts.top)}`);
       return trajectories.open(opts);
     },
     play: () => player.play(),
@@ -226,6 +246,31 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
     },
     setLoop: (on: boolean) => player.setLoop(!!on),
     trajectoryStats: () => player.stats(),
+    setRate(fps: number) {
+      const r = Number(fps);
+      if (!(r >= 0) || !Number.isFinite(r)) throw new Error(`setRate(fps): fps must be a number >= 0 (0 = no bound), got ${String(fps)}`);
+      player.setRate(r, player.view().realtime);
+    },
+    setMode(mode: PlaybackMode, opts?: { window?: number }) {
+      if (!isPlaybackMode(mode)) throw new Error(`setMode(mode): mode must be ${PLAYBACK_MODES.join(' or ')}, got ${String(mode)}`);
+      const w = opts?.window;
+      if (w !== undefined && (!Number.isInteger(w) || w < 1 || w > MAX_WINDOW)) throw new Error(`setMode(mode, { window }): window must be an integer in [1, ${MAX_WINDOW}], got ${String(w)}`);
+      player.setMode(mode, w);
+    },
+    trajectory: () => player.stats(),
+    trajectoryFrame() {
+      const scene = host.scene;
+      if (!player.active || !scene || player.view().frame < 0) throw new Error('trajectoryFrame(): no trajectory frame on screen');
+      const n = scene.atomCount;
+      return {
+        frame: player.view().frame,
+        positions: Array.from(dequantizePositions(scene.positions.subarray(0, 3 * n), scene.bboxMin, scene.bboxMax)),
+        radii: Array.from(scene.radii.subarray(0, n)),
+        bboxMin: [...scene.bboxMin],
+        bboxMax: [...scene.bboxMax],
+        step: Array.from(quantizationStep(scene.bboxMin, scene.bboxMax)),
+      };
+    },
     volume: () => d.volumes.stats(),
     setRendering(change) {
       if (!change || typeof change !== 'object') return rejectWith('setRendering({ mode, step, importance }) needs an object');
