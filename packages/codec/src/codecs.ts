@@ -6,7 +6,10 @@
  * Codecs that can appear in a frame's or brick's codec chain also have a wire `id` (the byte the
  * message header lists; see docs/wire-format.md):
  *
- *   1 quantize-u16   2 delta   3 zigzag-varint   4 snappy
+ *   1 quantize-u16   2 delta   3 zigzag-varint   4 snappy   5 predict   6 bitpack
+ *
+ * (5 and 6 are the frame stages of predict.ts and bitpack.ts; they appear only together, in
+ * chain [1,5,6], whose payload frame2-pack.ts lays out.)
  */
 import { CodecError } from './errors.ts';
 import { dequantizePositions, quantizeInterleaved, quantizationStep, U16_LEVELS, type Vec3 } from './quantize.ts';
@@ -21,7 +24,7 @@ export interface Codec<Decoded, Encoded, Params = void> {
   decode(input: Encoded, params: Params): Decoded;
 }
 
-export const CodecId = { quantizeU16: 1, delta: 2, zigzagVarint: 3, snappy: 4 } as const;
+export const CodecId = { quantizeU16: 1, delta: 2, zigzagVarint: 3, snappy: 4, predict: 5, bitpack: 6 } as const;
 
 export interface BoxParams {
   bboxMin: ArrayLike<number>;

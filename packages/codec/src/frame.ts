@@ -42,6 +42,8 @@
  *
  *   Float32[] xyz -> Uint16[] (quantize-u16) [-> Int32[] (delta vs. reference frame)
  *   -> Uint8[] (zigzag-varint)] [-> Uint8[] (snappy)]
+ *   or Float32[] xyz -> Uint16[] (quantize-u16) -> 2 × Int32[] (predict: temporal, spatial or
+ *   hybrid) -> Uint32[] words (bitpack: zigzag, blocks of 2^L values) [-> Uint8[] (snappy)]
  *
  *    0  16  header, kind=3, format=2, version=1, flags=0
  *   16   4  u32 frameIndex
@@ -50,7 +52,8 @@
  *   28   4  u32 payloadLength   bytes of the payload before the byte codec (snappy), or stored bytes
  *   32   4  u32 storedLength    bytes stored at offset 104
  *   36   1  u8 chainLength k (1..7)
- *   37   7  u8 × 7 codec ids in encode order, unused = 0 (1 quantize-u16, 2 delta, 3 zigzag-varint, 4 snappy)
+ *   37   7  u8 × 7 codec ids in encode order, unused = 0 (1 quantize-u16, 2 delta, 3 zigzag-varint,
+ *           4 snappy, 5 predict, 6 bitpack)
  *   44   4  u32 0 (reserved)
  *   48  24  f64 × 3 bboxMin   quantization box: v = min + q · (max - min) / 65535
  *   72  24  f64 × 3 bboxMax
@@ -58,11 +61,15 @@
  *  104   .  payload (storedLength bytes); zero padding to a multiple of 4
  *
  *   Known chains: [1] raw u16 (payload = u16 × 3n, returned as a view: no per-atom loop),
- *   [1,4] Snappy of raw u16, [1,2,3] delta + zigzag-varint, [1,2,3,4] the same Snappy-compressed.
+ *   [1,4] Snappy of raw u16, [1,2,3] delta + zigzag-varint, [1,2,3,4] the same Snappy-compressed,
+ *   [1,5,6] predictor + block bit-packing (key or delta frame; payload layout: frame2-pack.ts),
+ *   [1,5,6,4] the same Snappy-compressed.
  */
 import { ByteReader, ByteWriter, MessageKind, align4, encodeUtf8, readHeader } from './bytes.ts';
 import { CodecId, boxForErrorBound, decodeDeltaVarint, temporalDelta, zigzagVarint } from './codecs.ts';
 import { CodecError } from './errors.ts';
+import { decodePackedPayload, encodePackedPayload, nearSteps, type PackOptions } from './frame2-pack.ts';
+import type { PredictorName } from './predict.ts';
 import { boundingBox, quantizeInterleaved, quantizationStep, type Vec3 } from './quantize.ts';
 import { ensureSnappy, snappyCompress, snappyUncompress } from './snappy.ts';
 
@@ -178,9 +185,14 @@ export interface Frame2 {
   referenceFrame: number;
   /** codec chain in encode order, e.g. ['quantize-u16', 'delta', 'zigzag-varint', 'snappy'] */
   chain: string[];
+  /** chain [1,5,6] only: the predictor the frame was coded with */
+  predictor?: PredictorName;
 }
 
-const CHAIN_NAMES: Record<number, string> = { 1: 'quantize-u16', 2: 'delta', 3: 'zigzag-varint', 4: 'snappy' };
+const CHAIN_NAMES: Record<number, string> = { 1: 'quantize-u16', 2: 'delta', 3: 'zigzag-varint', 4: 'snappy', 5: 'predict', 6: 'bitpack' };
+
+/** Integer stage of format 2: 'varint' (chains [1], [1,2,3]) or 'bitpack' (chain [1,5,6]). */
+export type FramePack = 'varint' | 'bitpack';
 
 export interface EncodeFrameOptions {
   frameIndex: number;
@@ -192,6 +204,13 @@ export interface EncodeFrameOptions {
   reference?: { frameIndex: number; positions: Uint16Array };
   /** Snappy-compress the payload (needs ensureSnappy()/setSnappy()) */
   snappy?: boolean;
+  /**
+   * 'bitpack': chain [1,5,6] for key and delta frames alike (the encoder picks the smallest
+   * predictor; a delta frame may come out as a key frame). Default 'varint' ([1] / [1,2,3]).
+   */
+  pack?: FramePack;
+  /** chain [1,5,6] only: force a predictor, thresholds or block size (tests, vectors) */
+  packOptions?: PackOptions;
 }
 
 // Uint16[] (quantized positions) -> Uint8Array frame message (format 2)
@@ -200,9 +219,18 @@ export function encodeFrame2(positions: Uint16Array, o: EncodeFrameOptions): Uin
   const n = positions.length / 3;
   const chain: number[] = [CodecId.quantizeU16];
   let payload: Uint8Array;
+  let key = !o.reference;
   if (o.reference) {
     need(o.reference.positions.length === positions.length, 'reference frame has another atom count');
     need(Number.isInteger(o.reference.frameIndex) && o.reference.frameIndex >= 0 && o.reference.frameIndex < KEY, 'reference frameIndex is not a u32');
+  }
+  need(o.pack === undefined || o.pack === 'varint' || o.pack === 'bitpack', `unknown pack ${String(o.pack)} (varint or bitpack)`);
+  if (o.pack === 'bitpack') {
+    chain.push(CodecId.predict, CodecId.bitpack);
+    const packed = encodePackedPayload(positions, o.reference?.positions, nearSteps(quantizationStep(o.bboxMin, o.bboxMax)), o.packOptions);
+    payload = packed.payload;
+    key = packed.predictor === 'spatial';
+  } else if (o.reference) {
     chain.push(CodecId.delta, CodecId.zigzagVarint);
     payload = zigzagVarint.encode(temporalDelta.encode(positions, { reference: o.reference.positions }), { count: positions.length });
   } else {
@@ -217,7 +245,7 @@ export function encodeFrame2(positions: Uint16Array, o: EncodeFrameOptions): Uin
   w.header(MessageKind.frame, 2, FRAME_VERSION, 0);
   w.u32(o.frameIndex);
   w.u32(n);
-  w.u32(o.reference ? o.reference.frameIndex : KEY);
+  w.u32(key ? KEY : o.reference!.frameIndex);
   w.u32(payloadLength);
   w.u32(payload.length);
   w.u8(chain.length);
@@ -251,8 +279,9 @@ function decodeFrame2(r: ByteReader, reference: Uint16Array | undefined): Frame2
   const key = chain.join(',');
   const snappy = chain[chain.length - 1] === CodecId.snappy;
   const delta = key === '1,2,3' || key === '1,2,3,4';
-  if (!(key === '1' || key === '1,4' || delta)) throw new CodecError('unknown-codec', 36, `codec chain [${key}] is not known`);
-  if (delta === (ref === KEY)) throw new CodecError('invalid', 24, delta ? 'delta frame without a reference frame index' : 'key frame with a reference frame index');
+  const packed = key === '1,5,6' || key === '1,5,6,4';
+  if (!(key === '1' || key === '1,4' || delta || packed)) throw new CodecError('unknown-codec', 36, `codec chain [${key}] is not known`);
+  if (!packed && delta === (ref === KEY)) throw new CodecError('invalid', 24, delta ? 'delta frame without a reference frame index' : 'key frame with a reference frame index');
   const storedAt = r.offset;
   const stored = r.rawView(storedLength, 'payload');
   r.pad4();
@@ -260,20 +289,29 @@ function decodeFrame2(r: ByteReader, reference: Uint16Array | undefined): Frame2
   // the payload has an exact (raw) or bounded (varint: <= 3 bytes per value) size: check before decoding
   const values = 3 * n;
   if (!Number.isSafeInteger(values)) throw new CodecError('out-of-bounds', 20, 'atomCount overflow');
-  if (delta ? payloadLength < values || payloadLength > 3 * values : payloadLength !== 2 * values) {
+  // bitpack: header + class map + 2 stream headers, then at most 26 bits per value (17-bit low part, or 8 + 17 bits of exception, plus block headers)
+  const packedMax = 4 + 4 * Math.ceil(n / 16) + 24 + 4 * values;
+  if (packed ? payloadLength < 28 || payloadLength > packedMax : delta ? payloadLength < values || payloadLength > 3 * values : payloadLength !== 2 * values) {
     throw new CodecError('out-of-bounds', 28, `payloadLength ${payloadLength} does not fit ${n} atoms`);
   }
   if (!snappy && storedLength !== payloadLength) throw new CodecError('invalid', 32, 'storedLength != payloadLength without a byte codec');
   const payload = snappy ? snappyUncompress(stored, payloadLength, storedAt) : stored;
   let positions: Uint16Array;
-  if (delta) {
+  let predictor: PredictorName | undefined;
+  if (packed) {
+    const d = decodePackedPayload(payload, n, ref === KEY, reference, storedAt, frameIndex, ref);
+    positions = d.positions;
+    predictor = d.predictor;
+  } else if (delta) {
     if (!reference) throw new CodecError('missing-reference', 24, `frame ${frameIndex} is coded against frame ${ref}: decode from its key frame`);
     if (reference.length !== values) throw new CodecError('invalid', 20, `reference has ${reference.length / 3} atoms, frame ${n}`);
     positions = decodeDeltaVarint(payload, reference);
   } else {
     positions = payload.byteOffset % 2 === 0 ? new Uint16Array(payload.buffer, payload.byteOffset, values) : new Uint16Array(payload.slice().buffer);
   }
-  return { format: 2, frameIndex, atomCount: n, time, bboxMin, bboxMax, positions, referenceFrame: delta ? ref : -1, chain: chain.map((c) => CHAIN_NAMES[c]!) };
+  const f: Frame2 = { format: 2, frameIndex, atomCount: n, time, bboxMin, bboxMax, positions, referenceFrame: ref === KEY ? -1 : ref, chain: chain.map((c) => CHAIN_NAMES[c]!) };
+  if (predictor !== undefined) f.predictor = predictor;
+  return f;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -564,6 +602,8 @@ export interface FrameEncoderOptions {
   delta?: boolean;
   /** Snappy-compress payloads (default false; needs ensureSnappy()/setSnappy()) */
   snappy?: boolean;
+  /** integer stage: 'varint' (default; chains [1], [1,2,3]) or 'bitpack' (chain [1,5,6], key frames too) */
+  pack?: FramePack;
 }
 
 /**
@@ -573,9 +613,10 @@ export interface FrameEncoderOptions {
  */
 export class FrameEncoder {
   private prev: { frameIndex: number; positions: Uint16Array } | undefined;
-  private readonly o: Required<Pick<FrameEncoderOptions, 'keyInterval' | 'delta' | 'snappy'>> & FrameEncoderOptions;
+  private readonly o: Required<Pick<FrameEncoderOptions, 'keyInterval' | 'delta' | 'snappy' | 'pack'>> & FrameEncoderOptions;
   constructor(opts: FrameEncoderOptions = {}) {
-    this.o = { keyInterval: 10, delta: true, snappy: false, ...opts };
+    this.o = { keyInterval: 10, delta: true, snappy: false, pack: 'varint', ...opts };
+    need(this.o.pack === 'varint' || this.o.pack === 'bitpack', `unknown pack ${String(this.o.pack)} (varint or bitpack)`);
     need(Number.isInteger(this.o.keyInterval) && this.o.keyInterval >= 1, 'keyInterval must be an integer >= 1');
     if ((this.o.box ?? 'trajectory') === 'trajectory') need(!!opts.bboxMin && !!opts.bboxMax, "box 'trajectory' needs bboxMin and bboxMax (or use box: 'frame')");
   }
@@ -599,7 +640,7 @@ export class FrameEncoder {
     const box = this.quantizationBox(xyz);
     const q = quantizeInterleaved(xyz, box.bboxMin, box.bboxMax);
     const useDelta = this.o.delta && this.prev !== undefined && this.prev.frameIndex === frameIndex - 1 && frameIndex % this.o.keyInterval !== 0 && this.prev.positions.length === q.length;
-    const bytes = encodeFrame2(q, { frameIndex, time, ...box, snappy: this.o.snappy, reference: useDelta ? this.prev : undefined });
+    const bytes = encodeFrame2(q, { frameIndex, time, ...box, snappy: this.o.snappy, pack: this.o.pack, reference: useDelta ? this.prev : undefined });
     this.prev = { frameIndex, positions: q };
     return bytes;
   }

@@ -9,6 +9,7 @@ export {
   dequantizePositions,
   quantizationStep,
   quantizationError,
+  float32ErrorBound,
   boundingBox,
   U16_LEVELS,
   type Vec3,
@@ -34,6 +35,8 @@ export {
   type CountParams,
   type LengthParams,
 } from './codecs.ts';
+export { type PackOptions } from './frame2-pack.ts';
+export { type PredictorName } from './predict.ts';
 export { ensureSnappy, setSnappy, getSnappy, type SnappyCodec } from './snappy.ts';
 export { peekHeader, MessageKind, type MessageHeader, type MessageKindName } from './bytes.ts';
 export {
@@ -65,6 +68,7 @@ export {
   type FrameMessage,
   type EncodeFrameOptions,
   type FrameEncoderOptions,
+  type FramePack,
   type ThesisFrameInput,
   type ThesisMesh,
 } from './frame.ts';

@@ -1,17 +1,17 @@
 /**
- * `vizstream dump TRAJ --top TOPOLOGY --frame K --out FILE [--via-format 1|2 [--max-error E] [--snappy]] [--json]`:
+ * `vizstream dump TRAJ --top TOPOLOGY --frame K --out FILE [--via-format 1|2 [--max-error E] [--pack varint|bitpack] [--snappy]] [--json]`:
  * frame K's positions as raw little-endian float32 x, y, z per atom (Å, topology atom order);
  * with --via-format, the positions a client decodes after the frame went through that format.
  */
 import { promises as fs } from 'node:fs';
 import { UsageError, exactlyOnePositional, numberFlag, parseArgs } from './args.ts';
-import { FrameCodec, maxAbsDiff } from './frame-codec.ts';
+import { FrameCodec, maxAbsDiff, packFlag } from './frame-codec.ts';
 import { QuantBox, openPair, topologyFlag } from './trajectory.ts';
 
 export async function dumpCommand(argv: readonly string[], write: (s: string) => void): Promise<void> {
   const args = parseArgs(
     argv,
-    { top: 'string', frame: 'string', out: 'string', 'via-format': 'string', 'max-error': 'string', snappy: 'boolean', json: 'boolean' },
+    { top: 'string', frame: 'string', out: 'string', 'via-format': 'string', 'max-error': 'string', snappy: 'boolean', pack: 'string', json: 'boolean' },
     'dump',
   );
   const file = exactlyOnePositional(args, 'a trajectory TRAJ', 'dump');
@@ -24,6 +24,8 @@ export async function dumpCommand(argv: readonly string[], write: (s: string) =>
   const maxError = args.strings.has('max-error') ? numberFlag(args, 'max-error', 0, { min: 1e-9, max: 1e6 }) : null;
   if (maxError !== null && via !== '2') throw new UsageError('--max-error needs --via-format 2');
   if (args.booleans.has('snappy') && via === undefined) throw new UsageError('--snappy needs --via-format');
+  if (args.strings.has('pack') && via !== '2') throw new UsageError('--pack needs --via-format 2');
+  const pack = packFlag(args, via === '2' ? 2 : null);
 
   const pair = await openPair(file, top);
   try {
@@ -42,6 +44,7 @@ export async function dumpCommand(argv: readonly string[], write: (s: string) =>
         delta: false,
         keyInterval: 1,
         snappy: args.booleans.has('snappy'),
+        pack,
       });
       const bytes = codec.encode(f.positions, frame, f.time);
       messageBytes = bytes.byteLength;

@@ -1,11 +1,11 @@
 /**
- * `vizstream encode TRAJ --top TOPOLOGY --format 1|2 [--max-error E] [--delta [--key-interval 10]] [--snappy] [--json]`:
+ * `vizstream encode TRAJ --top TOPOLOGY --format 1|2 [--max-error E] [--delta [--key-interval 10]] [--pack varint|bitpack] [--snappy] [--json]`:
  * encodes every frame as a session would send it, decodes it back as a client would, and reports
  * sizes, the measured error and the codec throughput.
  */
 import { performance } from 'node:perf_hooks';
 import { UsageError, exactlyOnePositional, numberFlag, parseArgs } from './args.ts';
-import { FrameCodec, maxAbsDiff } from './frame-codec.ts';
+import { FrameCodec, maxAbsDiff, packFlag } from './frame-codec.ts';
 import { QuantBox, openPair, topologyFlag } from './trajectory.ts';
 
 export const ENCODE_KEYS = ['frames', 'atoms', 'bytesPerFrame', 'bytesPerAtomPerFrame', 'maxErrorAngstrom', 'encodeMBs', 'decodeMBs', 'staticBytes'] as const;
@@ -13,7 +13,7 @@ export const ENCODE_KEYS = ['frames', 'atoms', 'bytesPerFrame', 'bytesPerAtomPer
 export async function encodeCommand(argv: readonly string[], write: (s: string) => void): Promise<void> {
   const args = parseArgs(
     argv,
-    { top: 'string', format: 'string', 'max-error': 'string', delta: 'boolean', 'key-interval': 'string', snappy: 'boolean', json: 'boolean' },
+    { top: 'string', format: 'string', 'max-error': 'string', delta: 'boolean', 'key-interval': 'string', snappy: 'boolean', pack: 'string', json: 'boolean' },
     'encode',
   );
   const file = exactlyOnePositional(args, 'a trajectory TRAJ', 'encode');
@@ -28,6 +28,7 @@ export async function encodeCommand(argv: readonly string[], write: (s: string) 
   if (format === 1 && delta) throw new UsageError('--delta is for --format 2');
   if (args.strings.has('key-interval') && !delta) throw new UsageError('--key-interval needs --delta');
   const keyInterval = numberFlag(args, 'key-interval', 10, { min: 1, max: 1_000_000, integer: true });
+  const pack = packFlag(args, format);
 
   const pair = await openPair(file, top);
   try {
@@ -35,7 +36,7 @@ export async function encodeCommand(argv: readonly string[], write: (s: string) 
     const n = r.frameCount;
     if (n < 1) throw new Error(`${file}: no complete frame`);
     const box = await QuantBox.sample(r);
-    const codec = await FrameCodec.create(pair.topology, box, { format, errorBound: maxError, delta, keyInterval, snappy: args.booleans.has('snappy') });
+    const codec = await FrameCodec.create(pair.topology, box, { format, errorBound: maxError, delta, keyInterval, snappy: args.booleans.has('snappy'), pack });
     const staticBytes = codec.atomTable(file, n).byteLength;
     const original = new Float32Array(3 * r.atomCount);
     const decoded = new Float32Array(3 * r.atomCount);
@@ -73,7 +74,7 @@ export async function encodeCommand(argv: readonly string[], write: (s: string) 
       write(JSON.stringify(out) + '\n');
       return;
     }
-    const opts = format === 2 ? `format 2${maxError !== null ? `, error bound ${maxError} Å` : ''}${delta ? `, delta (key every ${keyInterval})` : ''}` : 'format 1';
+    const opts = format === 2 ? `format 2${maxError !== null ? `, error bound ${maxError} Å` : ''}${delta ? `, delta (key every ${keyInterval})` : ''}, ${pack}` : 'format 1';
     write(
       [
         `${file} (${opts}${args.booleans.has('snappy') ? ', snappy' : ''})`,

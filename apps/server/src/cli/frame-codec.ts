@@ -12,11 +12,13 @@ import {
   encodeAtomTable,
   encodeFrame1,
   ensureSnappy,
+  float32ErrorBound,
   quantizationStep,
+  type FramePack,
 } from '@vizstream/codec';
 import { colorAtoms, type Structure } from '@vizstream/structure';
 import { gatherAttributes } from '../atom-attributes.ts';
-import { UsageError } from './args.ts';
+import { UsageError, type ParsedArgs } from './args.ts';
 import { dataBox, type QuantBox } from './trajectory.ts';
 
 export interface FrameCodecOptions {
@@ -27,6 +29,8 @@ export interface FrameCodecOptions {
   delta: boolean;
   keyInterval: number;
   snappy: boolean;
+  /** format 2 only: integer stage, 'varint' (chains [1], [1,2,3]) or 'bitpack' (chain [1,5,6]) */
+  pack: FramePack;
 }
 
 export class FrameCodec {
@@ -89,10 +93,7 @@ export class FrameCodec {
    */
   private encoderBound(): number | null {
     const e = this.options.errorBound;
-    if (e === null) return null;
-    let big = 0;
-    for (let a = 0; a < 3; a++) big = Math.max(big, Math.abs(this.box.min[a]!), Math.abs(this.box.max[a]!), Math.abs(this.box.min[a]! + 2 * e * 65535));
-    return e - big * 2 ** -24;
+    return e === null ? null : float32ErrorBound(e, this.box.min);
   }
 
   private checkErrorBound(): void {
@@ -124,6 +125,7 @@ export class FrameCodec {
         keyInterval: o.delta ? o.keyInterval : 1,
         delta: o.delta,
         snappy: o.snappy,
+        pack: o.pack,
       });
     }
     return this.encoder.encode(positions, index, time);
@@ -144,4 +146,13 @@ export function maxAbsDiff(a: Float32Array, b: Float32Array): number {
     if (d > m) m = d;
   }
   return m;
+}
+
+/** --pack varint|bitpack (format 2 only; default varint). */
+export function packFlag(args: ParsedArgs, format: 1 | 2 | null): FramePack {
+  const v = args.strings.get('pack');
+  if (v === undefined) return 'varint';
+  if (v !== 'varint' && v !== 'bitpack') throw new UsageError(`option --pack must be varint or bitpack, got "${v}"`);
+  if (format !== 2) throw new UsageError('--pack is for format 2');
+  return v;
 }

@@ -1,0 +1,216 @@
+/**
+ * Payload of frame format 2 chain [1,5,6] (quantize-u16 > predict > bitpack; [1,5,6,4] is the
+ * same payload Snappy-compressed). Predictors: predict.ts; bit streams: bitpack.ts.
+ *
+ * Payload, little-endian, at message offset 104 (4-aligned), offsets relative to its start:
+ *
+ *    0  1  u8  predictor p: 0 temporal, 1 spatial, 2 hybrid (key frames: 1; delta frames: 0 or 2)
+ *    1  1  u8  0 (reserved)
+ *    2  2  u16 near: hybrid/spatial class threshold in quantization steps (0 for temporal)
+ *    4     (p = 1 only) class map: ceil(n / 16) × u32, 2 bits per atom LSB-first (atom i at
+ *          bits 2·(i % 16) of word i / 16): 0, 1 or 2 (predict.ts); 3 is invalid, and so are
+ *          class 1 for atom 0 and class 2 for atoms 0 and 1; unused bits 0
+ *     .    stream A (class-0 residuals), then stream B (class-1/2 residuals), each:
+ *            0  1  u8  L: block size 2^L values (5..8)
+ *            1  3  0 (reserved)
+ *            4  4  u32 value count m (3 × the atoms of that class)
+ *            8  4  u32 word count w
+ *           12 4w  bit stream of m zigzag residuals (bitpack.ts)
+ *
+ * A frame therefore decodes in three passes: classes (from the map, from the reference for
+ * hybrid, none for temporal), the two bit streams into scratch arrays, and one reconstruction
+ * loop writing the Uint16 positions.
+ */
+import { bestLog2Block, bitpackCost, bitpackDecode, bitpackEncode } from './bitpack.ts';
+import { LITTLE_ENDIAN_HOST } from './bytes.ts';
+import { CodecError } from './errors.ts';
+import { PREDICTOR_NAMES, Predictor, nearClasses, predictResiduals, reconstruct, type PredictorName, type Residuals } from './predict.ts';
+
+export interface PackOptions {
+  /** force a predictor (default: the smallest of those the frame allows) */
+  predictor?: PredictorName;
+  /** class thresholds to try, in quantization steps (default: from nearAngstrom and the step) */
+  near?: number[];
+  /** force the block size 2^log2Block (5..8; default: the smallest output per stream) */
+  log2Block?: number;
+}
+
+/** Thresholds tried by default: bonded neighbours (≤ 1.25 Å: X–H, O–H; ≤ 1.9 Å: heavy-atom bonds). */
+export const NEAR_ANGSTROM = [1.25, 1.9] as const;
+
+/** Default thresholds in steps for a box with per-axis step `step` (Å per level). */
+export function nearSteps(step: ArrayLike<number>): number[] {
+  let s = 0;
+  let k = 0;
+  for (let a = 0; a < 3; a++) if (step[a]! > 0) (s += step[a]!), k++;
+  if (k === 0) return [0];
+  const mean = s / k;
+  return [...new Set(NEAR_ANGSTROM.map((d) => Math.max(1, Math.min(65535, Math.round(d / mean)))))];
+}
+
+interface Plan {
+  predictor: number;
+  near: number;
+  classes: Uint8Array | null;
+  res: Residuals;
+  bits: number;
+}
+
+function streamBytes(words: number): number {
+  return 12 + 4 * words;
+}
+
+/**
+ * Uint16[] (quantized frame) [+ reference] -> payload bytes (layout above). Without a reference
+ * only the spatial predictor is possible (a key frame); with one, temporal and hybrid (and
+ * spatial, which then makes it a key frame) are tried and the smallest kept.
+ */
+export function encodePackedPayload(q: Uint16Array, ref: Uint16Array | undefined, defaultNear: number[], o: PackOptions = {}): { payload: Uint8Array; predictor: PredictorName } {
+  const n = q.length / 3;
+  const near = o.near ?? defaultNear;
+  for (const t of near) if (!(Number.isInteger(t) && t >= 0 && t <= 65535)) throw new CodecError('invalid', -1, `near threshold ${t} is not a u16`);
+  const options: Array<[number, number]> = [];
+  const want = o.predictor === undefined ? undefined : Predictor[o.predictor];
+  if (want !== undefined && want !== Predictor.spatial && !ref) throw new CodecError('invalid', -1, `predictor ${o.predictor} needs a reference frame`);
+  if (ref && ref.length !== q.length) throw new CodecError('invalid', -1, 'reference frame has another atom count');
+  if (ref && (want === undefined || want === Predictor.temporal)) options.push([Predictor.temporal, 0]);
+  if (ref && (want === undefined || want === Predictor.hybrid)) for (const t of near) options.push([Predictor.hybrid, t]);
+  if (want === Predictor.spatial || (!ref && want === undefined)) for (const t of near) options.push([Predictor.spatial, t]);
+  // the spatial predictor is also worth a try on a delta frame (it then becomes a key frame)
+  if (ref && want === undefined) options.push([Predictor.spatial, near[near.length - 1] ?? 0]);
+  const L0 = o.log2Block ?? 7;
+  let best: Plan | null = null;
+  for (const [p, t] of options) {
+    let classes: Uint8Array | null = null;
+    let mapBits = 0;
+    if (p !== Predictor.temporal) {
+      classes = new Uint8Array(n);
+      nearClasses(p === Predictor.spatial ? q : ref!, n, t, classes);
+      if (p === Predictor.spatial) mapBits = 32 * Math.ceil(n / 16);
+    } else {
+      classes = new Uint8Array(n);
+    }
+    const res = predictResiduals(q, classes, p === Predictor.spatial, ref);
+    const bits = mapBits + bitpackCost(res.a, res.countA, L0) + bitpackCost(res.b, res.countB, L0);
+    if (best === null || bits < best.bits) best = { predictor: p, near: t, classes: p === Predictor.temporal ? null : classes, res, bits };
+  }
+  const plan = best!;
+  const { res } = plan;
+  const La = o.log2Block ?? bestLog2Block(res.a, res.countA);
+  const Lb = o.log2Block ?? bestLog2Block(res.b, res.countB);
+  const wa = bitpackEncode(res.a, res.countA, La);
+  const wb = bitpackEncode(res.b, res.countB, Lb);
+  const mapWords = plan.predictor === Predictor.spatial ? Math.ceil(n / 16) : 0;
+  const size = 4 + 4 * mapWords + streamBytes(wa.length) + streamBytes(wb.length);
+  const out = new Uint8Array(size);
+  const v = new DataView(out.buffer);
+  out[0] = plan.predictor;
+  v.setUint16(2, plan.near, true);
+  let off = 4;
+  if (mapWords > 0) {
+    const c = plan.classes!;
+    for (let w = 0; w < mapWords; w++) {
+      let word = 0;
+      for (let j = 0; j < 16 && 16 * w + j < n; j++) word |= c[16 * w + j]! << (2 * j);
+      v.setUint32(off, word >>> 0, true);
+      off += 4;
+    }
+  }
+  for (const [L, words, m] of [[La, wa, res.countA], [Lb, wb, res.countB]] as const) {
+    out[off] = L;
+    v.setUint32(off + 4, m, true);
+    v.setUint32(off + 8, words.length, true);
+    off += 12;
+    for (let i = 0; i < words.length; i++, off += 4) v.setUint32(off, words[i]!, true);
+  }
+  return { payload: out, predictor: PREDICTOR_NAMES[plan.predictor]! };
+}
+
+/** A Uint32 view of `count` words at `offset` of `b` (a copy when unaligned or big-endian). */
+function wordsAt(b: Uint8Array, offset: number, count: number): Uint32Array {
+  const abs = b.byteOffset + offset;
+  if (abs % 4 === 0 && LITTLE_ENDIAN_HOST) return new Uint32Array(b.buffer, abs, count);
+  const out = new Uint32Array(count);
+  const dv = new DataView(b.buffer, abs, 4 * count);
+  for (let i = 0; i < count; i++) out[i] = dv.getUint32(4 * i, true);
+  return out;
+}
+
+let scratchA = new Uint32Array(0);
+let scratchB = new Uint32Array(0);
+let scratchClasses = new Uint8Array(0);
+
+/**
+ * Payload (layout above) -> Uint16[] positions (3n, freshly allocated). `key`: the frame header
+ * says key frame (no reference index). `base`: message offset of the payload, for errors.
+ */
+export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref: Uint16Array | undefined, base: number, frameIndex: number, refIndex: number): { positions: Uint16Array; predictor: PredictorName } {
+  const dv = new DataView(b.buffer, b.byteOffset, b.byteLength);
+  const need = (off: number, bytes: number, what: string): void => {
+    if (off + bytes > b.length) throw new CodecError('truncated', base + Math.min(off, b.length), `${what}: needs ${bytes} bytes, ${Math.max(0, b.length - off)} left in the payload`);
+  };
+  need(0, 4, 'predictor header');
+  const p = b[0]!;
+  if (p > 2) throw new CodecError('unknown-codec', base, `predictor ${p} is not known (0 temporal, 1 spatial, 2 hybrid)`);
+  if (b[1] !== 0) throw new CodecError('invalid', base + 1, 'reserved byte is not 0');
+  const near = dv.getUint16(2, true);
+  if (key !== (p === Predictor.spatial)) {
+    throw new CodecError('invalid', base, key ? `key frame with the ${PREDICTOR_NAMES[p]} predictor (needs a reference)` : 'delta frame (reference index set) with the spatial predictor');
+  }
+  if (!key) {
+    if (!ref) throw new CodecError('missing-reference', 24, `frame ${frameIndex} is coded against frame ${refIndex}: decode from its key frame`);
+    if (ref.length !== 3 * n) throw new CodecError('invalid', 20, `reference has ${ref.length / 3} atoms, frame ${n}`);
+  }
+  let off = 4;
+  let classes: Uint8Array | null = null;
+  let farAtoms = n;
+  if (p !== Predictor.temporal) {
+    if (scratchClasses.length < n) scratchClasses = new Uint8Array(n);
+    classes = scratchClasses;
+    if (p === Predictor.spatial) {
+      const mapWords = Math.ceil(n / 16);
+      need(off, 4 * mapWords, 'class map');
+      farAtoms = 0;
+      for (let w = 0; w < mapWords; w++) {
+        const word = dv.getUint32(off + 4 * w, true);
+        for (let j = 0; j < 16; j++) {
+          const i = 16 * w + j;
+          const c = (word >>> (2 * j)) & 3;
+          if (i >= n) {
+            if (c !== 0) throw new CodecError('invalid', base + off + 4 * w, 'class map: unused bits are not 0');
+            continue;
+          }
+          if (c === 3 || c > i) throw new CodecError('invalid', base + off + 4 * w, `class map: atom ${i} has class ${c}`);
+          classes[i] = c;
+          if (c === 0) farAtoms++;
+        }
+      }
+      off += 4 * mapWords;
+    } else {
+      farAtoms = nearClasses(ref!, n, near, classes);
+    }
+  }
+  const counts = [3 * farAtoms, 3 * (n - farAtoms)];
+  const streams: Uint32Array[] = [];
+  for (let s = 0; s < 2; s++) {
+    need(off, 12, `stream ${'AB'[s]} header`);
+    const L = b[off]!;
+    if (b[off + 1] !== 0 || b[off + 2] !== 0 || b[off + 3] !== 0) throw new CodecError('invalid', base + off + 1, `stream ${'AB'[s]}: reserved bytes are not 0`);
+    const m = dv.getUint32(off + 4, true);
+    const w = dv.getUint32(off + 8, true);
+    if (m !== counts[s]) throw new CodecError('invalid', base + off + 4, `stream ${'AB'[s]} has ${m} values, the classes need ${counts[s]}`);
+    off += 12;
+    if (w > (b.length - off) / 4) throw new CodecError('truncated', base + off - 4, `stream ${'AB'[s]}: ${w} words, ${Math.floor((b.length - off) / 4)} left in the payload`);
+    let out = s === 0 ? scratchA : scratchB;
+    if (out.length < m) out = new Uint32Array(m);
+    if (s === 0) scratchA = out;
+    else scratchB = out;
+    bitpackDecode(wordsAt(b, off, w), m, L, out, base + off);
+    streams.push(out);
+    off += 4 * w;
+  }
+  if (off !== b.length) throw new CodecError('invalid', base + off, `${b.length - off} trailing bytes in the payload`);
+  const positions = new Uint16Array(3 * n);
+  reconstruct(streams[0]!, streams[1]!, classes, p === Predictor.spatial, ref, n, positions, base);
+  return { positions, predictor: PREDICTOR_NAMES[p]! };
+}

@@ -1,0 +1,186 @@
+/**
+ * Position predictors (codec id 5, `predict`), the prediction stage of frame chain [1,5,6]:
+ *
+ *   Uint16[] xyz (frame) [+ Uint16[] xyz (reference frame)] -> two Int32[] residual streams
+ *
+ * Every atom i gets a class, and each of its three coordinates is coded as q - prediction:
+ *
+ *   class 0 ("far")   prediction: temporal/hybrid: the same atom in the reference frame;
+ *                     spatial: atom i - 1 of this frame (0 for atom 0)             -> stream A
+ *   class 1           prediction: atom i - 1 of this frame                          -> stream B
+ *   class 2           prediction: atom i - 2 of this frame                          -> stream B
+ *
+ * Predictor (per frame, chosen by the encoder, whichever is smaller):
+ *
+ *   0 temporal  every atom class 0 (needs the reference)
+ *   1 spatial   classes sent explicitly in the frame (no reference: key frames), chosen by the
+ *               encoder as "near" below, on the frame itself
+ *   2 hybrid    classes derived from the reference frame, so they cost nothing: atom i is near
+ *               atom i - k (k = 1, 2) when every |q_ref[i] - q_ref[i-k]| <= `near` (quantization
+ *               steps); the nearer of the two (1 on a tie) gives the class, else class 0
+ *
+ * Hybrid fits solvated systems: a water hydrogen stays bonded to its oxygen (spatial, ~6 bits
+ * per coordinate) while the oxygen diffuses Ångströms between frames (temporal). Streams are
+ * separate so small and large residuals are packed in separate blocks.
+ */
+import { CodecError } from './errors.ts';
+
+export const Predictor = { temporal: 0, spatial: 1, hybrid: 2 } as const;
+export type PredictorName = keyof typeof Predictor;
+export const PREDICTOR_NAMES: readonly PredictorName[] = ['temporal', 'spatial', 'hybrid'];
+
+const zig = (d: number): number => ((d << 1) ^ (d >> 31)) >>> 0;
+
+/** Class of every atom of `q` by the "near" rule; returns the number of class-0 atoms. */
+export function nearClasses(q: Uint16Array, n: number, near: number, out: Uint8Array): number {
+  let far = 0;
+  // previous two atoms, kept in registers
+  let x1 = 0, y1 = 0, z1 = 0, x2 = 0, y2 = 0, z2 = 0;
+  for (let i = 0, k = 0; i < n; i++, k += 3) {
+    const x = q[k]!;
+    const y = q[k + 1]!;
+    const z = q[k + 2]!;
+    let c = 0;
+    if (i >= 1) {
+      let d1 = x - x1;
+      if (d1 < 0) d1 = -d1;
+      let t = y - y1;
+      if (t < 0) t = -t;
+      if (t > d1) d1 = t;
+      t = z - z1;
+      if (t < 0) t = -t;
+      if (t > d1) d1 = t;
+      let d2 = 0x7fffffff;
+      if (i >= 2) {
+        d2 = x - x2;
+        if (d2 < 0) d2 = -d2;
+        t = y - y2;
+        if (t < 0) t = -t;
+        if (t > d2) d2 = t;
+        t = z - z2;
+        if (t < 0) t = -t;
+        if (t > d2) d2 = t;
+      }
+      if (d2 < d1) {
+        if (d2 <= near) c = 2;
+      } else if (d1 <= near) c = 1;
+    }
+    out[i] = c;
+    if (c === 0) far++;
+    x2 = x1;
+    y2 = y1;
+    z2 = z1;
+    x1 = x;
+    y1 = y;
+    z1 = z;
+  }
+  return far;
+}
+
+export interface Residuals {
+  /** zigzag residuals of class-0 atoms, 3 per atom, in atom order */
+  a: Uint32Array;
+  countA: number;
+  /** zigzag residuals of class-1/2 atoms */
+  b: Uint32Array;
+  countB: number;
+}
+
+/**
+ * Uint16[] (frame) -> zigzag residual streams A and B for the given classes (see above). `ref`
+ * is required for class 0 unless `spatial` (class 0 then predicts from the previous atom).
+ */
+export function predictResiduals(q: Uint16Array, classes: Uint8Array, spatial: boolean, ref: Uint16Array | undefined, into?: Residuals): Residuals {
+  const n = q.length / 3;
+  const r: Residuals = into ?? { a: new Uint32Array(q.length), countA: 0, b: new Uint32Array(q.length), countB: 0 };
+  let ia = 0;
+  let ib = 0;
+  for (let i = 0, k = 0; i < n; i++, k += 3) {
+    const c = classes[i]!;
+    if (c === 0) {
+      if (spatial) {
+        if (i === 0) {
+          r.a[ia++] = zig(q[0]!);
+          r.a[ia++] = zig(q[1]!);
+          r.a[ia++] = zig(q[2]!);
+        } else {
+          r.a[ia++] = zig(q[k]! - q[k - 3]!);
+          r.a[ia++] = zig(q[k + 1]! - q[k - 2]!);
+          r.a[ia++] = zig(q[k + 2]! - q[k - 1]!);
+        }
+      } else {
+        r.a[ia++] = zig(q[k]! - ref![k]!);
+        r.a[ia++] = zig(q[k + 1]! - ref![k + 1]!);
+        r.a[ia++] = zig(q[k + 2]! - ref![k + 2]!);
+      }
+    } else {
+      const p = k - 3 * c;
+      r.b[ib++] = zig(q[k]! - q[p]!);
+      r.b[ib++] = zig(q[k + 1]! - q[p + 1]!);
+      r.b[ib++] = zig(q[k + 2]! - q[p + 2]!);
+    }
+  }
+  r.countA = ia;
+  r.countB = ib;
+  return r;
+}
+
+/**
+ * Inverse of predictResiduals: zigzag streams A, B + classes -> Uint16[] positions. Raises
+ * 'invalid' (at `errorOffset`) when a coordinate reconstructs outside 0..65535.
+ */
+export function reconstruct(a: Uint32Array, b: Uint32Array, classes: Uint8Array | null, spatial: boolean, ref: Uint16Array | undefined, n: number, out: Uint16Array, errorOffset: number): Uint16Array {
+  let bad = 0;
+  if (classes === null) {
+    // temporal: one stream, one loop
+    const r = ref!;
+    for (let k = 0; k < 3 * n; k++) {
+      const z = a[k]!;
+      const v = r[k]! + ((z >>> 1) ^ -(z & 1));
+      bad |= v;
+      out[k] = v;
+    }
+  } else {
+    let ia = 0;
+    let ib = 0;
+    for (let i = 0, k = 0; i < n; i++, k += 3) {
+      const c = classes[i]!;
+      let z0: number, z1: number, z2: number, p0: number, p1: number, p2: number;
+      if (c === 0) {
+        z0 = a[ia]!;
+        z1 = a[ia + 1]!;
+        z2 = a[ia + 2]!;
+        ia += 3;
+        if (!spatial) {
+          p0 = ref![k]!;
+          p1 = ref![k + 1]!;
+          p2 = ref![k + 2]!;
+        } else if (i === 0) {
+          p0 = p1 = p2 = 0;
+        } else {
+          p0 = out[k - 3]!;
+          p1 = out[k - 2]!;
+          p2 = out[k - 1]!;
+        }
+      } else {
+        z0 = b[ib]!;
+        z1 = b[ib + 1]!;
+        z2 = b[ib + 2]!;
+        ib += 3;
+        const p = k - 3 * c;
+        p0 = out[p]!;
+        p1 = out[p + 1]!;
+        p2 = out[p + 2]!;
+      }
+      const v0 = p0 + ((z0 >>> 1) ^ -(z0 & 1));
+      const v1 = p1 + ((z1 >>> 1) ^ -(z1 & 1));
+      const v2 = p2 + ((z2 >>> 1) ^ -(z2 & 1));
+      bad |= v0 | v1 | v2;
+      out[k] = v0;
+      out[k + 1] = v1;
+      out[k + 2] = v2;
+    }
+  }
+  if (bad & ~0xffff) throw new CodecError('invalid', errorOffset, 'predict: a coordinate reconstructs outside 0..65535 (corrupt residual stream)');
+  return out;
+}
