@@ -14,6 +14,26 @@ export interface CodecRequest {
   keyInterval: number;
   /** Requested max |error| per coordinate, Å (format 2; default: the u16 step of the box / 2). */
   errorBound: number | null;
+  /** Format 2 integer stage: 'varint' (default; chains [1], [1,2,3]) or 'bitpack' (chain [1,5,6], key frames too). */
+  pack: 'varint' | 'bitpack';
+}
+
+const PACKS: readonly CodecRequest['pack'][] = ['varint', 'bitpack'];
+
+/** The open request's `codec` object -> CodecRequest (defaults filled in). */
+function parseCodec(c: Json, op: string): CodecRequest {
+  only(c, 'open codec', ['delta', 'snappy', 'keyInterval', 'errorBound', 'pack']);
+  const keyInterval = c.keyInterval ?? 10;
+  if (typeof keyInterval !== 'number' || !Number.isInteger(keyInterval) || keyInterval < 1 || keyInterval > MAX_KEY_INTERVAL) {
+    throw new ProtocolError(`open: codec.keyInterval must be an integer in [1, ${MAX_KEY_INTERVAL}], got ${describe(keyInterval)}`, op);
+  }
+  const eb = c.errorBound ?? null;
+  if (eb !== null && (typeof eb !== 'number' || !(eb > 0) || eb > 10)) {
+    throw new ProtocolError(`open: codec.errorBound must be a number of Å in (0, 10], got ${describe(eb)}`, op);
+  }
+  const pack = c.pack ?? 'varint';
+  if (!PACKS.includes(pack as CodecRequest['pack'])) throw new ProtocolError(`open: codec.pack must be one of ${PACKS.join(', ')}, got ${describe(pack)}`, op);
+  return { delta: bool(c.delta, 'codec.delta', op, true), snappy: bool(c.snappy, 'codec.snappy', op, false), keyInterval, errorBound: eb as number | null, pack: pack as CodecRequest['pack'] };
 }
 
 export interface OpenRequest {
@@ -97,15 +117,7 @@ export function parseClientMessage(text: string): ClientMessage {
       if (format !== 1 && format !== 2) throw new ProtocolError(`open: format must be 1 or 2, got ${describe(format)}`, op);
       const c = m.codec ?? {};
       if (!isObject(c)) throw new ProtocolError('open: codec must be an object', op);
-      only(c, 'open codec', ['delta', 'snappy', 'keyInterval', 'errorBound']);
-      const keyInterval = c.keyInterval ?? 10;
-      if (typeof keyInterval !== 'number' || !Number.isInteger(keyInterval) || keyInterval < 1 || keyInterval > MAX_KEY_INTERVAL) {
-        throw new ProtocolError(`open: codec.keyInterval must be an integer in [1, ${MAX_KEY_INTERVAL}], got ${describe(keyInterval)}`, op);
-      }
-      const eb = c.errorBound ?? null;
-      if (eb !== null && (typeof eb !== 'number' || !(eb > 0) || eb > 10)) {
-        throw new ProtocolError(`open: codec.errorBound must be a number of Å in (0, 10], got ${describe(eb)}`, op);
-      }
+      const codec = parseCodec(c, op);
       const color = m.color ?? 'element';
       if (typeof color !== 'string' || !COLORS.includes(color as ColorScheme)) {
         throw new ProtocolError(`open: color must be one of ${COLORS.join(', ')}, got ${describe(color)}`, op);
@@ -114,7 +126,7 @@ export function parseClientMessage(text: string): ClientMessage {
         op,
         trajectory: m.trajectory,
         format,
-        codec: { delta: bool(c.delta, 'codec.delta', op, true), snappy: bool(c.snappy, 'codec.snappy', op, false), keyInterval, errorBound: eb as number | null },
+        codec,
         color: color as ColorScheme,
         loop: bool(m.loop, 'loop', op, false),
       };

@@ -15,7 +15,7 @@
  * * after each frame the next `prefetch` frames are read ahead into the shared cache.
  */
 import type { WebSocket } from 'ws';
-import { FrameEncoder, encodeAtomTable, encodeFrame1, ensureSnappy, quantizationStep } from '@vizstream/codec';
+import { FrameEncoder, encodeAtomTable, encodeFrame1, ensureSnappy, float32ErrorBound, quantizationStep } from '@vizstream/codec';
 import { colorAtoms } from '@vizstream/structure';
 import { gatherAttributes } from '../atom-attributes.ts';
 import type { CachedFrame, TrajectoryHandle } from './handle.ts';
@@ -87,7 +87,7 @@ export class Session implements SessionLike {
       timestep: h.timestep ?? null,
       box: h.firstBox === null ? null : Array.from(h.firstBox),
       format: r.format,
-      codec: { delta: format2 && r.codec.delta, snappy: r.codec.snappy, keyInterval, errorBound: format2 ? this.errorBound : null },
+      codec: { delta: format2 && r.codec.delta, snappy: r.codec.snappy, keyInterval, errorBound: format2 ? this.errorBound : null, pack: format2 ? r.codec.pack : 'varint' },
       color: r.color,
       loop: r.loop,
       bboxMin: h.quantMin,
@@ -305,7 +305,15 @@ export class Session implements SessionLike {
     const e = this.request.codec.errorBound;
     if (e === null) return null;
     const step = quantizationStep(this.handle.quantMin, this.handle.quantMax);
-    return Math.max(step[0], step[1], step[2]) > 2 * e ? null : e;
+    return Math.max(step[0], step[1], step[2]) > 2 * this.encoderBound(e) ? null : e;
+  }
+
+  /**
+   * The bound the encoder quantizes with: the requested one less the float32 rounding of the
+   * decoded positions, so that what a client dequantizes to Float32 is within `e` of the input.
+   */
+  private encoderBound(e: number): number {
+    return float32ErrorBound(e, this.handle.quantMin);
   }
 
   private sendFrame(f: CachedFrame): void {
@@ -319,10 +327,11 @@ export class Session implements SessionLike {
           box: 'trajectory',
           bboxMin: this.handle.quantMin,
           bboxMax: this.handle.quantMax,
-          ...(this.errorBound !== null ? { errorBound: this.errorBound } : {}),
+          ...(this.errorBound !== null ? { errorBound: this.encoderBound(this.errorBound) } : {}),
           keyInterval: r.codec.delta ? r.codec.keyInterval : 1,
           delta: r.codec.delta,
           snappy: r.codec.snappy,
+          pack: r.codec.pack,
         });
         this.encoderBoxVersion = this.handle.boxVersion;
       }
