@@ -15,7 +15,9 @@ import {
   encodeBrick1,
   encodeBrick2,
   encodeFrame1,
+  encodeFrame2,
   encodeMesh,
+  quantizeInterleaved,
   encodeMolecule,
   FrameDecoder,
 } from '../src/index.ts';
@@ -90,6 +92,25 @@ const frames: In = {
   ],
 };
 
+/** Two water molecules and a three-atom chain (0.5 Å steps with the 4 Å box over 65535 · 0.001 Å): near classes 1 and 2 appear. */
+const water: In = {
+  encoder: { bboxMin: [-2, -2, -2], bboxMax: [63.535, 63.535, 63.535], keyInterval: 4 },
+  frames: [
+    [0, 0, 0, 0.9, 0.3, 0, -0.3, 0.9, 0, 5, 5, 5, 5.8, 5.4, 5, 4.7, 5.9, 5.1, 10, 1, 2, 11.5, 1, 2, 12.2, 2.3, 2],
+    [0.4, -0.2, 0.1, 1.1, 0.5, 0.7, 0.2, 0.8, -0.6, 4.1, 5.6, 5.3, 4.9, 6.1, 5.5, 3.6, 5.2, 5.8, 10.02, 1.01, 2.03, 11.52, 0.99, 2.01, 12.18, 2.33, 1.98],
+  ],
+};
+
+/** Key frame (spatial) then the second frame with a forced predictor and threshold (steps of 0.001 Å). */
+function packedSeq(i: In, predictor: 'temporal' | 'hybrid'): Uint8Array[] {
+  const e = i.encoder;
+  const q = i.frames.map((f: number[]) => quantizeInterleaved(f32(f), e.bboxMin, e.bboxMax));
+  const box = { bboxMin: e.bboxMin, bboxMax: e.bboxMax };
+  const key = encodeFrame2(q[0], { frameIndex: 0, time: 0, ...box, pack: 'bitpack', packOptions: { near: [i.near], log2Block: 5 } });
+  if (q.length === 1) return [key];
+  return [key, encodeFrame2(q[1], { frameIndex: 1, time: 2, ...box, pack: 'bitpack', reference: { frameIndex: 0, positions: q[0] }, packOptions: { predictor, near: [i.near], log2Block: 5 } })];
+}
+
 function frameSeq(i: In, extra: In): Uint8Array[] {
   const enc = new FrameEncoder({ ...i.encoder, ...extra });
   return i.frames.map((f: number[], k: number) => enc.encode(f32(f), k, k * 2));
@@ -131,6 +152,10 @@ export const vectors: VectorDef[] = [
   { name: 'frame2-delta', description: 'frame format 2: key frame then a delta frame, chain [1,2,3]; the .bin holds both messages back to back, the JSON decodes the second', snappy: false, input: frames as Json, encode: (i) => frameSeq(i as In, {}), decode: decodeSeq },
   { name: 'frame2-delta-snappy', description: 'frame format 2, key [1,4] then delta [1,2,3,4]; both messages back to back', snappy: true, input: frames as Json, encode: (i) => frameSeq(i as In, { snappy: true }), decode: decodeSeq },
   { name: 'frame2-error-bound', description: 'frame format 2, per-frame box widened to error bound 0.01 Å', snappy: false, input: { encoder: { box: 'frame', errorBound: 0.01 }, frames: [frames.frames[0]] } as Json, encode: (i) => frameSeq(i as In, {}), decode: decodeSeq },
+  { name: 'frame2-bitpack-key', description: 'frame format 2, chain [1,5,6], key frame: spatial predictor, class map, 9 atoms (2 waters + 3 chain atoms), near 1600 steps, blocks of 32', snappy: false, input: { ...water, frames: [water.frames[0]], near: 1600 } as Json, encode: (i) => packedSeq(i as In, 'hybrid'), decode: decodeSeq },
+  { name: 'frame2-bitpack-temporal', description: 'frame format 2, chain [1,5,6]: key frame then a delta frame with the temporal predictor; both messages back to back, the JSON decodes the second', snappy: false, input: { ...water, near: 1600 } as Json, encode: (i) => packedSeq(i as In, 'temporal'), decode: decodeSeq },
+  { name: 'frame2-bitpack-hybrid', description: 'frame format 2, chain [1,5,6]: key frame then a delta frame with the hybrid predictor (classes from the reference, near 1600 steps)', snappy: false, input: { ...water, near: 1600 } as Json, encode: (i) => packedSeq(i as In, 'hybrid'), decode: decodeSeq },
+  { name: 'frame2-bitpack-snappy', description: 'frame format 2, FrameEncoder pack bitpack + snappy: chains [1,5,6,4] (key, then the smallest predictor)', snappy: true, input: water as Json, encode: (i) => frameSeq(i as In, { snappy: true, pack: 'bitpack' }), decode: decodeSeq },
   { name: 'mesh-elements', description: 'mesh, 4 vertices, u16 indices (drawElements)', snappy: false, input: meshIn as Json, encode: (i) => [encodeMesh(meshInput(i as In, true))], decode: (m) => toJson(decodeMesh(m[0]!)) },
   { name: 'mesh-arrays', description: 'mesh, 4 vertices, no indices (drawArrays)', snappy: false, input: meshIn as Json, encode: (i) => [encodeMesh(meshInput(i as In, false))], decode: (m) => toJson(decodeMesh(m[0]!)) },
   { name: 'brick1-thesis', description: 'brick format 1 (thesis Figure 6.2), 4^3 u8 voxels, brick (1,2,3) level 1', snappy: false, input: { data: voxels, brick: [1, 2, 3], level: 1 }, encode: (i) => { const b = i as In; return [encodeBrick1({ data: u8(b.data), brick: b.brick, level: b.level })]; }, decode: (m) => toJson(decodeBrick(m[0]!)) },
