@@ -104,6 +104,12 @@ async function nextFrameFrom(c: TestClient, dec: FrameDecoder): Promise<Frame2> 
   return f;
 }
 
+function maxDiff(a: Float32Array, b: Float32Array): number {
+  let m = 0;
+  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i]! - b[i]!));
+  return m;
+}
+
 async function nextFrame2(c: TestClient, dec: FrameDecoder, op: Record<string, unknown> = { op: 'next' }): Promise<Frame2> {
   c.send(op);
   const f = dec.decode(await c.binary()) as Frame2;
@@ -150,7 +156,7 @@ describe('format 2 over /ws/trajectory', () => {
     const c = await TestClient.connect(srv.wsUrl);
     const { opened, table } = await open(c, { trajectory: 'tiny_run.dcd', format: 2, codec: { delta: true, keyInterval: 5 }, color: 'chain' });
     expect(opened).toMatchObject({ op: 'opened', trajectory: 'tiny_run.dcd', topology: 'tiny.psf', atoms: TINY_ATOMS, frames: TINY_FRAMES, format: 2, box: null });
-    expect(opened.codec).toEqual({ delta: true, snappy: false, keyInterval: 5, errorBound: null });
+    expect(opened.codec).toEqual({ delta: true, snappy: false, keyInterval: 5, errorBound: null, pack: 'varint' });
     expect(opened.timestep).toBeCloseTo(0.5 * 0.04888821, 6);
     expect(table.atomCount).toBe(TINY_ATOMS);
     expect(table.frameCount).toBe(TINY_FRAMES);
@@ -231,16 +237,18 @@ describe('format 2 over /ws/trajectory', () => {
   it('honours delta: false, snappy and errorBound', async () => {
     const c = await TestClient.connect(srv.wsUrl);
     const { opened, table } = await open(c, { trajectory: 'tiny_run.dcd', codec: { delta: false, snappy: true, errorBound: 0.01 } });
-    expect(opened.codec).toEqual({ delta: false, snappy: true, keyInterval: 0, errorBound: 0.01 });
+    expect(opened.codec).toEqual({ delta: false, snappy: true, keyInterval: 0, errorBound: 0.01, pack: 'varint' });
     expect(table.keyInterval).toBe(0);
     const dec = new FrameDecoder();
     for (let k = 0; k < 3; k++) {
       const f = await nextFrame2(c, dec);
       expect(f.referenceFrame).toBe(-1);
       expect(f.chain).toEqual(['quantize-u16', 'snappy']);
+      // the step is 2e less the float32 rounding of decoded positions: Float32 output within 0.01 Å
       const err = frameError(f);
-      expect(err[0]).toBeCloseTo(0.01, 9);
-      expectWithin(dequantizePositions(f.positions, f.bboxMin, f.bboxMax), tinyFrames[k]!, err, `frame ${k}`);
+      expect(err[0]).toBeLessThan(0.01);
+      expect(err[0]).toBeGreaterThan(0.0099);
+      expect(maxDiff(dequantizePositions(f.positions, f.bboxMin, f.bboxMax), tinyFrames[k]!)).toBeLessThanOrEqual(0.01);
     }
     c.close();
     const d = await TestClient.connect(srv.wsUrl);
@@ -252,6 +260,29 @@ describe('format 2 over /ws/trajectory', () => {
       expectWithin(dequantizePositions(f.positions, f.bboxMin, f.bboxMax), tinyFrames[k]!, frameError(f), `snappy delta frame ${k}`);
     }
     d.close();
+  });
+
+  it('codec.pack bitpack: chain [1,5,6] for key and delta frames (+ snappy), Float32 error within errorBound', async () => {
+    for (const snappy of [false, true]) {
+      const c = await TestClient.connect(srv.wsUrl);
+      const { opened } = await open(c, { trajectory: 'tiny_run.dcd', codec: { pack: 'bitpack', keyInterval: 4, errorBound: 0.02, snappy } });
+      expect(opened.codec).toEqual({ delta: true, snappy, keyInterval: 4, errorBound: 0.02, pack: 'bitpack' });
+      const dec = new FrameDecoder();
+      for (let k = 0; k < 9; k++) {
+        const f = await nextFrame2(c, dec);
+        expect(f.chain).toEqual(['quantize-u16', 'predict', 'bitpack', ...(snappy ? ['snappy'] : [])]);
+        if (k % 4 === 0) expect([f.referenceFrame, f.predictor]).toEqual([-1, 'spatial']);
+        if (f.referenceFrame >= 0) expect(['temporal', 'hybrid']).toContain(f.predictor);
+        expect(maxDiff(dequantizePositions(f.positions, f.bboxMin, f.bboxMax), tinyFrames[k]!), `frame ${k}`).toBeLessThanOrEqual(0.02);
+      }
+      // a jump: a fresh (spatial) key frame, then deltas again
+      let f = await nextFrame2(c, dec, { op: 'frame', index: 20 });
+      expect([f.frameIndex, f.referenceFrame, f.predictor]).toEqual([20, -1, 'spatial']);
+      f = await nextFrame2(c, dec);
+      expect(f.frameIndex).toBe(21);
+      expect(maxDiff(dequantizePositions(f.positions, f.bboxMin, f.bboxMax), tinyFrames[21]!)).toBeLessThanOrEqual(0.02);
+      c.close();
+    }
   });
 
   it('streams multi-model PDB and multi-frame GRO files, loop wraps to frame 0', async () => {
@@ -290,7 +321,7 @@ describe('format 1 (thesis layout)', () => {
   it('sends a frame header and the Figure 5.2 body, radii and colours from the topology', async () => {
     const c = await TestClient.connect(srv.wsUrl);
     const { opened, table } = await open(c, { trajectory: 'tiny_run.dcd', format: 1 });
-    expect(opened.codec).toEqual({ delta: false, snappy: false, keyInterval: 0, errorBound: null });
+    expect(opened.codec).toEqual({ delta: false, snappy: false, keyInterval: 0, errorBound: null, pack: 'varint' });
     for (const index of [0, 1, 9]) {
       c.send(index === 9 ? { op: 'frame', index } : { op: 'next' });
       const meta = await c.json('frame');
@@ -470,6 +501,7 @@ describe('invalid messages', () => {
       [{ op: 'open', trajectory: 'tiny_run.dcd', format: 3 }, /format must be 1 or 2/],
       [{ op: 'open', trajectory: 'tiny_run.dcd', codec: { keyInterval: 0 } }, /keyInterval/],
       [{ op: 'open', trajectory: 'tiny_run.dcd', codec: { errorBound: -1 } }, /errorBound/],
+      [{ op: 'open', trajectory: 'tiny_run.dcd', codec: { pack: 'zip' } }, /codec\.pack must be one of varint, bitpack, got "zip"/],
       [{ op: 'open', trajectory: 'tiny_run.dcd', color: 'rainbow' }, /color must be one of/],
       [{ op: 'open', trajectory: 'tiny_run.dcd', extra: 1 }, /unknown field "extra"/],
       [{ op: 'frame', index: -1 }, /index must be an integer >= 0/],

@@ -3,7 +3,7 @@
  * written here (always runs) and on the shared trajectories (skipped when absent).
  */
 import { spawnSync } from 'node:child_process';
-import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { AKMA_PS, memoryByteSource, openTrajectory } from '@vizstream/structure';
@@ -159,6 +159,23 @@ describe('trajectory CLI on a tiny synthetic DCD', () => {
     expect(f1.staticBytes).toBe(f2.staticBytes);
   });
 
+  it('encode / dump --pack bitpack: chain [1,5,6] with and without delta, error within the bound', () => {
+    for (const extra of [['--delta'], ['--delta', '--snappy', '--key-interval', '2'], []]) {
+      const r = json(run(['encode', dcd, '--top', top, '--format', '2', '--max-error', '0.02', '--pack', 'bitpack', ...extra, '--json']));
+      expect(Object.keys(r)).toEqual(ENCODE_KEYS);
+      expect(r).toMatchObject({ frames: FRAMES, atoms: N });
+      expect(r.maxErrorAngstrom as number).toBeLessThanOrEqual(0.02);
+      expect(r.maxErrorAngstrom as number).toBeGreaterThan(0);
+    }
+    const out = path.join(tmp.dir, 'f2-bitpack.bin');
+    const s = json(run(['dump', dcd, '--top', top, '--frame', '2', '--out', out, '--via-format', '2', '--max-error', '0.01', '--pack', 'bitpack', '--json']));
+    expect(s).toMatchObject({ frame: 2, atoms: N, viaFormat: 2 });
+    expect(maxDiff(readF32(out), frames[2]!)).toBeLessThanOrEqual(0.01);
+    expectOneLineError(run(['encode', dcd, '--top', top, '--format', '2', '--pack', 'zip']), /--pack must be varint or bitpack, got "zip"/);
+    expectOneLineError(run(['encode', dcd, '--top', top, '--format', '1', '--pack', 'bitpack']), /--pack is for format 2/);
+    expectOneLineError(run(['dump', dcd, '--top', top, '--frame', '1', '--out', out, '--pack', 'bitpack']), /--pack needs --via-format 2/);
+  });
+
   it('usage errors: missing --top, --format, --out; bad values; flags that do not fit', () => {
     expectOneLineError(run(['inspect', dcd, '--json']), /tiny\.dcd/);
     expectOneLineError(run(['dump', dcd, '--frame', '1', '--out', path.join(tmp.dir, 'x.bin')]), /needs --top/);
@@ -255,6 +272,19 @@ describe.skipIf(!HAS_TRAJ)(`trajectory CLI on the shared trajectories${TRAJ_SKIP
       expect(out.maxErrorAngstrom as number).toBeGreaterThan(0.005);
       expect(out.bytesPerAtomPerFrame as number).toBeLessThan(6);
       expect(out.staticBytes as number).toBeGreaterThan(0);
+    });
+
+    // Issue #3's size target: at most 3 bytes per atom per frame at 0.02 Å (md.xtc itself: ~3.55)
+    it(`${name}: encode --pack bitpack --delta --max-error 0.02: <= 3.0 bytes per atom per frame, measured error <= 0.02 Å, below the varint chain`, () => {
+      const base = ['encode', traj, '--top', topo, '--format', '2', '--max-error', '0.02', '--delta', '--json'];
+      const bit = json(run([...base, '--pack', 'bitpack']));
+      const varint = json(run([...base, '--pack', 'varint']));
+      expect(bit.frames).toBe(name === 'adk' ? 98 : 51);
+      expect(bit.maxErrorAngstrom as number).toBeLessThanOrEqual(0.02);
+      expect(bit.maxErrorAngstrom as number).toBeGreaterThan(0.005);
+      expect(bit.bytesPerAtomPerFrame as number).toBeLessThanOrEqual(3.0);
+      expect(bit.bytesPerAtomPerFrame as number).toBeLessThan(varint.bytesPerAtomPerFrame as number);
+      if (name === 'md') expect(bit.bytesPerAtomPerFrame as number).toBeLessThan(statSync(MD_XTC).size / 51 / 17411);
     });
   }
 });

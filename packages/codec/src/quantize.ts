@@ -135,12 +135,12 @@ export function dequantizePositions(q: ArrayLike<number>, bboxMin: Vec3Like, bbo
 
 /**
  * The bound to quantize with so that positions decoded to Float32 (min + q·step, rounded to
- * float32) are still within `errorBound` of the input: the requested bound less half a float32
- * ulp of the largest coordinate the error-bound box can hold ([min, min + 65535 · 2e] per axis,
- * |v|·2⁻²⁴). Use it for FrameEncoder's errorBound; the result is <= 0 when e is too small.
+ * float32) are still within `errorBound` of inputs inside [dataMin, dataMax]: the requested bound
+ * less half a float32 ulp of the largest decoded magnitude, (max |coordinate| + e)·2⁻²⁴. Pass it
+ * as FrameEncoder's errorBound; the result is <= 0 when e is too small for the coordinates.
  */
-export function float32ErrorBound(errorBound: number, bboxMin: Vec3Like): number {
+export function float32ErrorBound(errorBound: number, dataMin: Vec3Like, dataMax: Vec3Like): number {
   let big = 0;
-  for (let a = 0; a < 3; a++) big = Math.max(big, Math.abs(bboxMin[a]!), Math.abs(bboxMin[a]! + 2 * errorBound * U16_LEVELS));
-  return errorBound - big * 2 ** -24;
+  for (let a = 0; a < 3; a++) big = Math.max(big, Math.abs(dataMin[a]!), Math.abs(dataMax[a]!));
+  return errorBound - (big + errorBound) * 2 ** -24;
 }

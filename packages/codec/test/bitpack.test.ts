@@ -119,7 +119,7 @@ describe('frame format 2 chain [1,5,6] (predict > bitpack)', () => {
         fc.double({ min: 0.002, max: 0.2, noNaN: true }),
         (molecules, nframes, keyInterval, snappy, delta, seed, e) => {
           const frames = waterFrames(molecules, nframes, seed);
-          const bound = float32ErrorBound(e, box.bboxMin);
+          const bound = float32ErrorBound(e, box.bboxMin, box.bboxMax);
           const enc = new FrameEncoder({ ...box, errorBound: bound, keyInterval, snappy, delta, pack: 'bitpack' });
           const dec = new FrameDecoder();
           frames.forEach((f, i) => {
@@ -233,7 +233,7 @@ describe('frame format 2 chain [1,5,6] (predict > bitpack)', () => {
     const lo = [Infinity, Infinity, Infinity];
     const hi = [-Infinity, -Infinity, -Infinity];
     for (const f of frames) for (let i = 0; i < f.length; i++) (lo[i % 3] = Math.min(lo[i % 3]!, f[i]!)), (hi[i % 3] = Math.max(hi[i % 3]!, f[i]!));
-    const bound = float32ErrorBound(0.02, lo);
+    const bound = float32ErrorBound(0.02, lo, hi);
     const qbox = boxForErrorBound(lo, hi, bound);
     const bytes = { varint: 0, bitpack: 0 };
     let maxErr = 0;

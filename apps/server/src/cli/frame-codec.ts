@@ -93,7 +93,7 @@ export class FrameCodec {
    */
   private encoderBound(): number | null {
     const e = this.options.errorBound;
-    return e === null ? null : float32ErrorBound(e, this.box.min);
+    return e === null ? null : float32ErrorBound(e, this.box.min, this.box.max);
   }
 
   private checkErrorBound(): void {

@@ -313,7 +313,7 @@ export class Session implements SessionLike {
    * decoded positions, so that what a client dequantizes to Float32 is within `e` of the input.
    */
   private encoderBound(e: number): number {
-    return float32ErrorBound(e, this.handle.quantMin);
+    return float32ErrorBound(e, this.handle.quantMin, this.handle.quantMax);
   }
 
   private sendFrame(f: CachedFrame): void {
