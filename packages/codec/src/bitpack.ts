@@ -27,21 +27,18 @@ export const BITPACK_MAX_LOG2_BLOCK = 8;
 
 const bitLength = (z: number): number => 32 - Math.clz32(z);
 
-/** Bits of one block: the header plus the best (b, e) split. Also returns b and x. */
-function planBlock(z: ArrayLike<number>, start: number, len: number, L: number, hist: Int32Array): { bits: number; b: number; x: number; e: number } {
-  hist.fill(0);
-  let maxb = 0;
-  for (let i = start; i < start + len; i++) {
-    const w = bitLength(z[i]!);
-    hist[w]!++;
-    if (w > maxb) maxb = w;
-  }
+const HB = BITPACK_MAX_BITS + 1; // histogram bins: bit lengths 0..17
+
+/** Bits of one block from its histogram of bit lengths: the header plus the best (b, e) split. */
+function planFromHist(h: Int32Array, at: number, len: number, L: number): { bits: number; b: number; x: number; e: number } {
+  let maxb = HB - 1;
+  while (maxb > 0 && h[at + maxb] === 0) maxb--;
   let best = len * maxb;
   let bestB = maxb;
   let bestE = 0;
   let above = 0; // values wider than b
   for (let b = maxb - 1; b >= 0; b--) {
-    above += hist[b + 1]!;
+    above += h[at + b + 1]!;
     const c = len * b + above * (L + maxb - b);
     if (c < best) {
       best = c;
@@ -52,27 +49,54 @@ function planBlock(z: ArrayLike<number>, start: number, len: number, L: number, 
   return { bits: 10 + L + 1 + best, b: bestB, x: bestE > 0 ? maxb - bestB : 0, e: bestE };
 }
 
-/** Total bits of `count` values packed with block size 2^L. */
-export function bitpackCost(z: ArrayLike<number>, count: number, L: number): number {
-  const hist = new Int32Array(33);
+/** Histograms of bit lengths per 32 values (18 bins each); larger blocks sum them. */
+function histograms32(z: ArrayLike<number>, count: number): Int32Array {
+  const h = new Int32Array(Math.ceil(count / 32) * HB);
+  for (let i = 0; i < count; i++) {
+    const v = z[i]!;
+    if (v >= 1 << BITPACK_MAX_BITS) throw new CodecError('invalid', -1, `bitpack: value ${i} (${v}) needs more than ${BITPACK_MAX_BITS} bits`);
+    h[(i >>> 5) * HB + bitLength(v)]!++;
+  }
+  return h;
+}
+
+/** Histograms of blocks of 2^L values, merged from the 32-value ones. */
+function mergeHistograms(h32: Int32Array, L: number): Int32Array {
+  const f = 1 << (L - 5);
+  const n32 = h32.length / HB;
+  const out = new Int32Array(Math.ceil(n32 / f) * HB);
+  for (let j = 0; j < n32; j++) {
+    const o = Math.floor(j / f) * HB;
+    for (let b = 0; b < HB; b++) out[o + b]! += h32[j * HB + b]!;
+  }
+  return out;
+}
+
+function costOf(h: Int32Array, count: number, L: number): number {
   const B = 1 << L;
   let bits = 0;
-  for (let s = 0; s < count; s += B) bits += planBlock(z, s, Math.min(B, count - s), L, hist).bits;
+  for (let s = 0, k = 0; s < count; s += B, k += HB) bits += planFromHist(h, k, Math.min(B, count - s), L).bits;
   return bits;
 }
 
-/** The block size exponent L (5..8) giving the fewest bits. */
-export function bestLog2Block(z: ArrayLike<number>, count: number): number {
-  let bestL = 7;
+/** Total bits of `count` values packed with block size 2^L. */
+export function bitpackCost(z: ArrayLike<number>, count: number, L: number): number {
+  return costOf(mergeHistograms(histograms32(z, count), L), count, L);
+}
+
+/** The block size exponent L (5..8) giving the fewest bits, and those bits: one pass over the values. */
+export function bestBlockSize(z: ArrayLike<number>, count: number): { L: number; bits: number } {
+  const h32 = histograms32(z, count);
+  let bestL = BITPACK_MIN_LOG2_BLOCK;
   let best = Infinity;
   for (let L = BITPACK_MIN_LOG2_BLOCK; L <= BITPACK_MAX_LOG2_BLOCK; L++) {
-    const c = bitpackCost(z, count, L);
+    const c = costOf(L === 5 ? h32 : mergeHistograms(h32, L), count, L);
     if (c < best) {
       best = c;
       bestL = L;
     }
   }
-  return bestL;
+  return { L: bestL, bits: best };
 }
 
 class BitWriter {
@@ -96,12 +120,11 @@ class BitWriter {
 export function bitpackEncode(z: ArrayLike<number>, count: number, L: number): Uint32Array {
   if (!(L >= BITPACK_MIN_LOG2_BLOCK && L <= BITPACK_MAX_LOG2_BLOCK)) throw new CodecError('invalid', -1, `bitpack: block size 2^${L} is outside 2^5..2^8`);
   const B = 1 << L;
-  const hist = new Int32Array(33);
-  const w = new BitWriter(bitpackCost(z, count, L));
-  for (let s = 0; s < count; s += B) {
+  const h = mergeHistograms(histograms32(z, count), L);
+  const w = new BitWriter(costOf(h, count, L));
+  for (let s = 0, k = 0; s < count; s += B, k += HB) {
     const len = Math.min(B, count - s);
-    const p = planBlock(z, s, len, L, hist);
-    if (p.b + p.x > BITPACK_MAX_BITS) throw new CodecError('invalid', -1, `bitpack: value ${s} needs more than ${BITPACK_MAX_BITS} bits`);
+    const p = planFromHist(h, k, len, L);
     w.put(p.b, 5);
     w.put(p.x, 5);
     w.put(p.e, L + 1);

@@ -21,7 +21,7 @@
  * hybrid, none for temporal), the two bit streams into scratch arrays, and one reconstruction
  * loop writing the Uint16 positions.
  */
-import { bestLog2Block, bitpackCost, bitpackDecode, bitpackEncode } from './bitpack.ts';
+import { bestBlockSize, bitpackCost, bitpackDecode, bitpackEncode } from './bitpack.ts';
 import { LITTLE_ENDIAN_HOST } from './bytes.ts';
 import { CodecError } from './errors.ts';
 import { PREDICTOR_NAMES, Predictor, nearClasses, predictResiduals, reconstruct, type PredictorName, type Residuals } from './predict.ts';
@@ -78,7 +78,8 @@ export function encodePackedPayload(q: Uint16Array, ref: Uint16Array | undefined
   if (want === Predictor.spatial || (!ref && want === undefined)) for (const t of near) options.push([Predictor.spatial, t]);
   // the spatial predictor is also worth a try on a delta frame (it then becomes a key frame)
   if (ref && want === undefined) options.push([Predictor.spatial, near[near.length - 1] ?? 0]);
-  const L0 = o.log2Block ?? 7;
+  const L0 = o.log2Block;
+  const streamBits = (z: Uint32Array, count: number): number => (L0 === undefined ? bestBlockSize(z, count).bits : bitpackCost(z, count, L0));
   let best: Plan | null = null;
   for (const [p, t] of options) {
     let classes: Uint8Array | null = null;
@@ -91,13 +92,13 @@ export function encodePackedPayload(q: Uint16Array, ref: Uint16Array | undefined
       classes = new Uint8Array(n);
     }
     const res = predictResiduals(q, classes, p === Predictor.spatial, ref);
-    const bits = mapBits + bitpackCost(res.a, res.countA, L0) + bitpackCost(res.b, res.countB, L0);
+    const bits = mapBits + streamBits(res.a, res.countA) + streamBits(res.b, res.countB);
     if (best === null || bits < best.bits) best = { predictor: p, near: t, classes: p === Predictor.temporal ? null : classes, res, bits };
   }
   const plan = best!;
   const { res } = plan;
-  const La = o.log2Block ?? bestLog2Block(res.a, res.countA);
-  const Lb = o.log2Block ?? bestLog2Block(res.b, res.countB);
+  const La = L0 ?? bestBlockSize(res.a, res.countA).L;
+  const Lb = L0 ?? bestBlockSize(res.b, res.countB).L;
   const wa = bitpackEncode(res.a, res.countA, La);
   const wb = bitpackEncode(res.b, res.countB, Lb);
   const mapWords = plan.predictor === Predictor.spatial ? Math.ceil(n / 16) : 0;

@@ -33,40 +33,43 @@ const zig = (d: number): number => ((d << 1) ^ (d >> 31)) >>> 0;
 
 /** Class of every atom of `q` by the "near" rule; returns the number of class-0 atoms. */
 export function nearClasses(q: Uint16Array, n: number, near: number, out: Uint8Array): number {
-  let far = 0;
-  // previous two atoms, kept in registers
-  let x1 = 0, y1 = 0, z1 = 0, x2 = 0, y2 = 0, z2 = 0;
-  for (let i = 0, k = 0; i < n; i++, k += 3) {
+  // Integer abs/max and selects rather than branches (which neighbour is near is data-dependent:
+  // O, H, H, O, ... in water), the previous two atoms kept in locals. Atom "-1" sits 0x40000
+  // steps away, farther than any u16 threshold.
+  let nearCount = 0;
+  if (n === 0) return 0;
+  out[0] = 0;
+  let x1 = q[0]!, y1 = q[1]!, z1 = q[2]!;
+  let x2 = 0x40000, y2 = 0x40000, z2 = 0x40000;
+  for (let i = 1, k = 3; i < n; i++, k += 3) {
     const x = q[k]!;
     const y = q[k + 1]!;
     const z = q[k + 2]!;
-    let c = 0;
-    if (i >= 1) {
-      let d1 = x - x1;
-      if (d1 < 0) d1 = -d1;
-      let t = y - y1;
-      if (t < 0) t = -t;
-      if (t > d1) d1 = t;
-      t = z - z1;
-      if (t < 0) t = -t;
-      if (t > d1) d1 = t;
-      let d2 = 0x7fffffff;
-      if (i >= 2) {
-        d2 = x - x2;
-        if (d2 < 0) d2 = -d2;
-        t = y - y2;
-        if (t < 0) t = -t;
-        if (t > d2) d2 = t;
-        t = z - z2;
-        if (t < 0) t = -t;
-        if (t > d2) d2 = t;
-      }
-      if (d2 < d1) {
-        if (d2 <= near) c = 2;
-      } else if (d1 <= near) c = 1;
-    }
+    let t = x - x1;
+    let m = t >> 31;
+    let d1 = (t ^ m) - m;
+    t = y - y1;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d1 = d1 > t ? d1 : t;
+    t = z - z1;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d1 = d1 > t ? d1 : t;
+    t = x - x2;
+    m = t >> 31;
+    let d2 = (t ^ m) - m;
+    t = y - y2;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d2 = d2 > t ? d2 : t;
+    t = z - z2;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d2 = d2 > t ? d2 : t;
+    const c = d2 < d1 ? (d2 <= near ? 2 : 0) : d1 <= near ? 1 : 0;
     out[i] = c;
-    if (c === 0) far++;
+    nearCount += (c + 1) >> 1;
     x2 = x1;
     y2 = y1;
     z2 = z1;
@@ -74,7 +77,7 @@ export function nearClasses(q: Uint16Array, n: number, near: number, out: Uint8A
     y1 = y;
     z1 = z;
   }
-  return far;
+  return n - nearCount;
 }
 
 export interface Residuals {
