@@ -17,6 +17,8 @@ export interface TrajectoryCodecOptions {
   keyInterval?: number;
   /** Format 2: max quantization error per coordinate, Å. */
   errorBound?: number;
+  /** Format 2 integer stage: 'varint' (server default) or 'bitpack' (chain [1,5,6]; decoded by the same FrameDecoder). */
+  pack?: 'varint' | 'bitpack';
 }
 
 export interface OpenRequest {

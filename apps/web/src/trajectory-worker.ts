@@ -9,7 +9,8 @@
  * Uint16Array view into the received message, whose buffer is transferred as it is. Only when
  * the session is delta-coded does the worker copy, because its FrameDecoder keeps the decoded
  * frame as the reference of the next one (a transferred buffer would be detached). Format 1 (the
- * thesis layout) is unaligned and always decodes into fresh arrays.
+ * thesis layout) is unaligned and always decodes into fresh arrays, and so does chain [1,5,6]
+ * (codec.pack 'bitpack': FrameDecoder decodes it like any other format 2 frame).
  */
 import { CodecError, FrameDecoder, MessageKind, decodeAtomTable, ensureSnappy, peekHeader } from '@vizstream/codec';
 import type {
@@ -181,6 +182,7 @@ function open(req: OpenRequest): void {
     const codec: Record<string, unknown> = { delta: req.codec.delta, snappy: req.codec.snappy };
     if (req.codec.keyInterval !== undefined) codec.keyInterval = req.codec.keyInterval;
     if (req.codec.errorBound !== undefined) codec.errorBound = req.codec.errorBound;
+    if (req.codec.pack !== undefined) codec.pack = req.codec.pack;
     ws.send(JSON.stringify({ op: 'open', trajectory: req.trajectory, format: req.format, codec, color: req.color }));
     for (const q of s.queued.splice(0)) ws.send(q);
   };
