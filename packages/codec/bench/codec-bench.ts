@@ -15,7 +15,7 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import * as snappyjs from 'snappyjs';
 import { deflateSync, inflateSync } from 'fflate';
-import { FrameDecoder, FrameEncoder, decodeFrame, encodeFrame1, setSnappy } from '../src/index.ts';
+import { FrameDecoder, FrameEncoder, decodeFrame, encodeFrame1, float32ErrorBound, setSnappy } from '../src/index.ts';
 import { readDcd } from '../test/helpers.ts';
 
 setSnappy(snappyjs);
@@ -96,6 +96,10 @@ const chains: Chain[] = [
   frame2('f2 delta+varint+snappy [1,2,3,4] N=10', { ...traj, keyInterval: 10, snappy: true }),
   frame2('f2 delta+varint e=0.01Å N=10', { ...traj, keyInterval: 10, errorBound: 0.01 }),
   frame2('f2 delta+varint+snappy e=0.01Å N=10', { ...traj, keyInterval: 10, errorBound: 0.01, snappy: true }),
+  frame2('f2 predict+bitpack [1,5,6] N=10', { ...traj, keyInterval: 10, pack: 'bitpack' }),
+  frame2('f2 predict+bitpack+snappy [1,5,6,4] N=10', { ...traj, keyInterval: 10, pack: 'bitpack', snappy: true }),
+  frame2('f2 delta+varint e=0.02Å (f32-safe) N=10', { ...traj, keyInterval: 10, errorBound: float32ErrorBound(0.02, lo, hi) }),
+  frame2('f2 predict+bitpack e=0.02Å (f32-safe) N=10', { ...traj, keyInterval: 10, errorBound: float32ErrorBound(0.02, lo, hi), pack: 'bitpack' }),
   {
     name: 'f1 thesis (spheres, r+rgb each frame)',
     encode: () => frames.map((f) => encodeFrame1({ positions: f, radii, colors })),

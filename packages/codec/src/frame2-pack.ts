@@ -51,9 +51,11 @@ export function nearSteps(step: ArrayLike<number>): number[] {
 interface Plan {
   predictor: number;
   near: number;
-  classes: Uint8Array | null;
+  classes: Uint8Array;
   res: Residuals;
   bits: number;
+  La: number;
+  Lb: number;
 }
 
 function streamBytes(words: number): number {
@@ -79,26 +81,29 @@ export function encodePackedPayload(q: Uint16Array, ref: Uint16Array | undefined
   // the spatial predictor is also worth a try on a delta frame (it then becomes a key frame)
   if (ref && want === undefined) options.push([Predictor.spatial, near[near.length - 1] ?? 0]);
   const L0 = o.log2Block;
-  const streamBits = (z: Uint32Array, count: number): number => (L0 === undefined ? bestBlockSize(z, count).bits : bitpackCost(z, count, L0));
-  let best: Plan | null = null;
+  const stream = (z: Uint32Array, count: number): { L: number; bits: number } => (L0 === undefined ? bestBlockSize(z, count) : { L: L0, bits: bitpackCost(z, count, L0) });
+  // two sets of buffers: the best plan so far and the trial (swapped when the trial wins)
+  const mk = (): Plan => ({ predictor: 0, near: 0, classes: new Uint8Array(n), res: { a: new Uint32Array(q.length), countA: 0, b: new Uint32Array(q.length), countB: 0 }, bits: Infinity, La: 0, Lb: 0 });
+  let best = mk();
+  let trial = mk();
   for (const [p, t] of options) {
-    let classes: Uint8Array | null = null;
-    let mapBits = 0;
-    if (p !== Predictor.temporal) {
-      classes = new Uint8Array(n);
-      nearClasses(p === Predictor.spatial ? q : ref!, n, t, classes);
-      if (p === Predictor.spatial) mapBits = 32 * Math.ceil(n / 16);
-    } else {
-      classes = new Uint8Array(n);
-    }
-    const res = predictResiduals(q, classes, p === Predictor.spatial, ref);
-    const bits = mapBits + streamBits(res.a, res.countA) + streamBits(res.b, res.countB);
-    if (best === null || bits < best.bits) best = { predictor: p, near: t, classes: p === Predictor.temporal ? null : classes, res, bits };
+    const classes = trial.classes;
+    if (p === Predictor.temporal) classes.fill(0);
+    else nearClasses(p === Predictor.spatial ? q : ref!, n, t, classes);
+    predictResiduals(q, classes, p === Predictor.spatial, ref, trial.res);
+    const sa = stream(trial.res.a, trial.res.countA);
+    const sb = stream(trial.res.b, trial.res.countB);
+    trial.bits = (p === Predictor.spatial ? 32 * Math.ceil(n / 16) : 0) + sa.bits + sb.bits;
+    trial.predictor = p;
+    trial.near = t;
+    trial.La = sa.L;
+    trial.Lb = sb.L;
+    if (trial.bits < best.bits) [best, trial] = [trial, best];
   }
-  const plan = best!;
+  const plan = best;
   const { res } = plan;
-  const La = L0 ?? bestBlockSize(res.a, res.countA).L;
-  const Lb = L0 ?? bestBlockSize(res.b, res.countB).L;
+  const La = plan.La;
+  const Lb = plan.Lb;
   const wa = bitpackEncode(res.a, res.countA, La);
   const wb = bitpackEncode(res.b, res.countB, Lb);
   const mapWords = plan.predictor === Predictor.spatial ? Math.ceil(n / 16) : 0;

@@ -1,11 +1,13 @@
 /**
  * Codecs: runs the codec package's own benchmark (packages/codec/bench/codec-bench.ts) as a child
- * process and turns its JSON into a section: bytes per atom per wire format and throughput.
+ * process and turns its JSON into a section: bytes per atom per wire format and throughput; plus
+ * the format 2 chains on adk and md at 0.02 Å through `vizstream encode` (md-chains.ts).
  */
 import { spawn } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { runMdChains } from '../md-chains.ts';
 import { figure } from '../stats.ts';
 import type { BenchSuite, Section } from '../suite.ts';
 
@@ -44,6 +46,8 @@ const suite: BenchSuite = {
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }
+    const md = await runMdChains(ctx.repoRoot, ctx.log);
+    for (const r of md?.rows ?? []) if (![r.bytesPerAtomPerFrame, r.maxErrorAngstrom].every(Number.isFinite) || r.bytesPerAtomPerFrame <= 0) ctx.fail(`codec ${r.data} ${r.chain}: non-finite figure`);
     const first = runs[0]!;
     const rows = first.rows.map((r) => {
       const all = runs.map((j) => j.rows.find((x) => x.chain === r.chain)!).filter(Boolean);
@@ -60,15 +64,32 @@ const suite: BenchSuite = {
         id: 'codecs', title: 'Trajectory frame codecs',
         columns: [{ key: 'chain', label: 'chain' }, { key: 'bytesPerAtom', label: 'B/atom', digits: 3 }, { key: 'ratio', label: 'ratio', digits: 2 }, { key: 'encodeMBs', label: 'enc in MB/s', digits: 1 }, { key: 'decodeMBs', label: 'dec in MB/s', digits: 1 }, { key: 'decodeOutMBs', label: 'dec out MB/s', digits: 1 }],
         rows,
-      }],
+      }, ...(md ? [{
+        id: 'codecs-md', title: 'Format 2 chains on real MD at 0.02 Å (vizstream encode --delta, key frame every 10)',
+        note: `MB/s of Float32 input (12 bytes/atom); decode includes dequantization to Float32. md.xtc itself: ${md.xtcBytesPerAtomPerFrame.toFixed(3)} bytes/atom/frame.`,
+        columns: [{ key: 'data', label: 'data' }, { key: 'chain', label: 'chain' }, { key: 'bytesPerAtomPerFrame', label: 'B/atom/frame', digits: 3 }, { key: 'maxErrorAngstrom', label: 'max error Å', digits: 4 }, { key: 'encodeMBs', label: 'enc MB/s', digits: 1 }, { key: 'decodeMBs', label: 'dec MB/s', digits: 1 }],
+        rows: md.rows.map((r) => ({ ...r })),
+      }] : [])],
+      targets: md ? mdTargets(md.rows) : [],
       plots: [
         { kind: 'bar', id: 'codec-bytes', title: 'Bytes per atom per frame format', yLabel: 'bytes / atom', groups: rows.map((r) => ({ label: r.chain, bars: [{ name: 'B/atom', value: r.bytesPerAtom }] })) },
         { kind: 'bar', id: 'codec-decode', title: 'Decode throughput (input-equivalent MB/s)', yLabel: 'MB/s', yLog: true, groups: rows.map((r) => ({ label: r.chain, bars: [{ name: 'decode', value: r.decodeMBs.median, min: r.decodeMBs.min, max: r.decodeMBs.max }, { name: 'encode', value: r.encodeMBs.median, min: r.encodeMBs.min, max: r.encodeMBs.max }] })) },
       ],
-      summary: { columns: ['chain', 'B/atom', 'ratio', 'dec MB/s'], rows: rows.map((r) => [r.chain, r.bytesPerAtom.toFixed(3), r.ratio.toFixed(2), r.decodeMBs.median.toFixed(0)]) },
-      data: { runs },
+      summary: {
+        columns: ['chain', 'B/atom', 'ratio', 'dec MB/s'],
+        rows: [
+          ...rows.map((r) => [r.chain, r.bytesPerAtom.toFixed(3), r.ratio.toFixed(2), r.decodeMBs.median.toFixed(0)]),
+          ...(md?.rows ?? []).map((r) => [`${r.data} 0.02 Å ${r.chain}`, r.bytesPerAtomPerFrame.toFixed(3), (12 / r.bytesPerAtomPerFrame).toFixed(2), r.decodeMBs.toFixed(0)]),
+        ],
+      },
+      data: { runs, md },
     };
   },
 };
+
+/** Issue #3: at most 3 bytes per atom per frame at 0.02 Å with the [1,5,6] chain (reported, not gated). */
+function mdTargets(rows: { data: string; chain: string; bytesPerAtomPerFrame: number; maxErrorAngstrom: number }[]): { name: string; value: string; met: boolean | null }[] {
+  return rows.filter((r) => r.chain.includes('[1,5,6]')).map((r) => ({ name: `${r.data} ${r.chain} <= 3 B/atom/frame at 0.02 Å`, value: `${r.bytesPerAtomPerFrame.toFixed(3)} B, max error ${r.maxErrorAngstrom.toFixed(4)} Å`, met: r.bytesPerAtomPerFrame <= 3 && r.maxErrorAngstrom <= 0.02 }));
+}
 
 export default suite;
