@@ -24,7 +24,7 @@
 import { bestBlockSize, bitpackCost, bitpackDecode, bitpackEncode } from './bitpack.ts';
 import { LITTLE_ENDIAN_HOST } from './bytes.ts';
 import { CodecError } from './errors.ts';
-import { PREDICTOR_NAMES, Predictor, nearClasses, predictResiduals, reconstruct, type PredictorName, type Residuals } from './predict.ts';
+import { PREDICTOR_NAMES, Predictor, nearClasses, predictResiduals, reconstruct, reconstructHybrid, type PredictorName, type Residuals } from './predict.ts';
 
 export interface PackOptions {
   /** force a predictor (default: the smallest of those the frame allows) */
@@ -170,7 +170,7 @@ export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref:
   let off = 4;
   let classes: Uint8Array | null = null;
   let farAtoms = n;
-  if (p !== Predictor.temporal) {
+  if (p === Predictor.spatial) {
     if (scratchClasses.length < n) scratchClasses = new Uint8Array(n);
     classes = scratchClasses;
     if (p === Predictor.spatial) {
@@ -192,10 +192,11 @@ export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref:
         }
       }
       off += 4 * mapWords;
-    } else {
-      farAtoms = nearClasses(ref!, n, near, classes);
     }
   }
+  const hybrid = p === Predictor.hybrid;
+  // hybrid: the classes are computed from the reference while reconstructing (reconstructHybrid
+  // checks the stream sizes against them); the two streams together hold 3n values
   const counts = [3 * farAtoms, 3 * (n - farAtoms)];
   const streams: Uint32Array[] = [];
   for (let s = 0; s < 2; s++) {
@@ -204,7 +205,10 @@ export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref:
     if (b[off + 1] !== 0 || b[off + 2] !== 0 || b[off + 3] !== 0) throw new CodecError('invalid', base + off + 1, `stream ${'AB'[s]}: reserved bytes are not 0`);
     const m = dv.getUint32(off + 4, true);
     const w = dv.getUint32(off + 8, true);
-    if (m !== counts[s]) throw new CodecError('invalid', base + off + 4, `stream ${'AB'[s]} has ${m} values, the classes need ${counts[s]}`);
+    if (hybrid ? m % 3 !== 0 || m > 3 * n || (s === 1 && m + counts[0]! !== 3 * n) : m !== counts[s]) {
+      throw new CodecError('invalid', base + off + 4, `stream ${'AB'[s]} has ${m} values, the classes need ${hybrid ? (s === 0 ? 'a multiple of 3, at most 3n' : 3 * n - counts[0]!) : counts[s]}`);
+    }
+    if (hybrid && s === 0) counts[0] = m;
     off += 12;
     if (w > (b.length - off) / 4) throw new CodecError('truncated', base + off - 4, `stream ${'AB'[s]}: ${w} words, ${Math.floor((b.length - off) / 4)} left in the payload`);
     let out = s === 0 ? scratchA : scratchB;
@@ -217,6 +221,7 @@ export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref:
   }
   if (off !== b.length) throw new CodecError('invalid', base + off, `${b.length - off} trailing bytes in the payload`);
   const positions = new Uint16Array(3 * n);
-  reconstruct(streams[0]!, streams[1]!, classes, p === Predictor.spatial, ref, n, positions, base);
+  if (hybrid) reconstructHybrid(streams[0]!, counts[0]!, streams[1]!, 3 * n - counts[0]!, ref!, near, n, positions, base);
+  else reconstruct(streams[0]!, streams[1]!, classes, p === Predictor.spatial, ref, n, positions, base);
   return { positions, predictor: PREDICTOR_NAMES[p]! };
 }

@@ -187,3 +187,82 @@ export function reconstruct(a: Uint32Array, b: Uint32Array, classes: Uint8Array 
   if (bad & ~0xffff) throw new CodecError('invalid', errorOffset, 'predict: a coordinate reconstructs outside 0..65535 (corrupt residual stream)');
   return out;
 }
+
+/**
+ * The hybrid predictor's decode in one pass: the classes (nearClasses of `ref`) are computed on
+ * the fly instead of being stored, then each atom is reconstructed from stream A (class 0,
+ * temporal) or B (classes 1, 2). Raises 'invalid' at `errorOffset` when the streams do not hold
+ * exactly mA and mB values for those classes, or a coordinate leaves 0..65535.
+ */
+export function reconstructHybrid(a: Uint32Array, mA: number, b: Uint32Array, mB: number, ref: Uint16Array, near: number, n: number, out: Uint16Array, errorOffset: number): Uint16Array {
+  let ia = 0;
+  let ib = 0;
+  let bad = 0;
+  let x1 = 0x40000, y1 = 0x40000, z1 = 0x40000;
+  let x2 = 0x40000, y2 = 0x40000, z2 = 0x40000;
+  for (let i = 0, k = 0; i < n; i++, k += 3) {
+    const x = ref[k]!;
+    const y = ref[k + 1]!;
+    const z = ref[k + 2]!;
+    let t = x - x1;
+    let m = t >> 31;
+    let d1 = (t ^ m) - m;
+    t = y - y1;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d1 = d1 > t ? d1 : t;
+    t = z - z1;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d1 = d1 > t ? d1 : t;
+    t = x - x2;
+    m = t >> 31;
+    let d2 = (t ^ m) - m;
+    t = y - y2;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d2 = d2 > t ? d2 : t;
+    t = z - z2;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d2 = d2 > t ? d2 : t;
+    const c = d2 < d1 ? (d2 <= near ? 2 : 0) : d1 <= near ? 1 : 0;
+    x2 = x1;
+    y2 = y1;
+    z2 = z1;
+    x1 = x;
+    y1 = y;
+    z1 = z;
+    let z0: number, zz1: number, zz2: number, p0: number, p1: number, p2: number;
+    if (c === 0) {
+      if (ia + 3 > mA) throw new CodecError('invalid', errorOffset, `hybrid: stream A has ${mA} values, the classes need more`);
+      z0 = a[ia]!;
+      zz1 = a[ia + 1]!;
+      zz2 = a[ia + 2]!;
+      ia += 3;
+      p0 = x;
+      p1 = y;
+      p2 = z;
+    } else {
+      if (ib + 3 > mB) throw new CodecError('invalid', errorOffset, `hybrid: stream B has ${mB} values, the classes need more`);
+      z0 = b[ib]!;
+      zz1 = b[ib + 1]!;
+      zz2 = b[ib + 2]!;
+      ib += 3;
+      const p = k - 3 * c;
+      p0 = out[p]!;
+      p1 = out[p + 1]!;
+      p2 = out[p + 2]!;
+    }
+    const v0 = p0 + ((z0 >>> 1) ^ -(z0 & 1));
+    const v1 = p1 + ((zz1 >>> 1) ^ -(zz1 & 1));
+    const v2 = p2 + ((zz2 >>> 1) ^ -(zz2 & 1));
+    bad |= v0 | v1 | v2;
+    out[k] = v0;
+    out[k + 1] = v1;
+    out[k + 2] = v2;
+  }
+  if (ia !== mA || ib !== mB) throw new CodecError('invalid', errorOffset, `hybrid: streams hold ${mA} + ${mB} values, the classes use ${ia} + ${ib}`);
+  if (bad & ~0xffff) throw new CodecError('invalid', errorOffset, 'predict: a coordinate reconstructs outside 0..65535 (corrupt residual stream)');
+  return out;
+}

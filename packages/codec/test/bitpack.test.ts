@@ -201,6 +201,22 @@ describe('frame format 2 chain [1,5,6] (predict > bitpack)', () => {
         expect(e!.offset, `cut ${by}: ${e!.message}`).toBeGreaterThanOrEqual(24);
       }
     }
+    // hybrid: the streams must hold exactly what the classes (from the reference) need
+    const q = frames.map((f) => quantizeInterleaved(f, box.bboxMin, box.bboxMax));
+    const hyb = encodeFrame2(q[1]!, { frameIndex: 1, ...box, pack: 'bitpack', reference: { frameIndex: 0, positions: q[0]! }, packOptions: { predictor: 'hybrid', near: [30] } });
+    expect((decodeFrame(hyb, q[0]) as Frame2).positions).toEqual(q[1]);
+    const hv = new DataView(hyb.buffer);
+    const mA = hv.getUint32(112, true);
+    const bAt = 108 + 12 + 4 * hv.getUint32(116, true);
+    expect(mA % 3).toBe(0);
+    const moved = hyb.slice();
+    const mv = new DataView(moved.buffer);
+    mv.setUint32(112, mA - 3, true);
+    mv.setUint32(bAt + 4, mv.getUint32(bAt + 4, true) + 3, true);
+    expect(['invalid', 'truncated']).toContain(errorOf(() => decodeFrame(moved, q[0]))?.code);
+    const uneven = hyb.slice();
+    new DataView(uneven.buffer).setUint32(112, mA + 1, true);
+    expect(errorOf(() => decodeFrame(uneven, q[0]))).toMatchObject({ code: 'invalid', offset: 112 });
     // an unknown predictor byte (payload offset 0 = message offset 104)
     const badPredictor = keyMsg.slice();
     badPredictor[104] = 7;
