@@ -165,6 +165,7 @@ export function bitpackDecode(words: Uint32Array, count: number, L: number, out:
     p += 11 + L;
     if (b + x > BITPACK_MAX_BITS) throw new CodecError('invalid', at, `bitpack: block ${s >>> L} width ${b} + ${x} exceeds ${BITPACK_MAX_BITS} bits`);
     if (e > len) throw new CodecError('invalid', at, `bitpack: block ${s >>> L} has ${e} exceptions for ${len} values`);
+    if (e === 0 && x !== 0) throw new CodecError('invalid', at, `bitpack: block ${s >>> L} has an exception width ${x} but no exceptions`);
     if (p + len * b + e * (L + x) > limit) throw new CodecError('truncated', at, `bitpack: block ${s >>> L} needs ${len * b + e * (L + x)} bits, the stream has ${limit - p} left`);
     if (b === 0) {
       out.fill(0, s, s + len);
