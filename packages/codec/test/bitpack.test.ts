@@ -252,6 +252,7 @@ describe('frame format 2 chain [1,5,6] (predict > bitpack)', () => {
     const bound = float32ErrorBound(0.02, lo, hi);
     const qbox = boxForErrorBound(lo, hi, bound);
     const bytes = { varint: 0, bitpack: 0 };
+    const keyBytes = { varint: 0, bitpack: 0 };
     let maxErr = 0;
     for (const pack of ['varint', 'bitpack'] as const) {
       const enc = new FrameEncoder({ ...qbox, pack, keyInterval: 10 });
@@ -259,6 +260,7 @@ describe('frame format 2 chain [1,5,6] (predict > bitpack)', () => {
       frames.forEach((f, i) => {
         const m = enc.encode(f, i);
         bytes[pack] += m.length;
+        if (i === 0) keyBytes[pack] = m.length;
         const d = dec.decode(m) as Frame2;
         const v = dequantizePositions(d.positions, d.bboxMin, d.bboxMax);
         for (let k = 0; k < v.length; k++) maxErr = Math.max(maxErr, Math.abs(v[k]! - f[k]!));
@@ -268,5 +270,8 @@ describe('frame format 2 chain [1,5,6] (predict > bitpack)', () => {
     expect(maxErr).toBeLessThanOrEqual(0.02);
     expect(perAtom).toBeLessThanOrEqual(3);
     expect(bytes.bitpack).toBeLessThan(bytes.varint);
+    // key frames shrink too: the spatial predictor against the raw u16 key frame (6 bytes per atom)
+    expect(keyBytes.varint).toBeGreaterThan(6 * atomCount);
+    expect(keyBytes.bitpack).toBeLessThan(0.6 * keyBytes.varint);
   });
 });
