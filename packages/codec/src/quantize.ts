@@ -132,3 +132,15 @@ export function dequantizePositions(q: ArrayLike<number>, bboxMin: Vec3Like, bbo
   }
   return v;
 }
+
+/**
+ * The bound to quantize with so that positions decoded to Float32 (min + q·step, rounded to
+ * float32) are still within `errorBound` of inputs inside [dataMin, dataMax]: the requested bound
+ * less half a float32 ulp of the largest decoded magnitude, (max |coordinate| + e)·2⁻²⁴. Pass it
+ * as FrameEncoder's errorBound; the result is <= 0 when e is too small for the coordinates.
+ */
+export function float32ErrorBound(errorBound: number, dataMin: Vec3Like, dataMax: Vec3Like): number {
+  let big = 0;
+  for (let a = 0; a < 3; a++) big = Math.max(big, Math.abs(dataMin[a]!), Math.abs(dataMax[a]!));
+  return errorBound - (big + errorBound) * 2 ** -24;
+}
