@@ -37,6 +37,8 @@ export interface OpenTrajectoryOptions {
   format?: TrajectoryFormat;
   delta?: boolean;
   snappy?: boolean;
+  /** Format 2 integer stage with delta coding: 'varint' (default) or 'bitpack' (predictor + block bit-packing, chain [1,5,6]). */
+  pack?: 'varint' | 'bitpack';
 }
 
 export class TrajectoryMode {
@@ -108,6 +110,7 @@ export class TrajectoryMode {
       format: o.format ?? 2,
       delta: o.delta ?? false,
       snappy: o.snappy ?? false,
+      ...(o.pack !== undefined ? { pack: o.pack } : {}),
       color: this.d.app.view.color,
     };
     this.controls.setFormat(opts.format);

@@ -30,6 +30,8 @@ export interface TrajectoryOptions {
   format: TrajectoryFormat;
   delta: boolean;
   snappy: boolean;
+  /** Format 2 integer stage (undefined: the server's default, varint). */
+  pack?: 'varint' | 'bitpack';
   color: ColorScheme;
 }
 
@@ -175,7 +177,7 @@ export class TrajectoryPlayer {
       trajectory: o.trajectory,
       ...(o.topology !== undefined ? { topology: o.topology } : {}),
       format: o.format,
-      codec: { delta: o.delta, snappy: o.snappy },
+      codec: { delta: o.delta, snappy: o.snappy, ...(o.pack !== undefined ? { pack: o.pack } : {}) },
       color: o.color,
     });
     this.emit();

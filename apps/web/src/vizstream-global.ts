@@ -233,6 +233,7 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       if (opts.format !== undefined && opts.format !== 1 && opts.format !== 2) return rejectWith(`format must be 1 or 2, got ${String(opts.format)}`);
       if (opts.mode !== undefined && !isPlaybackMode(opts.mode)) return rejectWith(`mode must be ${PLAYBACK_MODES.join(' or ')}, got ${String(opts.mode)}`);
       if (opts.top !== undefined && (typeof opts.top !== 'string' || !opts.top.trim())) return rejectWith(`top must be a topology file name, got ${String(opts.top)}`);
+      if (opts.pack !== undefined && opts.pack !== 'varint' && opts.pack !== 'bitpack') return rejectWith(`pack must be varint or bitpack, got ${String(opts.pack)}`);
       return trajectories.open(opts);
     },
     play: () => player.play(),
