@@ -41,6 +41,13 @@ export async function openOurs(context: BrowserContext, base: string, params: Re
   // Peers draw plain spacefill without ambient occlusion; our SSAO default is measured apart (suites/deferred.ts).
   await page.goto(`${base}/?${new URLSearchParams({ lighting: 'phong', ...params }).toString()}`);
   await within(capMs, `vizstream load of ${params.structure ?? 'default'}`, page.waitForFunction(() => typeof window.vizstream !== 'undefined', undefined, { timeout: capMs }));
+  if (params.volume !== undefined && params.structure === undefined) {
+    // A volume view on its own (no structure is loaded): ready at its first image.
+    await within(capMs, `vizstream volume ${params.volume}`, page.waitForFunction(() => window.vizstream.volume().firstImageMs !== null || window.vizstream.volume().error !== null, undefined, { timeout: capMs }));
+    const error = await page.evaluate(() => window.vizstream.volume().error);
+    if (error) throw new Error(`vizstream volume ${params.volume}: ${error}`);
+    return { page, stats: await page.evaluate(() => window.vizstream.stats()), errors };
+  }
   const outcome = await within(capMs, `vizstream load of ${params.structure ?? 'default'}`, page.evaluate(async () => {
     try { await window.vizstream.whenLoaded(); return null; } catch (e) { return String((e as Error).message ?? e); }
   }));

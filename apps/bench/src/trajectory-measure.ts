@@ -186,6 +186,7 @@ export async function wireSpeed(p: TrajectoryPage, o: { warmMs: number; minMs: n
   return within(o.capMs + o.warmMs + 60_000, 'wire-speed playback', p.page.evaluate(async (opts) => {
     const v = window.vizstream as unknown as WireSpeedApi;
     await v.setMode('wire-speed');
+    v.setRate?.(0); // no fps bound: as fast as the socket delivers (the player's default bound is 30)
     v.play();
     try {
       await new Promise((r) => setTimeout(r, opts.warmMs));

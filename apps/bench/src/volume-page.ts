@@ -12,8 +12,12 @@ import { openOurs } from './ours.ts';
 
 export interface VolumePage { page: Page; errors: string[]; foreign: string[] }
 
-export async function openVolumePage(context: BrowserContext, base: string, width: number, height: number, capMs: number): Promise<VolumePage> {
-  const { page, errors } = await openOurs(context, base, {}, width, height, capMs);
+/**
+ * Opens `/?volume=FIRST` (a volume view on its own: no structure is loaded, so later
+ * `openVolume` calls stay on the volume's own canvas instead of joining a molecule's scene).
+ */
+export async function openVolumePage(context: BrowserContext, base: string, first: string, width: number, height: number, capMs: number): Promise<VolumePage> {
+  const { page, errors } = await openOurs(context, base, { volume: first }, width, height, capMs);
   await page.unrouteAll({ behavior: 'ignoreErrors' });
   const foreign: string[] = [];
   page.on('request', (r) => { if (!isLoopback(r.url())) foreign.push(r.url()); });

@@ -94,7 +94,7 @@ async function run(ctx: BenchContext): Promise<Section> {
       // A small canvas: each brick's upload is followed by a frame, which must not starve the worker.
       const context = await ctx.browser.newContext({ viewport: { width: 64, height: 48 }, deviceScaleFactor: 1 });
       contexts.push(context);
-      const vp = await openVolumePage(context, server.url, 64, 48, c.loadCapMs);
+      const vp = await openVolumePage(context, server.url, transfer.file!, 64, 48, c.loadCapMs);
       const cdp = await cdpSession(vp.page);
       await warmPage(vp.page, server.url, transfer.file!, ['mip'], c.loadCapMs);
       runs = await measureTransfer(vp.page, cdp, { server: server.url, id: transfer.file!, sizes: brickSizes(transfer.dims!), networks: NETWORKS, capMs: c.loadCapMs, log: ctx.log });
@@ -105,27 +105,29 @@ async function run(ctx: BenchContext): Promise<Section> {
       foreign.push(...vp.foreign);
       await vp.page.close();
     }
-    const context = await ctx.browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1 });
-    contexts.push(context);
-    const vp = await openVolumePage(context, server.url, width, height, c.loadCapMs);
-    const cdp = await cdpSession(vp.page);
-    if (framesSets[0]) await warmPage(vp.page, server.url, framesSets[0].file!, ['thesis', 'mip'], c.loadCapMs);
-    for (const d of framesSets) {
-      try {
-        const frames = await measureFrames(vp.page, cdp, { server: server.url, id: d.file!, label: d.label, molecule: d.role === 'molecule', voxels: voxels(d), wifi: NETWORKS.find((n) => n.id === 'wifi')!, config: cfg, log: ctx.log }, images);
-        for (const r of frames.rates) if (!Number.isFinite(r.fps) || r.frames === 0) ctx.fail(`volumes: ${d.label} ${r.label}: no finished frames`);
-        if (frames.coverage < 0.002) ctx.fail(`volumes: ${d.label}: blank canvas (${(frames.coverage * 100).toFixed(2)} % covered)`);
-        for (const f of frames.first) if (f.firstImageMs === null || !Number.isFinite(f.firstImageMs)) ctx.fail(`volumes: ${d.label} ${f.scheme}: no time to first image`);
-        framesResults.push({ dataset: d, frames });
-      } catch (e) {
-        const msg = (e as Error).message.split('\n')[0]!;
-        // The 1 GiB volume may exceed what the browser or the GPU holds: a limit, reported.
-        if (voxels(d) >= 1024 ** 3) { framesResults.push({ dataset: d, error: msg }); ctx.log(`${d.label}: not measured (${msg})`); break; }
-        else ctx.fail(`volumes: ${d.label}: ${msg}`);
+    if (framesSets.length > 0) {
+      const context = await ctx.browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1 });
+      contexts.push(context);
+      const vp = await openVolumePage(context, server.url, framesSets[0]!.file!, width, height, c.loadCapMs);
+      const cdp = await cdpSession(vp.page);
+      await warmPage(vp.page, server.url, framesSets[0]!.file!, ['thesis', 'mip'], c.loadCapMs);
+      for (const d of framesSets) {
+        try {
+          const frames = await measureFrames(vp.page, cdp, { server: server.url, id: d.file!, label: d.label, molecule: d.role === 'molecule', voxels: voxels(d), wifi: NETWORKS.find((n) => n.id === 'wifi')!, config: cfg, log: ctx.log }, images);
+          for (const r of frames.rates) if (!Number.isFinite(r.fps) || r.frames === 0) ctx.fail(`volumes: ${d.label} ${r.label}: no finished frames`);
+          if (frames.coverage < 0.002) ctx.fail(`volumes: ${d.label}: blank canvas (${(frames.coverage * 100).toFixed(2)} % covered)`);
+          for (const f of frames.first) if (f.firstImageMs === null || !Number.isFinite(f.firstImageMs)) ctx.fail(`volumes: ${d.label} ${f.scheme}: no time to first image`);
+          framesResults.push({ dataset: d, frames });
+        } catch (e) {
+          const msg = (e as Error).message.split('\n')[0]!;
+          // The 1 GiB volume may exceed what the browser or the GPU holds: a limit, reported.
+          if (voxels(d) >= 1024 ** 3) { framesResults.push({ dataset: d, error: msg }); ctx.log(`${d.label}: not measured (${msg})`); break; }
+          else ctx.fail(`volumes: ${d.label}: ${msg}`);
+        }
       }
+      pageErrors.push(...vp.errors);
+      foreign.push(...vp.foreign);
     }
-    pageErrors.push(...vp.errors);
-    foreign.push(...vp.foreign);
   } finally {
     for (const x of contexts) await x.close().catch(() => undefined);
     await server.stop();
