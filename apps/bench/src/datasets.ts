@@ -44,3 +44,8 @@ export function ensureGenerated(keys: string[], log: (m: string) => void): void 
 export function datasetPath(d: Dataset, roots: { fixtures: string; shared: string }): string {
   return join(d.root === 'fixtures' ? roots.fixtures : d.root === 'shared' ? roots.shared : generatedDir, d.file);
 }
+
+/** Where the dataset roots of `datasetPath` are, from the repository root. */
+export function structureRoots(repoRoot: string): { fixtures: string; shared: string } {
+  return { fixtures: join(repoRoot, 'fixtures', 'structures'), shared: join(repoRoot, '..', 'shared', 'data', 'structures') };
+}

@@ -9,12 +9,11 @@
  * browser has them), so each pass's figure includes its GPU work. Medians over the frames.
  */
 import { existsSync } from 'node:fs';
-import { join } from 'node:path';
 import type { BrowserContext, Page } from '@playwright/test';
 import { decodeMesh } from '@vizstream/codec';
 import { startServer } from '../../../../e2e/server-process.ts';
 import { coverage, guardedContext, viewImage, within } from '../browser.ts';
-import { DATASETS, datasetPath, type Dataset } from '../datasets.ts';
+import { DATASETS, datasetPath, structureRoots, type Dataset } from '../datasets.ts';
 import { openOurs, ourChange } from '../ours.ts';
 import { figure, fmt } from '../stats.ts';
 import type { BenchContext, BenchSuite, Cell, Figure, Section, Table } from '../suite.ts';
@@ -198,7 +197,7 @@ const suite: BenchSuite = {
   order: 30,
   async run(ctx) {
     const c = ctx.config;
-    const roots = { fixtures: join(ctx.repoRoot, 'fixtures', 'structures'), shared: join(ctx.repoRoot, '..', 'shared', 'data', 'structures') };
+    const roots = structureRoots(ctx.repoRoot);
     const keys = c.mode === 'quick' ? ['default', '4E43'] : ['4E43', '3sn6', '3J6R-1'];
     const datasets = DATASETS.filter((d) => keys.includes(d.key) && existsSync(datasetPath(d, roots)));
     const empty: Section = { id: 'deferred', title: 'Deferred shading', description: '', tables: [], plots: [], images: [], summary: { columns: [], rows: [] }, data: null };

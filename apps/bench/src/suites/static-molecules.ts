@@ -10,14 +10,13 @@
  * the share of the screen covered is measured on a still of the fitted view next to it.
  */
 import { existsSync, statSync } from 'node:fs';
-import { join } from 'node:path';
 import type { Page } from '@playwright/test';
 import { decodeMolecule } from '@vizstream/codec';
 import { OrbitCamera } from '../../../../packages/render/src/camera.ts';
 import { coverageMask, spheresOfMolecule, type Spheres } from '../../../../e2e/analytic.ts';
 import { startServer } from '../../../../e2e/server-process.ts';
 import { coverage, guardedContext, iou, TimeoutError, viewImage, within } from '../browser.ts';
-import { DATASETS, datasetPath, ensureGenerated, type Dataset } from '../datasets.ts';
+import { DATASETS, datasetPath, structureRoots, ensureGenerated, type Dataset } from '../datasets.ts';
 import { peerVersion, startFileServer } from '../file-server.ts';
 import { openOurs, ourChange, ourSpin, ourStill } from '../ours.ts';
 import { PEERS, openPeer, peerLoad, peerSpin, type PeerSpec } from '../peers.ts';
@@ -398,7 +397,7 @@ const suite: BenchSuite = {
   order: 10,
   async run(ctx) {
     const c = ctx.config;
-    const roots = { fixtures: join(ctx.repoRoot, 'fixtures', 'structures'), shared: join(ctx.repoRoot, '..', 'shared', 'data', 'structures') };
+    const roots = structureRoots(ctx.repoRoot);
     const wanted = DATASETS.filter((d) => c.structures.includes(d.key));
     ensureGenerated(wanted.map((d) => d.key), ctx.log);
     const datasets = wanted.filter((d) => {
