@@ -28,7 +28,7 @@ describe('mergeMarkdown', () => {
     expect(out).not.toContain('old codec table');
     expect(out.indexOf('## Static molecules')).toBeLessThan(out.indexOf('## Codecs'));
     expect(out.indexOf('## Codecs')).toBeLessThan(out.indexOf('## Deferred shading'));
-    expect(out).toMatch(/## Codecs\n\n_Measured 2026-12-14T20:00:00.000Z \(full run, 1280×720, 3 repetition\(s\), commit abcdef0123\)\._/);
+    expect(out).toMatch(/## Codecs\n\n_Measured 2026-12-14T20:00:00.000Z \(full run, default canvas 1280×720, commit abcdef0123\)\._/);
     expect(out).toContain('| row | 2.5 |');
     expect(out).toContain('Sections re-measured on 2026-12-14T20:00:00.000Z (Chromium 1, 2 cores): Codecs, Deferred shading.');
     expect(out.match(/^## /gm)).toHaveLength(3);

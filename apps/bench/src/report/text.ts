@@ -44,7 +44,7 @@ export function markdown(r: Report): string {
 }
 
 function runLine(r: Report): string {
-  return `_Measured ${r.date} (${r.mode} run, ${r.config.width}×${r.config.height}, ${r.config.reps} repetition(s)${r.environment.gitCommit ? `, commit ${r.environment.gitCommit.slice(0, 10)}` : ''})._`;
+  return `_Measured ${r.date} (${r.mode} run, default canvas ${r.config.width}×${r.config.height}${r.environment.gitCommit ? `, commit ${r.environment.gitCommit.slice(0, 10)}` : ''})._`;
 }
 
 function sectionMarkdown(r: Report, s: Section): string[] {
@@ -81,7 +81,8 @@ export function mergeMarkdown(previous: string, r: Report): string {
     return f;
   });
   out.push(...fresh.values());
-  const note = `Sections re-measured on ${r.date} (${r.environment.browser}, ${r.environment.cores} cores): ${r.sections.map((s) => s.title).join(', ')}.`;
+  const broken = r.failures.length ? ` Broken measurements in that run: ${r.failures.map((f) => md(f)).join('; ')}.` : '';
+  const note = `Sections re-measured on ${r.date} (${r.environment.browser}, ${r.environment.cores} cores): ${r.sections.map((s) => s.title).join(', ')}.${broken}`;
   const header = head.replace(/\n*$/, '\n\n') + `${note}\n\n`;
   return (header + out.join('')).replace(/\n{3,}/g, '\n\n').trimEnd() + '\n';
 }
