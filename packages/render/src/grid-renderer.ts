@@ -7,10 +7,9 @@
  */
 import gridVert from '../../../shaders/grid.vert?raw';
 import gridFrag from '../../../shaders/grid.frag?raw';
-import type { MeshMessage } from '@vizstream/codec';
-import type { DrawOptions, DrawResult, GridData, RendererKind, SceneData, SceneOverlay, SceneRenderer, ViewState } from './scene-renderer.ts';
+import type { DrawOptions, DrawResult, GridData, RendererKind, SceneData, SceneRenderer, ViewState } from './scene-renderer.ts';
 import { LitFrame } from './lighting/lit-frame.ts';
-import type { LightingMode, LightingSettings } from './lighting/lighting-settings.ts';
+import { LitSphereRenderer } from './lit-sphere-renderer.ts';
 import { ProgramCache } from './shader-source.ts';
 import { createCanvas, createWebGL2Context, DEFAULT_BACKGROUND, type RendererOptions } from './gl-context.ts';
 import { validateColors, validateScene } from './scene-validate.ts';
@@ -40,10 +39,10 @@ function isIdentityOperator(ops: Float32Array): boolean {
   return ops.length === 12 && id.every((v, i) => Math.abs(ops[i]! - v) < 1e-6);
 }
 
-export class GridRenderer implements SceneRenderer {
+export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
   readonly kind: RendererKind = 'grid';
   readonly canvas: HTMLCanvasElement;
-  private readonly gl: WebGL2RenderingContext;
+  protected readonly gl: WebGL2RenderingContext;
   private readonly programs: ProgramCache;
   private readonly vao: WebGLVertexArrayObject;
   private readonly cube: WebGLBuffer;
@@ -52,9 +51,10 @@ export class GridRenderer implements SceneRenderer {
   private scene: SceneData | null = null;
   private grid: GridData | null = null;
   private textures: GridTextures | null = null;
-  private readonly frame: LitFrame;
+  protected readonly frame: LitFrame;
 
   constructor(opts: RendererOptions = {}) {
+    super();
     this.canvas = createCanvas(opts);
     const gl = createWebGL2Context(this.canvas, opts, WHO);
     this.gl = gl;
@@ -82,35 +82,6 @@ export class GridRenderer implements SceneRenderer {
       TEX_SHIFT: `${this.shift}u`,
       DEFERRED: deferred,
     });
-  }
-
-  setLighting(change: Partial<LightingSettings>): void {
-    this.frame.setLighting(change);
-  }
-
-  get lighting(): LightingSettings {
-    return this.frame.lighting;
-  }
-
-  get effectiveLightingMode(): LightingMode {
-    return this.frame.effectiveMode;
-  }
-
-  get passMs(): Record<string, number> {
-    return this.frame.passMs;
-  }
-
-  setMeshes(meshes: readonly MeshMessage[]): void {
-    this.frame.meshes.set(meshes);
-  }
-
-  get context(): WebGL2RenderingContext {
-    return this.gl;
-  }
-
-  /** Drawn after the spheres and meshes of every frame, over the finished image (volume in the same scene). */
-  setOverlay(overlay: SceneOverlay | null): void {
-    this.frame.overlay = overlay;
   }
 
   setScene(scene: SceneData): void {

@@ -16,10 +16,9 @@
  */
 import impostorVert from '../../../shaders/impostor.vert?raw';
 import impostorFrag from '../../../shaders/impostor.frag?raw';
-import type { MeshMessage } from '@vizstream/codec';
-import type { DrawOptions, DrawResult, RendererKind, SceneData, SceneOverlay, SceneRenderer, ViewState } from './scene-renderer.ts';
+import type { DrawOptions, DrawResult, RendererKind, SceneData, SceneRenderer, ViewState } from './scene-renderer.ts';
 import { LitFrame } from './lighting/lit-frame.ts';
-import type { LightingMode, LightingSettings } from './lighting/lighting-settings.ts';
+import { LitSphereRenderer } from './lit-sphere-renderer.ts';
 import { ProgramCache } from './shader-source.ts';
 import { createCanvas, createWebGL2Context, DEFAULT_BACKGROUND, type RendererOptions } from './gl-context.ts';
 import { validateColors, validatePositions, validateScene } from './scene-validate.ts';
@@ -48,10 +47,10 @@ export function isSoftwareRenderer(gl: WebGL2RenderingContext): boolean {
   return /swiftshader|llvmpipe|softpipe|software/i.test(name);
 }
 
-export class ImpostorRenderer implements SceneRenderer {
+export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer {
   readonly kind: RendererKind = 'impostor';
   readonly canvas: HTMLCanvasElement;
-  private readonly gl: WebGL2RenderingContext;
+  protected readonly gl: WebGL2RenderingContext;
   private readonly programs: ProgramCache;
   /** Per-instance attributes (divisor 1) for quads; per-vertex (divisor 0) for points. */
   private readonly vaoQuads: WebGLVertexArrayObject;
@@ -71,9 +70,10 @@ export class ImpostorRenderer implements SceneRenderer {
   private readonly planes = new Float32Array(24);
   private readonly opMatrix = new Float32Array(16);
   private readonly modelView = new Float32Array(16);
-  private readonly frame: LitFrame;
+  protected readonly frame: LitFrame;
 
   constructor(opts: ImpostorOptions = {}) {
+    super();
     this.canvas = createCanvas(opts);
     const gl = createWebGL2Context(this.canvas, opts, WHO);
     this.gl = gl;
@@ -108,35 +108,6 @@ export class ImpostorRenderer implements SceneRenderer {
 
   private program(perspective: boolean, points: boolean, deferred = false) {
     return this.programs.get('impostor.vert', impostorVert, 'impostor.frag', impostorFrag, { PERSPECTIVE: perspective, POINTS: points, DEFERRED: deferred });
-  }
-
-  setLighting(change: Partial<LightingSettings>): void {
-    this.frame.setLighting(change);
-  }
-
-  get lighting(): LightingSettings {
-    return this.frame.lighting;
-  }
-
-  get effectiveLightingMode(): LightingMode {
-    return this.frame.effectiveMode;
-  }
-
-  get passMs(): Record<string, number> {
-    return this.frame.passMs;
-  }
-
-  setMeshes(meshes: readonly MeshMessage[]): void {
-    this.frame.meshes.set(meshes);
-  }
-
-  get context(): WebGL2RenderingContext {
-    return this.gl;
-  }
-
-  /** Drawn after the spheres and meshes of every frame, over the finished image (volume in the same scene). */
-  setOverlay(overlay: SceneOverlay | null): void {
-    this.frame.overlay = overlay;
   }
 
   setScene(scene: SceneData): void {
