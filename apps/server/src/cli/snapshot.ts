@@ -6,7 +6,8 @@
  * puppeteer-core drives the same Chromium as the tests (CHROMIUM_PATH or /usr/bin/chromium, the
  * e2e flags). The page's control panel and overlays are hidden and its viewport pinned to
  * width × height before the app starts, so a view without a camera is fitted to that canvas.
- * Only 127.0.0.1 is reachable. Waits for `(globalThis as unknown as PageApi).vizstream.whenLoaded()` and one finished frame.
+ * Only 127.0.0.1 is reachable. Waits for the structure (`whenLoaded()`), for a volume in the view
+ * at full refinement (`volumeRefined()`), and one finished frame; the page's `timeout` bounds it all.
  */
 import { writeFileSync } from 'node:fs';
 import puppeteer from 'puppeteer-core';
@@ -14,7 +15,12 @@ import { chromiumArgs, chromiumPath } from './chromium.ts';
 import { UsageError, exactlyOnePositional, numberFlag, parseArgs } from './args.ts';
 
 /** The part of the page's `window.vizstream` this command uses (the server never imports DOM code). */
-interface PageApi { vizstream: { whenLoaded(): Promise<unknown>; frame(): Promise<unknown>; stats(): unknown } }
+interface PageApi {
+  vizstream: {
+    whenLoaded(): Promise<unknown>; frame(): Promise<unknown>; stats(): unknown;
+    volume(): { firstImageMs: number | null; error: string | null }; volumeRefined(): Promise<void>;
+  };
+}
 
 export interface SnapshotOptions { url: string; out: string; width: number; height: number; timeoutMs?: number }
 
@@ -57,9 +63,22 @@ export async function snapshot(o: SnapshotOptions): Promise<{ bytes: number; sta
     });
     await page.goto(o.url, { timeout });
     await page.waitForFunction(() => typeof (globalThis as unknown as PageApi).vizstream !== 'undefined', { timeout });
-    const outcome = await page.evaluate(async () => {
-      try { await (globalThis as unknown as PageApi).vizstream.whenLoaded(); await (globalThis as unknown as PageApi).vizstream.frame(); return null; } catch (e) { return String((e as Error).message ?? e); }
-    });
+    // A volume in the view (alone or with its structure) is drawn at full refinement.
+    const q = new URL(o.url).searchParams;
+    const view = { volume: q.has('volume'), structure: q.has('structure') || !q.has('volume') };
+    const outcome = await page.evaluate(async (w) => {
+      const v = (globalThis as unknown as PageApi).vizstream;
+      try {
+        if (w.structure) await v.whenLoaded();
+        if (w.volume) {
+          while (v.volume().firstImageMs === null && v.volume().error === null) await new Promise((r) => setTimeout(r, 50));
+          if (v.volume().error) return v.volume().error;
+          await v.volumeRefined();
+        }
+        await v.frame();
+        return null;
+      } catch (e) { return String((e as Error).message ?? e); }
+    }, view);
     if (outcome !== null) throw new Error(`the view did not load: ${outcome}`);
     if (errors.length) throw new Error(`page errors: ${errors.join('; ')}`);
     const png = await page.screenshot({ clip: { x: 0, y: 0, width: o.width, height: o.height }, type: 'png' });
