@@ -36,8 +36,8 @@ interface OurRun {
   renderers: Partial<Record<Renderer, FrameRun | { error: string }>>;
   serverGrid: { bytes: number; preprocessMs: number; downloadMs: number; switchMs: number } | null;
   clientGrid: { bytes: number; gridMs: number; downloadMs: number; switchMs: number } | null;
-  /** Impostor zoomed in until it covers at least as much screen as the peer that covers most. */
-  matched: { fps: number; frames: number; coverage: number; target: number } | null;
+  /** Our fastest renderer zoomed in or out to the screen share of the fastest peer run. */
+  matched: { renderer: Renderer; fps: number; frames: number; coverage: number; target: number } | null;
 }
 interface PeerRun {
   rep: number; peer: string; variant: string; variantLabel: string; status: 'ok' | 'timeout' | 'crashed';
@@ -126,7 +126,6 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
         if (fit !== null && fit < 0.8) ctx.fail(`${tag} ${r}: the picture does not match the projected spheres (IoU ${fit.toFixed(3)}, ${(cov.share * 100).toFixed(1)} % covered)`);
         run.renderers[r] = { fps: spin.fps, frames: spin.frames, ms: spin.ms, frameMsMedian: median(spin.frameMs), coverage: cov.share, iou: fit };
         ctx.log(`${tag} ${r}: ${spin.fps.toFixed(2)} fps over ${spin.frames} frames, ${(cov.share * 100).toFixed(1)} % covered`);
-        if (r === 'impostor' && matchCoverage !== null && matchCoverage > cov.share * 1.05) run.matched = await matchedSpin(ctx, page, camera, cov.share, matchCoverage, tag);
       } catch (e) {
         const msg = (e as Error).message;
         if (isLimit(msg)) { res.unavailable[r] = msg; ctx.log(`${tag} ${r}: unavailable (${msg})`); continue; }
@@ -138,6 +137,16 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
         }
         throw e;
       }
+    }
+    // Our fastest renderer of this repetition, framed like the fastest peer.
+    let best: { k: Renderer; fps: number; coverage: number } | null = null;
+    for (const k of RENDERERS) {
+      const m = run.renderers[k];
+      if (m && 'fps' in m && (!best || m.fps > best.fps)) best = { k, fps: m.fps, coverage: m.coverage };
+    }
+    if (best && matchCoverage !== null) {
+      await ourChange(page, 'renderer', best.k, c.loadCapMs);
+      run.matched = await matchedSpin(ctx, page, camera, best.k, best.coverage, matchCoverage, tag);
     }
     // The grid built in the worker instead (Table 4.1's client-side columns); any grid renderer will do.
     if (!res.unavailable['grid-webgl1'] || !res.unavailable.grid) {
@@ -157,24 +166,25 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
 }
 
 /**
- * Zoom the impostor view in (camera distance only) until it covers at least `target` of the
- * screen (coverage grows about as 1/distance²), then measure: our frame rate at the framing of
- * the peer that covers most, so a ratio against any peer is not flattered by our looser fit.
+ * Zoom our view in or out (camera distance only) until it covers `target` of the screen, the
+ * share the fastest peer covers (coverage goes about as 1/distance²), then measure: our frame
+ * rate at that peer's framing, so the ratio is neither flattered by a looser fit nor penalized
+ * by a tighter one (on a CPU rasterizer cost follows shaded pixels).
  */
-async function matchedSpin(ctx: BenchContext, page: Page, camera: string, current: number, target: number, tag: string): Promise<OurRun['matched']> {
+async function matchedSpin(ctx: BenchContext, page: Page, camera: string, renderer: Renderer, current: number, target: number, tag: string): Promise<OurRun['matched']> {
   const c = ctx.config;
   const cam = OrbitCamera.fromString(camera);
   let share = current;
-  for (let i = 0; i < 5 && share < target * 0.98; i++) {
-    cam.zoom(Math.min(4, Math.sqrt(target / Math.max(share, 1e-4)) * 1.01));
+  for (let i = 0; i < 6 && Math.abs(share / target - 1) > 0.03; i++) {
+    cam.zoom(Math.min(4, Math.max(0.25, Math.sqrt(target / Math.max(share, 1e-4)))));
     await ourStill(page, cam.toString());
     share = coverage((await viewImage(page, c.width, c.height)).image).share;
   }
   const spin = await ourSpin(page, { minMs: c.minMs, minFrames: c.minFrames, capMs: c.capMs, dps: c.spinDps });
-  if (!Number.isFinite(spin.fps) || spin.frames === 0) ctx.fail(`${tag} impostor matched: no finished frames`);
-  ctx.log(`${tag} impostor at ${(share * 100).toFixed(1)} % covered (target ${(target * 100).toFixed(1)} %): ${spin.fps.toFixed(2)} fps over ${spin.frames} frames`);
+  if (!Number.isFinite(spin.fps) || spin.frames === 0) ctx.fail(`${tag} ${renderer} matched: no finished frames`);
+  ctx.log(`${tag} ${renderer} at ${(share * 100).toFixed(1)} % covered (fastest peer ${(target * 100).toFixed(1)} %): ${spin.fps.toFixed(2)} fps over ${spin.frames} frames`);
   await ourStill(page, camera);
-  return { fps: spin.fps, frames: spin.frames, coverage: share, target };
+  return { renderer, fps: spin.fps, frames: spin.frames, coverage: share, target };
 }
 
 async function measurePeer(ctx: BenchContext, fileUrl: string, spec: PeerSpec, d: Dataset, rep: number, ctxPages: Awaited<ReturnType<typeof guardedContext>>, images: SectionImage[]): Promise<PeerRun[]> {
@@ -308,7 +318,8 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
     let bestPeer: { name: string; fps: number; cov: number } | null = null;
     let bestPeerLoad: { name: string; ms: number } | null = null;
     peerRows.push({ dataset: d.label, viewer: `vizstream ${bestOurs?.k ?? ''}`, variant: 'best renderer', loadMs: warmLoad, fps: bestOurs?.f ?? null, coverage: bestOurs ? cov(bestOurs.k) * 100 : null, buffer: `${c.width}×${c.height}`, fpsRatio: null, matchedRatio: null, loadRatio: null, status: 'ok' });
-    if (matchedF) peerRows.push({ dataset: d.label, viewer: 'vizstream impostor', variant: 'zoomed to the largest peer coverage', loadMs: null, fps: matchedF, coverage: matchedCov * 100, buffer: `${c.width}×${c.height}`, fpsRatio: null, matchedRatio: null, loadRatio: null, status: 'ok' });
+    const matchedBy = [...new Set(ours.map((o) => o.matched?.renderer).filter((k): k is Renderer => !!k))].join('/');
+    if (matchedF) peerRows.push({ dataset: d.label, viewer: `vizstream ${matchedBy}`, variant: 'framed to the fastest peer\'s coverage', loadMs: null, fps: matchedF, coverage: matchedCov * 100, buffer: `${c.width}×${c.height}`, fpsRatio: null, matchedRatio: null, loadRatio: null, status: 'ok' });
     for (const [, runs] of keys) {
       const ok = runs.filter((p) => p.status === 'ok');
       const first = runs[0]!;
@@ -333,6 +344,10 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
     const fpsRatio = bestOurs && bestPeer ? bestOurs.f.median / bestPeer.fps : null;
     const matchedRatio = matchedF && bestPeer ? matchedF.median / bestPeer.fps : null;
     const ratioText = (x: number | null) => (x !== null ? `${fmt(x, 2)}×` : '–');
+    const pct = (x: number) => `${fmt(x * 100, 1)} %`;
+    const fpsTargetText = () =>
+      `${ratioText(matchedRatio)} at matched coverage (${matchedF ? `${matchedBy} ${fmt(matchedF.median, 2)} fps at ${pct(matchedCov)}` : 'not measured'} vs ${bestPeer!.name} ${fmt(bestPeer!.fps, 2)} fps at ${pct(bestPeer!.cov)}); ` +
+      `${ratioText(fpsRatio)} at own fit (${bestOurs!.k} ${fmt(bestOurs!.f.median, 2)} fps at ${pct(cov(bestOurs!.k))})`;
     const loadRatioCold = coldLoad && bestPeerLoad ? coldLoad.median / bestPeerLoad.ms : null;
     const loadRatioWarm = warmLoad && bestPeerLoad ? warmLoad.median / bestPeerLoad.ms : null;
     summaryRows.push([
@@ -343,10 +358,10 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
       loadRatioWarm !== null ? `${fmt(loadRatioWarm, 2)}×` : '–',
     ]);
     if (d.atoms >= 900_000) {
-      targets.push({ name: `${d.label}: best renderer ≥ 5× best peer fps`, value: fpsRatio !== null ? `${fmt(fpsRatio, 2)}× own fit, ${ratioText(matchedRatio)} at matched coverage (${bestOurs!.k} ${fmt(bestOurs!.f.median, 2)} fps vs ${bestPeer!.name} ${fmt(bestPeer!.fps, 2)} fps)` : 'no peer figure', met: fpsRatio !== null ? (matchedRatio ?? fpsRatio) >= 5 : null });
+      targets.push({ name: `${d.label}: best renderer ≥ 5× best peer fps`, value: fpsRatio !== null ? fpsTargetText() : 'no peer figure', met: fpsRatio !== null ? (matchedRatio ?? fpsRatio) >= 5 : null });
       targets.push({ name: `${d.label}: request-to-first-frame ≤ 0.5× best peer`, value: loadRatioCold !== null ? `cold server ${fmt(loadRatioCold, 2)}×, warm ${fmt(loadRatioWarm, 2)}× (${fmt(coldLoad!.median, 0)} / ${fmt(warmLoad!.median, 0)} ms vs ${bestPeerLoad!.name} ${fmt(bestPeerLoad!.ms, 0)} ms)` : 'no peer figure', met: loadRatioCold !== null ? loadRatioCold <= 0.5 : null });
     } else if (d.atoms >= 40_000 && d.atoms <= 60_000) {
-      targets.push({ name: `${d.label}: best renderer ≥ 1.5× best peer fps`, value: fpsRatio !== null ? `${fmt(fpsRatio, 2)}× own fit, ${ratioText(matchedRatio)} at matched coverage (${bestOurs!.k} vs ${bestPeer!.name})` : 'no peer figure', met: fpsRatio !== null ? (matchedRatio ?? fpsRatio) >= 1.5 : null });
+      targets.push({ name: `${d.label}: best renderer ≥ 1.5× best peer fps`, value: fpsRatio !== null ? fpsTargetText() : 'no peer figure', met: fpsRatio !== null ? (matchedRatio ?? fpsRatio) >= 1.5 : null });
     }
     const poly = iouOf('polygon'), imp = iouOf('impostor');
     if (Number.isFinite(poly) && Number.isFinite(imp)) {
@@ -366,7 +381,7 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
   };
   const tPeers: Table = {
     id: 'peers', title: 'Peers in the same browser: same file, same canvas, spacefill, each viewer fitted by its own fit',
-    note: 'fps ratio = vizstream best renderer at its own fit ÷ this viewer (> 1: vizstream faster); fps ratio (matched) = vizstream impostor zoomed in to cover at least as much screen as the peer that covers most ÷ this viewer (the conservative figure, used for the targets); load ratio = vizstream warm load ÷ this viewer\'s load (< 1: vizstream faster). Loads are request to first finished frame with the library already loaded. Covered = share of the screen the fitted structure covers on a still: on a CPU rasterizer cost follows shaded pixels, so compare frame rates at similar coverage. Buffer = the drawing buffer (3Dmol.js upscales to 2× by default).',
+    note: 'fps ratio = vizstream best renderer at its own fit ÷ this viewer (> 1: vizstream faster); fps ratio (matched) = vizstream\'s fastest renderer zoomed in or out to cover the share of the screen the fastest peer covers ÷ this viewer (the figure the targets use: same framing, same shaded pixels); load ratio = vizstream warm load ÷ this viewer\'s load (< 1: vizstream faster). Loads are request to first finished frame with the library already loaded. Covered = share of the screen the fitted structure covers on a still: on a CPU rasterizer cost follows shaded pixels, so compare frame rates at similar coverage. Buffer = the drawing buffer (3Dmol.js upscales to 2× by default).',
     columns: [{ key: 'dataset', label: 'structure' }, { key: 'viewer', label: 'viewer' }, { key: 'variant', label: 'variant' }, num('loadMs', 'load ms', 0), num('fps', 'fps', 2), num('coverage', 'covered %', 1), { key: 'buffer', label: 'buffer' }, num('fpsRatio', 'fps ratio', 2), num('matchedRatio', 'fps ratio (matched)', 2), num('loadRatio', 'load ratio', 2), { key: 'status', label: 'status' }],
     rows: peerRows,
   };
@@ -424,8 +439,11 @@ const suite: BenchSuite = {
             if (!id) { ctx.fail(`${d.file} is not listed by the server`); continue; }
             ctx.log(`— ${d.label} (${d.atoms.toLocaleString('en-US')} atoms), repetition ${rep + 1}`);
             if (c.peers) for (const spec of PEERS) r.peers.push(...(await measurePeer(ctx, fileServer.url, spec, d, rep, pages, images)));
-            const covs = r.peers.filter((p) => p.rep === rep && p.status === 'ok').map((p) => p.coverage!);
-            const matchCoverage = covs.length ? Math.max(...covs) : null;
+            // Our best renderer is re-measured framed like the fastest peer run of this repetition
+            // (zoomed in or out to its share of the screen): the ratio the targets use.
+            const peerRuns = r.peers.filter((p) => p.rep === rep && p.status === 'ok' && Number.isFinite(p.fps) && Number.isFinite(p.coverage));
+            const fastest = peerRuns.reduce<PeerRun | null>((a, p) => (!a || p.fps! > a.fps! ? p : a), null);
+            const matchCoverage = fastest ? fastest.coverage! : null;
             try {
               const run = await measureOurs(ctx, server.url, id, d, rep, r, pages, analytic.get(d.key)!, images, matchCoverage);
               if (run) r.ours.push(run);
