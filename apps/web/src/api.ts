@@ -59,9 +59,10 @@ export async function fetchSurface(id: string, select: string, color: string, si
 }
 
 /** URL of a molecule message. */
-export function moleculeUrl(id: string, assembly: string, grid: boolean, density?: number): string {
+export function moleculeUrl(id: string, assembly: string, grid: boolean, density?: number, assign?: 'bbox' | 'sphere'): string {
   const q = new URLSearchParams({ assembly, grid: grid ? '1' : '0' });
   if (grid && density !== undefined) q.set('density', String(density));
+  if (grid && assign !== undefined) q.set('assign', assign);
   return `/api/structures/${encodeURIComponent(id)}?${q.toString()}`;
 }
 

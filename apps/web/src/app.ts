@@ -7,6 +7,7 @@
  */
 import type { RendererKind, SceneData } from '@vizstream/render';
 import { moleculeUrl } from './api.ts';
+import { DEFAULT_GRID_ASSIGN, type GridOptions } from './grid-options.ts';
 import { ViewDeferred } from './deferred.ts';
 import { LoadSuperseded, type LoaderClient } from './loader-client.ts';
 import type { FrameInfo, RenderLoop } from './render-loop.ts';
@@ -69,8 +70,8 @@ export class App {
   private pendingCamera: string | null = null;
   /** The request during which a warning was shown (its success must not hide the banner). */
   private warnedGen = 0;
-  /** Density ρ for client-side grids (server default is 5 as well). */
-  density: number | undefined = undefined;
+  /** Grid density and assignment, server and worker builds alike (grid-options.ts). */
+  gridOptions: GridOptions = { density: undefined, assign: DEFAULT_GRID_ASSIGN };
 
   constructor(
     initial: ViewParams,
@@ -220,9 +221,10 @@ export class App {
       const key = this.dataKey(v.structure, v.assembly, grid);
       if (!this.inflight || this.inflight.key !== key) {
         this.events.progress('Requesting…', null);
-        const url = moleculeUrl(v.structure, v.assembly, grid === 'server', grid === 'server' ? this.density : undefined);
+        const { density, assign } = this.gridOptions;
+        const url = moleculeUrl(v.structure, v.assembly, grid === 'server', grid === 'server' ? density : undefined, grid === 'server' ? assign : undefined);
         const { seq, promise } = this.loader.load(
-          { url, color: v.color, grid, ...(this.density !== undefined ? { density: this.density } : {}) },
+          { url, color: v.color, grid, ...(density !== undefined ? { density } : {}), assign },
           (p) => {
             if (this.inflight?.seq === seq) this.onProgress(p);
           },

@@ -267,7 +267,10 @@ async function load(req: LoadRequest): Promise<void> {
       progress(req.seq, 'grid', 0, 1);
       const tg = performance.now();
       const mat = materialize(m, attrs);
-      const grid = buildGrid(mat.x, mat.y, mat.z, mat.radii, req.density !== undefined ? { density: req.density } : {});
+      const grid = buildGrid(mat.x, mat.y, mat.z, mat.radii, {
+        ...(req.density !== undefined ? { density: req.density } : {}),
+        ...(req.assign !== undefined ? { assign: req.assign } : {}),
+      });
       clientGridMs = performance.now() - tg;
       gridBuildMs = grid.stats?.buildMs ?? null;
       gridSummary = {

@@ -43,6 +43,7 @@ export interface LoadOptions {
   color: ColorScheme;
   grid: GridSource;
   density?: number;
+  assign?: 'bbox' | 'sphere';
 }
 
 export class LoaderClient {
@@ -70,7 +71,7 @@ export class LoaderClient {
     const promise = new Promise<LoadedReply>((resolve, reject) => {
       this.loads.set(seq, { resolve, reject, onProgress });
     });
-    this.send({ type: 'load', seq, url: new URL(opts.url, location.href).href, color: opts.color, grid: opts.grid, ...(opts.density !== undefined ? { density: opts.density } : {}) });
+    this.send({ type: 'load', seq, url: new URL(opts.url, location.href).href, color: opts.color, grid: opts.grid, ...(opts.density !== undefined ? { density: opts.density } : {}), ...(opts.assign !== undefined ? { assign: opts.assign } : {}) });
     return { seq, promise };
   }
 

@@ -14,6 +14,7 @@ import { StatsOverlay } from './stats-overlay.ts';
 import { Banner, ProgressBar, StatusLine, TimingTable } from './ui-feedback.ts';
 import { Controls } from './ui-controls.ts';
 import { readViewFromUrl, UrlSync } from './url-state.ts';
+import { readGridOptions } from './grid-options.ts';
 import { ViewerHost } from './viewer-host.ts';
 import { installGlobal } from './vizstream-global.ts';
 import { pickDefaultStructure, resolveStructureParam } from './default-structure.ts';
@@ -90,6 +91,8 @@ const app = new App(initial, host, new LoaderClient(), loop, {
     volumes.structureShown();
   },
 });
+
+app.gridOptions = readGridOptions(location.search);
 
 const trajectories = new TrajectoryMode({
   host,

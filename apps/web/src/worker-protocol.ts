@@ -18,6 +18,8 @@ export interface LoadRequest {
   grid: GridSource;
   /** Grid density ρ (cells per atom) for client-side builds. */
   density?: number;
+  /** Atom-to-cell assignment for client-side builds (default the grid package's, 'bbox'). */
+  assign?: 'bbox' | 'sphere';
 }
 
 export interface RecolorRequest {
