@@ -36,7 +36,7 @@ interface OurRun {
   renderers: Partial<Record<Renderer, FrameRun | { error: string }>>;
   serverGrid: { bytes: number; preprocessMs: number; downloadMs: number; switchMs: number } | null;
   clientGrid: { bytes: number; gridMs: number; downloadMs: number; switchMs: number } | null;
-  /** Our fastest renderer zoomed in or out to the screen share of the fastest peer run. */
+  /** Our fastest renderer when zoomed in or out to the screen share of the fastest peer run. */
   matched: { renderer: Renderer; fps: number; frames: number; coverage: number; target: number } | null;
 }
 interface PeerRun {
@@ -138,15 +138,17 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
         throw e;
       }
     }
-    // Our fastest renderer of this repetition, framed like the fastest peer.
-    let best: { k: Renderer; fps: number; coverage: number } | null = null;
-    for (const k of RENDERERS) {
-      const m = run.renderers[k];
-      if (m && 'fps' in m && (!best || m.fps > best.fps)) best = { k, fps: m.fps, coverage: m.coverage };
-    }
-    if (best && matchCoverage !== null) {
-      await ourChange(page, 'renderer', best.k, c.loadCapMs);
-      run.matched = await matchedSpin(ctx, page, camera, best.k, best.coverage, matchCoverage, tag);
+    // Framed like the fastest peer, our renderers within 2× of our fastest at our own fit (the
+    // order can change with the framing: the grid's cost follows covered pixels, the impostors'
+    // atoms); the fastest of them counts.
+    const own = RENDERERS.flatMap((k) => { const m = run.renderers[k]; return m && 'fps' in m ? [{ k, fps: m.fps, coverage: m.coverage }] : []; });
+    const top = Math.max(0, ...own.map((o) => o.fps));
+    if (matchCoverage !== null) {
+      for (const o of own.filter((x) => x.fps >= top / 2)) {
+        await ourChange(page, 'renderer', o.k, c.loadCapMs);
+        const m = await matchedSpin(ctx, page, camera, o.k, o.coverage, matchCoverage, tag);
+        if (m && (!run.matched || m.fps > run.matched.fps)) run.matched = m;
+      }
     }
     // The grid built in the worker instead (Table 4.1's client-side columns); any grid renderer will do.
     if (!res.unavailable['grid-webgl1'] || !res.unavailable.grid) {
@@ -381,7 +383,7 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
   };
   const tPeers: Table = {
     id: 'peers', title: 'Peers in the same browser: same file, same canvas, spacefill, each viewer fitted by its own fit',
-    note: 'fps ratio = vizstream best renderer at its own fit ÷ this viewer (> 1: vizstream faster); fps ratio (matched) = vizstream\'s fastest renderer zoomed in or out to cover the share of the screen the fastest peer covers ÷ this viewer (the figure the targets use: same framing, same shaded pixels); load ratio = vizstream warm load ÷ this viewer\'s load (< 1: vizstream faster). Loads are request to first finished frame with the library already loaded. Covered = share of the screen the fitted structure covers on a still: on a CPU rasterizer cost follows shaded pixels, so compare frame rates at similar coverage. Buffer = the drawing buffer (3Dmol.js upscales to 2× by default).',
+    note: 'fps ratio = vizstream best renderer at its own fit ÷ this viewer (> 1: vizstream faster); fps ratio (matched) = vizstream\'s fastest renderer when zoomed in or out to cover the share of the screen the fastest peer covers (every renderer within 2× of our own-fit best is tried) ÷ this viewer (the figure the targets use: same framing, same shaded pixels); load ratio = vizstream warm load ÷ this viewer\'s load (< 1: vizstream faster). Loads are request to first finished frame with the library already loaded. Covered = share of the screen the fitted structure covers on a still: on a CPU rasterizer cost follows shaded pixels, so compare frame rates at similar coverage. Buffer = the drawing buffer (3Dmol.js upscales to 2× by default).',
     columns: [{ key: 'dataset', label: 'structure' }, { key: 'viewer', label: 'viewer' }, { key: 'variant', label: 'variant' }, num('loadMs', 'load ms', 0), num('fps', 'fps', 2), num('coverage', 'covered %', 1), { key: 'buffer', label: 'buffer' }, num('fpsRatio', 'fps ratio', 2), num('matchedRatio', 'fps ratio (matched)', 2), num('loadRatio', 'load ratio', 2), { key: 'status', label: 'status' }],
     rows: peerRows,
   };
