@@ -259,7 +259,7 @@ export function encodeFrame2(positions: Uint16Array, o: EncodeFrameOptions): Uin
   return w.finish();
 }
 
-function decodeFrame2(r: ByteReader, reference: Uint16Array | undefined): Frame2 {
+function decodeFrame2(r: ByteReader, reference: Uint16Array | undefined, out: Uint16Array | undefined): Frame2 {
   const frameIndex = r.u32('frameIndex');
   const n = r.u32('atomCount');
   const ref = r.u32('referenceFrame');
@@ -299,7 +299,7 @@ function decodeFrame2(r: ByteReader, reference: Uint16Array | undefined): Frame2
   let positions: Uint16Array;
   let predictor: PredictorName | undefined;
   if (packed) {
-    const d = decodePackedPayload(payload, n, ref === KEY, reference, storedAt, frameIndex, ref);
+    const d = decodePackedPayload(payload, n, ref === KEY, reference, storedAt, frameIndex, ref, out && out.length === values ? { out } : {});
     positions = d.positions;
     predictor = d.predictor;
   } else if (delta) {
@@ -544,12 +544,20 @@ export type FrameMessage = Frame1 | Frame2;
  * Uint8Array -> Frame1 | Frame2. A delta-coded format 2 frame needs the decoded positions of
  * its reference frame (`reference`); FrameDecoder keeps that state for you.
  */
-export function decodeFrame(bytes: ArrayBuffer | Uint8Array, reference?: Uint16Array): FrameMessage {
+export function decodeFrame(bytes: ArrayBuffer | Uint8Array, reference?: Uint16Array, opts: DecodeFrameOptions = {}): FrameMessage {
   const r = new ByteReader(bytes);
   const h = readHeader(r, MessageKind.frame, { 1: FRAME_VERSION, 2: FRAME_VERSION });
   if (h.format === 1) return decodeFrame1(r, h.flags);
   if (h.flags !== 0) throw new CodecError('unknown-codec', 8, `unknown frame flags 0x${h.flags.toString(16)}`);
-  return decodeFrame2(r, reference);
+  return decodeFrame2(r, reference, opts.out);
+}
+
+export interface DecodeFrameOptions {
+  /**
+   * Chain [1,5,6] (and [1,5,6,4]): decode the positions into this array (3n u16, not overlapping
+   * `reference`) instead of a fresh one; ignored by the other chains and when its length differs.
+   */
+  out?: Uint16Array;
 }
 
 /** decodeFrame after loading Snappy when the message needs it. */
@@ -566,15 +574,43 @@ function frameNeedsSnappy(bytes: ArrayBuffer | Uint8Array): boolean {
   return k > 0 && b[36 + k] === CodecId.snappy;
 }
 
+/** 3n of a format 2 chain [1,5,6] frame message (0 for anything else, or when too short). */
+function frameValueCount(bytes: ArrayBuffer | Uint8Array): number {
+  const b = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);
+  if (b.length < 104 || b[4] !== MessageKind.frame || b[5] !== 2 || b[36]! < 3 || b[38] !== CodecId.predict || b[39] !== CodecId.bitpack) return 0;
+  const n = (b[20]! | (b[21]! << 8) | (b[22]! << 16) | (b[23]! << 24)) >>> 0;
+  return n > 0 && n <= 0x15555555 ? 3 * n : 0;
+}
+
 /**
  * Stateful decoder for a stream of format 2 frames: keeps the last decoded frame as the delta
  * reference. After a seek, feed it the key frame first (at most keyInterval decodes).
  */
 export class FrameDecoder {
   private last: { frameIndex: number; positions: Uint16Array } | undefined;
+  /** reuse: the two position buffers chain [1,5,6] frames alternate between */
+  private readonly pool: Uint16Array[] = [];
+  /**
+   * `reuse`: chain [1,5,6] frames are decoded into two buffers owned by the decoder, used in
+   * turn (no allocation per frame): a frame's positions stay valid until the decode after the
+   * next one, so copy them (or upload them) before that. Default false: a fresh array per frame.
+   */
+  constructor(private readonly opts: { reuse?: boolean } = {}) {}
   decode(bytes: ArrayBuffer | Uint8Array): FrameMessage {
     const ref = this.last;
-    const f = decodeFrame(bytes, ref?.positions);
+    let out: Uint16Array | undefined;
+    if (this.opts.reuse) {
+      const n3 = frameValueCount(bytes);
+      if (n3 > 0) {
+        out = this.pool.find((b) => b.length === n3 && b !== ref?.positions);
+        if (!out) {
+          if (this.pool.length >= 2) this.pool.length = 0;
+          out = new Uint16Array(n3);
+          this.pool.push(out);
+        }
+      }
+    }
+    const f = decodeFrame(bytes, ref?.positions, out ? { out } : {});
     if (f.format === 2) {
       if (f.referenceFrame >= 0 && f.referenceFrame !== ref?.frameIndex) {
         throw new CodecError('missing-reference', 24, `frame ${f.frameIndex} is coded against frame ${f.referenceFrame}, last decoded was ${ref?.frameIndex ?? 'none'}`);

@@ -17,14 +17,15 @@
  *            8  4  u32 word count w
  *           12 4w  bit stream of m zigzag residuals (bitpack.ts)
  *
- * A frame therefore decodes in three passes: classes (from the map, from the reference for
- * hybrid, none for temporal), the two bit streams into scratch arrays, and one reconstruction
- * loop writing the Uint16 positions.
+ * Decoding (decodePackedPayload) checks both streams, then makes one pass over the atoms: classes
+ * (from the map, from the reference for hybrid, none for temporal) and residuals pulled block by
+ * block from the two streams (bitpack-stream.ts) straight into the Uint16 positions.
  */
-import { bestBlockSize, bitpackCost, bitpackDecode, bitpackEncode } from './bitpack.ts';
+import { bestBlockSize, bitpackCost, bitpackEncode } from './bitpack.ts';
+import { BitStream, bitpackCheck } from './bitpack-stream.ts';
 import { LITTLE_ENDIAN_HOST } from './bytes.ts';
 import { CodecError } from './errors.ts';
-import { PREDICTOR_NAMES, Predictor, nearClasses, predictResiduals, reconstruct, reconstructHybrid, type PredictorName, type Residuals } from './predict.ts';
+import { PREDICTOR_NAMES, Predictor, nearClasses, predictResiduals, type PredictorName, type Residuals } from './predict.ts';
 
 export interface PackOptions {
   /** force a predictor (default: the smallest of those the frame allows) */
@@ -142,15 +143,26 @@ function wordsAt(b: Uint8Array, offset: number, count: number): Uint32Array {
   return out;
 }
 
-let scratchA = new Uint32Array(0);
-let scratchB = new Uint32Array(0);
+const streamA = new BitStream();
+const streamB = new BitStream();
 let scratchClasses = new Uint8Array(0);
 
+export interface DecodePackedOptions {
+  /** write the positions here (3n u16; must not be `ref`) instead of a fresh array */
+  out?: Uint16Array;
+}
+
 /**
- * Payload (layout above) -> Uint16[] positions (3n, freshly allocated). `key`: the frame header
- * says key frame (no reference index). `base`: message offset of the payload, for errors.
+ * Payload (layout above) -> Uint16[] positions (3n: `o.out` or freshly allocated). `key`: the
+ * frame header says key frame (no reference index). `base`: message offset of the payload, for
+ * errors.
+ *
+ * Decoding runs in one pass over the atoms: both streams are checked first (bitpackCheck: every
+ * structural error, as bitpackDecode raises it), then the predictor pulls residuals from the two
+ * streams block by block (BitStream: unpacked into an L1-sized buffer, zigzag undone) and writes
+ * the u16 positions, the hybrid classes computed from the reference on the way.
  */
-export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref: Uint16Array | undefined, base: number, frameIndex: number, refIndex: number): { positions: Uint16Array; predictor: PredictorName } {
+export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref: Uint16Array | undefined, base: number, frameIndex: number, refIndex: number, o: DecodePackedOptions = {}): { positions: Uint16Array; predictor: PredictorName } {
   const dv = new DataView(b.buffer, b.byteOffset, b.byteLength);
   const need = (off: number, bytes: number, what: string): void => {
     if (off + bytes > b.length) throw new CodecError('truncated', base + Math.min(off, b.length), `${what}: needs ${bytes} bytes, ${Math.max(0, b.length - off)} left in the payload`);
@@ -167,38 +179,38 @@ export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref:
     if (!ref) throw new CodecError('missing-reference', 24, `frame ${frameIndex} is coded against frame ${refIndex}: decode from its key frame`);
     if (ref.length !== 3 * n) throw new CodecError('invalid', 20, `reference has ${ref.length / 3} atoms, frame ${n}`);
   }
+  if (o.out && (o.out.length !== 3 * n || o.out === ref || (ref && o.out.buffer === ref.buffer && o.out.byteOffset < ref.byteOffset + ref.byteLength && ref.byteOffset < o.out.byteOffset + o.out.byteLength))) {
+    throw new CodecError('invalid', -1, `out must hold ${3 * n} u16 and not overlap the reference`);
+  }
   let off = 4;
   let classes: Uint8Array | null = null;
   let farAtoms = n;
   if (p === Predictor.spatial) {
     if (scratchClasses.length < n) scratchClasses = new Uint8Array(n);
     classes = scratchClasses;
-    if (p === Predictor.spatial) {
-      const mapWords = Math.ceil(n / 16);
-      need(off, 4 * mapWords, 'class map');
-      farAtoms = 0;
-      for (let w = 0; w < mapWords; w++) {
-        const word = dv.getUint32(off + 4 * w, true);
-        for (let j = 0; j < 16; j++) {
-          const i = 16 * w + j;
-          const c = (word >>> (2 * j)) & 3;
-          if (i >= n) {
-            if (c !== 0) throw new CodecError('invalid', base + off + 4 * w, 'class map: unused bits are not 0');
-            continue;
-          }
-          if (c === 3 || c > i) throw new CodecError('invalid', base + off + 4 * w, `class map: atom ${i} has class ${c}`);
-          classes[i] = c;
-          if (c === 0) farAtoms++;
+    const mapWords = Math.ceil(n / 16);
+    need(off, 4 * mapWords, 'class map');
+    farAtoms = 0;
+    for (let w = 0; w < mapWords; w++) {
+      const word = dv.getUint32(off + 4 * w, true);
+      for (let j = 0; j < 16; j++) {
+        const i = 16 * w + j;
+        const c = (word >>> (2 * j)) & 3;
+        if (i >= n) {
+          if (c !== 0) throw new CodecError('invalid', base + off + 4 * w, 'class map: unused bits are not 0');
+          continue;
         }
+        if (c === 3 || c > i) throw new CodecError('invalid', base + off + 4 * w, `class map: atom ${i} has class ${c}`);
+        classes[i] = c;
+        if (c === 0) farAtoms++;
       }
-      off += 4 * mapWords;
     }
+    off += 4 * mapWords;
   }
   const hybrid = p === Predictor.hybrid;
-  // hybrid: the classes are computed from the reference while reconstructing (reconstructHybrid
-  // checks the stream sizes against them); the two streams together hold 3n values
+  // hybrid: the classes are computed from the reference while reconstructing (which checks the
+  // stream sizes against them); the two streams together hold 3n values
   const counts = [3 * farAtoms, 3 * (n - farAtoms)];
-  const streams: Uint32Array[] = [];
   for (let s = 0; s < 2; s++) {
     need(off, 12, `stream ${'AB'[s]} header`);
     const L = b[off]!;
@@ -211,17 +223,159 @@ export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref:
     if (hybrid && s === 0) counts[0] = m;
     off += 12;
     if (w > (b.length - off) / 4) throw new CodecError('truncated', base + off - 4, `stream ${'AB'[s]}: ${w} words, ${Math.floor((b.length - off) / 4)} left in the payload`);
-    let out = s === 0 ? scratchA : scratchB;
-    if (out.length < m) out = new Uint32Array(m);
-    if (s === 0) scratchA = out;
-    else scratchB = out;
-    bitpackDecode(wordsAt(b, off, w), m, L, out, base + off);
-    streams.push(out);
+    const words = wordsAt(b, off, w);
+    bitpackCheck(words, m, L, base + off);
+    (s === 0 ? streamA : streamB).reset(words, m, L);
     off += 4 * w;
   }
   if (off !== b.length) throw new CodecError('invalid', base + off, `${b.length - off} trailing bytes in the payload`);
-  const positions = new Uint16Array(3 * n);
-  if (hybrid) reconstructHybrid(streams[0]!, counts[0]!, streams[1]!, 3 * n - counts[0]!, ref!, near, n, positions, base);
-  else reconstruct(streams[0]!, streams[1]!, classes, p === Predictor.spatial, ref, n, positions, base);
+  const positions = o.out ?? new Uint16Array(3 * n);
+  if (hybrid) reconstructHybridStreams(streamA, counts[0]!, streamB, 3 * n - counts[0]!, ref!, near, n, positions, base);
+  else if (p === Predictor.temporal) reconstructTemporalStream(streamA, ref!, n, positions, base);
+  else reconstructSpatialStreams(streamA, streamB, classes!, n, positions, base);
   return { positions, predictor: PREDICTOR_NAMES[p]! };
+}
+
+const outside = (at: number): CodecError => new CodecError('invalid', at, 'predict: a coordinate reconstructs outside 0..65535 (corrupt residual stream)');
+
+/** Temporal: q = ref + residual over the whole stream A (which holds exactly 3n values, checked by the caller). */
+function reconstructTemporalStream(A: BitStream, ref: Uint16Array, n: number, out: Uint16Array, at: number): void {
+  if (A.left !== 3 * n) throw new CodecError('invalid', at, `temporal: stream A does not hold ${3 * n} values`);
+  const bad = A.temporal(ref, out);
+  if (bad & ~0xffff) throw outside(at);
+}
+
+/** Spatial (key frames): classes from the map; class 0 from atom i - 1 (stream A), class c from atom i - c (stream B). */
+function reconstructSpatialStreams(A: BitStream, B: BitStream, classes: Uint8Array, n: number, out: Uint16Array, at: number): void {
+  let bad = 0;
+  const bufA = A.buf;
+  const bufB = B.buf;
+  let ia = 0, la = 0, ib = 0, lb = 0;
+  for (let i = 0, k = 0; i < n; i++, k += 3) {
+    const c = classes[i]!;
+    let r0: number, r1: number, r2: number, q: number;
+    if (c === 0) {
+      if (ia + 3 > la) {
+        A.pos = ia;
+        la = A.refill(3);
+        ia = 0;
+        if (la < 3) throw new CodecError('invalid', at, 'spatial: stream A ends before the classes do');
+      }
+      r0 = bufA[ia]!;
+      r1 = bufA[ia + 1]!;
+      r2 = bufA[ia + 2]!;
+      r0 = (r0 >>> 1) ^ -(r0 & 1);
+      r1 = (r1 >>> 1) ^ -(r1 & 1);
+      r2 = (r2 >>> 1) ^ -(r2 & 1);
+      ia += 3;
+      q = k - 3;
+    } else {
+      if (ib + 3 > lb) {
+        B.pos = ib;
+        lb = B.refill(3);
+        ib = 0;
+        if (lb < 3) throw new CodecError('invalid', at, 'spatial: stream B ends before the classes do');
+      }
+      r0 = bufB[ib]!;
+      r1 = bufB[ib + 1]!;
+      r2 = bufB[ib + 2]!;
+      r0 = (r0 >>> 1) ^ -(r0 & 1);
+      r1 = (r1 >>> 1) ^ -(r1 & 1);
+      r2 = (r2 >>> 1) ^ -(r2 & 1);
+      ib += 3;
+      q = k - 3 * c;
+    }
+    const v0 = (q < 0 ? 0 : out[q]!) + r0;
+    const v1 = (q < 0 ? 0 : out[q + 1]!) + r1;
+    const v2 = (q < 0 ? 0 : out[q + 2]!) + r2;
+    bad |= v0 | v1 | v2;
+    out[k] = v0;
+    out[k + 1] = v1;
+    out[k + 2] = v2;
+  }
+  if (bad & ~0xffff) throw outside(at);
+}
+
+/**
+ * Hybrid: the classes (nearClasses of `ref`, predict.ts) computed on the fly; class 0 from the
+ * reference (stream A), class c from atom i - c of this frame (stream B). Raises 'invalid' when
+ * the streams do not hold exactly mA and mB values for those classes.
+ */
+function reconstructHybridStreams(A: BitStream, mA: number, B: BitStream, mB: number, ref: Uint16Array, near: number, n: number, out: Uint16Array, at: number): void {
+  const bufA = A.buf;
+  const bufB = B.buf;
+  let ia = 0, la = 0, ib = 0, lb = 0;
+  let usedA = 0, usedB = 0;
+  let bad = 0;
+  let x1 = 0x40000, y1 = 0x40000, z1 = 0x40000;
+  let x2 = 0x40000, y2 = 0x40000, z2 = 0x40000;
+  for (let i = 0, k = 0; i < n; i++, k += 3) {
+    const x = ref[k]!;
+    const y = ref[k + 1]!;
+    const z = ref[k + 2]!;
+    let t = x - x1;
+    let m = t >> 31;
+    let d1 = (t ^ m) - m;
+    t = y - y1;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d1 = d1 > t ? d1 : t;
+    t = z - z1;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d1 = d1 > t ? d1 : t;
+    t = x - x2;
+    m = t >> 31;
+    let d2 = (t ^ m) - m;
+    t = y - y2;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d2 = d2 > t ? d2 : t;
+    t = z - z2;
+    m = t >> 31;
+    t = (t ^ m) - m;
+    d2 = d2 > t ? d2 : t;
+    const c = d2 < d1 ? (d2 <= near ? 2 : 0) : d1 <= near ? 1 : 0;
+    x2 = x1;
+    y2 = y1;
+    z2 = z1;
+    x1 = x;
+    y1 = y;
+    z1 = z;
+    let v0: number, v1: number, v2: number;
+    if (c === 0) {
+      if (ia + 3 > la) {
+        A.pos = ia;
+        la = A.refill(3);
+        ia = 0;
+        if (la < 3) throw new CodecError('invalid', at, `hybrid: stream A has ${mA} values, the classes need more`);
+      }
+      const a0 = bufA[ia]!, a1 = bufA[ia + 1]!, a2 = bufA[ia + 2]!;
+      v0 = x + ((a0 >>> 1) ^ -(a0 & 1));
+      v1 = y + ((a1 >>> 1) ^ -(a1 & 1));
+      v2 = z + ((a2 >>> 1) ^ -(a2 & 1));
+      ia += 3;
+      usedA += 3;
+    } else {
+      if (ib + 3 > lb) {
+        B.pos = ib;
+        lb = B.refill(3);
+        ib = 0;
+        if (lb < 3) throw new CodecError('invalid', at, `hybrid: stream B has ${mB} values, the classes need more`);
+      }
+      const q = k - 3 * c;
+      const b0 = bufB[ib]!, b1 = bufB[ib + 1]!, b2 = bufB[ib + 2]!;
+      v0 = out[q]! + ((b0 >>> 1) ^ -(b0 & 1));
+      v1 = out[q + 1]! + ((b1 >>> 1) ^ -(b1 & 1));
+      v2 = out[q + 2]! + ((b2 >>> 1) ^ -(b2 & 1));
+      ib += 3;
+      usedB += 3;
+    }
+    bad |= v0 | v1 | v2;
+    out[k] = v0;
+    out[k + 1] = v1;
+    out[k + 2] = v2;
+  }
+  if (usedA !== mA || usedB !== mB) throw new CodecError('invalid', at, `hybrid: streams hold ${mA} + ${mB} values, the classes use ${usedA} + ${usedB}`);
+  if (bad & ~0xffff) throw outside(at);
 }

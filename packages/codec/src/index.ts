@@ -67,6 +67,7 @@ export {
   type Frame2,
   type FrameMessage,
   type EncodeFrameOptions,
+  type DecodeFrameOptions,
   type FrameEncoderOptions,
   type FramePack,
   type ThesisFrameInput,
