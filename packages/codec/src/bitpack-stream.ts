@@ -55,10 +55,15 @@ export function bitpackCheck(words: Uint32Array, count: number, L: number, base:
     if (e === 0 && x !== 0) throw new CodecError('invalid', at, `bitpack: block ${s >>> L} has an exception width ${x} but no exceptions`);
     if (p + len * b + e * (L + x) > limit) throw new CodecError('truncated', at, `bitpack: block ${s >>> L} needs ${len * b + e * (L + x)} bits, the stream has ${limit - p} left`);
     p += len * b;
-    for (let k = 0; k < e; k++) {
-      const j = read(words, p, L);
-      if (j >= len) throw new CodecError('invalid', base + 4 * (p >>> 5), `bitpack: exception index ${j} outside block ${s >>> L} (${len} values)`);
-      p += L + x;
+    // an index has L bits: only the short last block can hold one that is out of range
+    if (len < B) {
+      for (let k = 0; k < e; k++) {
+        const j = read(words, p, L);
+        if (j >= len) throw new CodecError('invalid', base + 4 * (p >>> 5), `bitpack: exception index ${j} outside block ${s >>> L} (${len} values)`);
+        p += L + x;
+      }
+    } else {
+      p += e * (L + x);
     }
   }
   if (Math.ceil(p / 32) !== nw) throw new CodecError('invalid', base + 4 * Math.ceil(p / 32), `bitpack: ${nw - Math.ceil(p / 32)} trailing words after ${count} values`);

@@ -145,7 +145,6 @@ function wordsAt(b: Uint8Array, offset: number, count: number): Uint32Array {
 
 const streamA = new BitStream();
 const streamB = new BitStream();
-let scratchClasses = new Uint8Array(0);
 
 export interface DecodePackedOptions {
   /** write the positions here (3n u16; must not be `ref`) instead of a fresh array */
@@ -183,26 +182,33 @@ export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref:
     throw new CodecError('invalid', -1, `out must hold ${3 * n} u16 and not overlap the reference`);
   }
   let off = 4;
-  let classes: Uint8Array | null = null;
+  let map: Uint32Array | null = null;
   let farAtoms = n;
   if (p === Predictor.spatial) {
-    if (scratchClasses.length < n) scratchClasses = new Uint8Array(n);
-    classes = scratchClasses;
     const mapWords = Math.ceil(n / 16);
     need(off, 4 * mapWords, 'class map');
+    map = wordsAt(b, off, mapWords);
     farAtoms = 0;
     for (let w = 0; w < mapWords; w++) {
-      const word = dv.getUint32(off + 4 * w, true);
-      for (let j = 0; j < 16; j++) {
-        const i = 16 * w + j;
-        const c = (word >>> (2 * j)) & 3;
-        if (i >= n) {
-          if (c !== 0) throw new CodecError('invalid', base + off + 4 * w, 'class map: unused bits are not 0');
-          continue;
+      const word = map[w]!;
+      if (w === 0 || w === mapWords - 1 || (word & (word >>> 1) & 0x55555555) !== 0) {
+        // atoms 0 and 1, the unused bits of the last word, class 3: atom by atom
+        for (let j = 0; j < 16; j++) {
+          const i = 16 * w + j;
+          const c = (word >>> (2 * j)) & 3;
+          if (i >= n) {
+            if (c !== 0) throw new CodecError('invalid', base + off + 4 * w, 'class map: unused bits are not 0');
+            continue;
+          }
+          if (c === 3 || c > i) throw new CodecError('invalid', base + off + 4 * w, `class map: atom ${i} has class ${c}`);
+          if (c === 0) farAtoms++;
         }
-        if (c === 3 || c > i) throw new CodecError('invalid', base + off + 4 * w, `class map: atom ${i} has class ${c}`);
-        classes[i] = c;
-        if (c === 0) farAtoms++;
+      } else {
+        // class 0 = both bits clear: 16 minus the pairs with a bit set
+        let t = (word | (word >>> 1)) & 0x55555555;
+        t = (t & 0x33333333) + ((t >>> 2) & 0x33333333);
+        t = (t + (t >>> 4)) & 0x0f0f0f0f;
+        farAtoms += 16 - ((Math.imul(t, 0x01010101) >>> 24));
       }
     }
     off += 4 * mapWords;
@@ -232,7 +238,7 @@ export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref:
   const positions = o.out ?? new Uint16Array(3 * n);
   if (hybrid) reconstructHybridStreams(streamA, counts[0]!, streamB, 3 * n - counts[0]!, ref!, near, n, positions, base);
   else if (p === Predictor.temporal) reconstructTemporalStream(streamA, ref!, n, positions, base);
-  else reconstructSpatialStreams(streamA, streamB, classes!, n, positions, base);
+  else reconstructSpatialStreams(streamA, streamB, map!, n, positions, base);
   return { positions, predictor: PREDICTOR_NAMES[p]! };
 }
 
@@ -245,14 +251,29 @@ function reconstructTemporalStream(A: BitStream, ref: Uint16Array, n: number, ou
   if (bad & ~0xffff) throw outside(at);
 }
 
-/** Spatial (key frames): classes from the map; class 0 from atom i - 1 (stream A), class c from atom i - c (stream B). */
-function reconstructSpatialStreams(A: BitStream, B: BitStream, classes: Uint8Array, n: number, out: Uint16Array, at: number): void {
+/** Spatial (key frames): classes from the map (2 bits per atom, checked by the caller); class 0 from atom i - 1 (stream A), class c from atom i - c (stream B). */
+function reconstructSpatialStreams(A: BitStream, B: BitStream, map: Uint32Array, n: number, out: Uint16Array, at: number): void {
   let bad = 0;
+  let word = 0;
   const bufA = A.buf;
   const bufB = B.buf;
   let ia = 0, la = 0, ib = 0, lb = 0;
-  for (let i = 0, k = 0; i < n; i++, k += 3) {
-    const c = classes[i]!;
+  if (n === 0) return;
+  // atom 0 (class 0: checked) predicts 0
+  la = A.refill(3);
+  if (la < 3) throw new CodecError('invalid', at, 'spatial: stream A ends before the classes do');
+  for (let a = 0; a < 3; a++) {
+    const r = bufA[a]!;
+    const v = (r >>> 1) ^ -(r & 1);
+    bad |= v;
+    out[a] = v;
+  }
+  ia = 3;
+  word = map[0]! >>> 2;
+  for (let i = 1, k = 3; i < n; i++, k += 3) {
+    if ((i & 15) === 0) word = map[i >>> 4]!;
+    const c = word & 3;
+    word >>>= 2;
     let r0: number, r1: number, r2: number, q: number;
     if (c === 0) {
       if (ia + 3 > la) {
@@ -285,9 +306,9 @@ function reconstructSpatialStreams(A: BitStream, B: BitStream, classes: Uint8Arr
       ib += 3;
       q = k - 3 * c;
     }
-    const v0 = (q < 0 ? 0 : out[q]!) + r0;
-    const v1 = (q < 0 ? 0 : out[q + 1]!) + r1;
-    const v2 = (q < 0 ? 0 : out[q + 2]!) + r2;
+    const v0 = out[q]! + r0;
+    const v1 = out[q + 1]! + r1;
+    const v2 = out[q + 2]! + r2;
     bad |= v0 | v1 | v2;
     out[k] = v0;
     out[k + 1] = v1;
