@@ -122,8 +122,10 @@ export class BitStream {
    * The whole stream as temporal residuals: out[k] = ref[k] + unzigzag(value k) for its `left`
    * values (k from 0). Each block goes through the fused unpacker of its width (TEMPORAL) with
    * the low parts only, then its exceptions overwrite their values (the low part re-read from
-   * the stream). A value computed from a low part alone may leave 0..65535 where the full value
-   * does not: a block whose fused pass flags that is decoded again exactly through buf.
+   * the stream). A low part has the sign bit of its zigzag value and at most its magnitude, so
+   * for a valid frame ref + low part lies between ref and the true coordinate, inside 0..65535;
+   * a block whose fused pass still leaves the range (a corrupt stream) is decoded again exactly
+   * through buf before the range error is reported.
    * Returns the OR of every result (the caller checks the u16 range).
    */
   temporal(ref: Uint16Array, out: Uint16Array): number {
