@@ -10,7 +10,8 @@
  *                      format/codec `o`, ask for frames one at a time with `next` (the next request
  *                      leaves once the previous frame's binary message is in), record per frame the
  *                      binary message's size, the chain in its header and request→receipt ms;
- *                      stops after `frames`, or after `minFrames` once `capMs` has passed.
+ *                      stops after `frames`, or after `minFrames` once `capMs` has passed; with
+ *                      `keep` the frame messages stay in `kept` (worker decode benchmark)
  */
 export const TRAJECTORY_PAGE_SCRIPT = String.raw`
 (function () {
@@ -25,7 +26,7 @@ export const TRAJECTORY_PAGE_SCRIPT = String.raw`
     api.longTasks.forEach(function (x) { if (x.start >= t && x.duration > m) m = x.duration; });
     return m;
   };
-  var CODECS = { 1: 'quantize-u16', 2: 'delta', 3: 'zigzag-varint', 4: 'snappy' };
+  var CODECS = { 1: 'quantize-u16', 2: 'delta', 3: 'zigzag-varint', 4: 'snappy', 5: 'predict', 6: 'bitpack' };
   function chainOf(buf) {
     var b = new Uint8Array(buf);
     if (b.byteLength < 44) return '?';
@@ -36,7 +37,9 @@ export const TRAJECTORY_PAGE_SCRIPT = String.raw`
     for (var i = 0; i < k && i < 7; i++) out.push(CODECS[b[37 + i]] || String(b[37 + i]));
     return out.join(' > ');
   }
+  api.kept = [];
   api.probe = function (o) {
+    if (o.keep) api.kept = [];
     return new Promise(function (resolve, reject) {
       var ws = new WebSocket(o.url);
       ws.binaryType = 'arraybuffer';
@@ -64,7 +67,10 @@ export const TRAJECTORY_PAGE_SCRIPT = String.raw`
       ws.onerror = function () { finish('socket error'); };
       ws.onclose = function (e) { if (state !== 'done') { state = 'done'; finish(res.bytes.length >= o.frames ? null : 'socket closed: ' + e.code + ' ' + e.reason); } };
       ws.onopen = function () {
-        ws.send(JSON.stringify({ op: 'open', trajectory: o.trajectory, format: o.format, codec: { delta: o.delta, snappy: o.snappy, keyInterval: o.keyInterval }, loop: true }));
+        var codec = { delta: o.delta, snappy: o.snappy, keyInterval: o.keyInterval };
+        if (o.pack) codec.pack = o.pack;
+        if (o.errorBound) codec.errorBound = o.errorBound;
+        ws.send(JSON.stringify({ op: 'open', trajectory: o.trajectory, format: o.format, codec: codec, loop: !o.keep }));
       };
       ws.onmessage = function (e) {
         alive();
@@ -89,6 +95,7 @@ export const TRAJECTORY_PAGE_SCRIPT = String.raw`
         res.headerBytes.push(pendingHeader);
         pendingHeader = 0;
         res.chains.push(chainOf(e.data));
+        if (o.keep) api.kept.push(e.data);
         ask();
       };
     });
@@ -111,6 +118,12 @@ export interface ProbeOptions {
   capMs: number;
   /** Gives up when nothing arrives for this long. */
   idleMs: number;
+  /** Format 2 integer stage (server default varint). */
+  pack?: 'varint' | 'bitpack';
+  /** Format 2 error bound, Å. */
+  errorBound?: number;
+  /** Keep the binary frame messages in `__vzTrajBench.kept` (in order; no looping). */
+  keep?: boolean;
 }
 
 export interface ProbeResult {
@@ -132,6 +145,8 @@ declare global {
       longTaskError?: string;
       longestSince(t: number): number;
       probe(o: ProbeOptions): Promise<ProbeResult>;
+      /** The frame messages of the last probe with `keep`. */
+      kept: ArrayBuffer[];
     };
   }
 }

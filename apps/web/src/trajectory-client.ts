@@ -5,6 +5,7 @@
 import { trajectorySocketUrl } from './api.ts';
 import type {
   AtomsReply,
+  DecodeBenchReply,
   FrameReply,
   OpenedReply,
   TrajectoryCodecOptions,
@@ -35,6 +36,8 @@ export class TrajectoryClient {
   private readonly worker: Worker;
   private session = 0;
   private open_ = false;
+  private benchId = 0;
+  private readonly benches = new Map<number, (r: DecodeBenchReply) => void>();
 
   constructor(private readonly listener: TrajectoryListener) {
     this.worker = new Worker(new URL('./trajectory-worker.ts', import.meta.url), { type: 'module', name: 'vizstream-trajectory' });
@@ -96,6 +99,15 @@ export class TrajectoryClient {
     this.send({ type: 'close', session: this.session });
   }
 
+  /** Benchmarks: decode `messages` in the trajectory worker `passes` times (DecodeBenchRequest). */
+  decodeBench(messages: ArrayBuffer[], passes: number, reuse: boolean): Promise<DecodeBenchReply> {
+    const id = ++this.benchId;
+    return new Promise((resolve) => {
+      this.benches.set(id, resolve);
+      this.send({ type: 'decode-bench', session: this.session, id, messages, passes, reuse });
+    });
+  }
+
   dispose(): void {
     this.close();
     this.worker.terminate();
@@ -106,6 +118,12 @@ export class TrajectoryClient {
   }
 
   private onReply(msg: TrajectoryWorkerReply): void {
+    if (msg.type === 'decode-bench') {
+      const done = this.benches.get(msg.id);
+      this.benches.delete(msg.id);
+      done?.(msg);
+      return;
+    }
     if (msg.session !== this.session) return;
     switch (msg.type) {
       case 'opened':

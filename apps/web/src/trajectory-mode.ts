@@ -44,17 +44,19 @@ export interface OpenTrajectoryOptions {
 export class TrajectoryMode {
   readonly player: TrajectoryPlayer;
   readonly controls: TrajectoryControls;
+  /** The worker client (benchmarks reach the worker's decoder through it). */
+  readonly client: TrajectoryClient;
   private readonly url = new TrajectoryUrlSync();
   private lastReadout = 0;
 
   constructor(private readonly d: TrajectoryModeDeps) {
-    const client = new TrajectoryClient({
+    const client = (this.client = new TrajectoryClient({
       opened: (r) => this.player.onOpened(r),
       atoms: (r) => this.player.onAtoms(r),
       frame: (r) => this.player.onFrame(r),
       error: (m) => this.player.onError(m),
       closed: (reason) => this.player.onClosed(reason),
-    });
+    }));
     this.player = new TrajectoryPlayer(d.host, d.loop, client, {
       changed: (v) => this.changed(v),
       installed: () => {

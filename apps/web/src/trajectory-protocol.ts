@@ -81,7 +81,22 @@ export interface CloseRequest {
   session: number;
 }
 
-export type TrajectoryWorkerRequest = OpenRequest | FrameRequest | StreamRequest | StopStreamRequest | UploadedRequest | RateRequest | CloseRequest;
+/**
+ * Benchmarks: decode these frame messages (format 2, in order, as a session would receive them)
+ * `passes` times with the worker's own @vizstream/codec FrameDecoder and report the time. The
+ * messages are copied, never transferred back; `session` is only echoed.
+ */
+export interface DecodeBenchRequest {
+  type: 'decode-bench';
+  session: number;
+  id: number;
+  messages: ArrayBuffer[];
+  passes: number;
+  /** FrameDecoder({ reuse }) (the player's worker decodes with reuse: true) */
+  reuse: boolean;
+}
+
+export type TrajectoryWorkerRequest = OpenRequest | FrameRequest | StreamRequest | StopStreamRequest | UploadedRequest | RateRequest | CloseRequest | DecodeBenchRequest;
 
 /** The server's `opened` answer. */
 export interface OpenedReply {
@@ -158,4 +173,16 @@ export interface ClosedReply {
   reason: string;
 }
 
-export type TrajectoryWorkerReply = OpenedReply | AtomsReply | FrameReply | TrajectoryErrorReply | ClosedReply;
+/** Answer to a DecodeBenchRequest: ms per pass over all messages, decoded output bytes per pass. */
+export interface DecodeBenchReply {
+  type: 'decode-bench';
+  session: number;
+  id: number;
+  passMs: number[];
+  outBytesPerPass: number;
+  frames: number;
+  chains: string[];
+  error: string | null;
+}
+
+export type TrajectoryWorkerReply = OpenedReply | AtomsReply | FrameReply | TrajectoryErrorReply | ClosedReply | DecodeBenchReply;

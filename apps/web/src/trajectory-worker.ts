@@ -18,6 +18,7 @@
  */
 import { CodecError, FrameDecoder, MessageKind, decodeAtomTable, ensureSnappy, peekHeader } from '@vizstream/codec';
 import type {
+  DecodeBenchRequest,
   FrameRequest,
   OpenRequest,
   StreamRequest,
@@ -179,8 +180,9 @@ async function decodeFrameMessage(s: Session, data: ArrayBuffer, entry: Session[
     chain = ['thesis'];
   }
   const view = f.positions.buffer === data;
-  // A delta-coded session decodes the next frame against this one: hand over a copy.
-  const positions = s.open.codec.delta && f.format === 2 ? f.positions.slice() : f.positions;
+  // A delta-coded session decodes the next frame against this one, and chain [1,5,6] frames live
+  // in the decoder's two reused buffers: hand over a copy.
+  const positions = f.format === 2 && (s.open.codec.delta || f.chain.includes('bitpack')) ? f.positions.slice() : f.positions;
   post(
     {
       type: 'frame',
@@ -216,7 +218,8 @@ function open(req: OpenRequest): void {
     id: req.session,
     ws,
     open: req,
-    decoder: new FrameDecoder(),
+    // reuse: chain [1,5,6] frames decode into two alternating buffers; every frame is posted as a copy (below)
+    decoder: new FrameDecoder({ reuse: true }),
     expected: [],
     window: null,
     streamInFlight: 0,
@@ -342,9 +345,37 @@ function closeCurrent(reason: string): void {
   }
 }
 
+/** Benchmark: the worker's decoder over the given frames, `passes` times (see DecodeBenchRequest). */
+function decodeBench(req: DecodeBenchRequest): void {
+  const passMs: number[] = [];
+  let outBytes = 0;
+  const chains = new Set<string>();
+  try {
+    const passes = Math.max(1, Math.min(10_000, Math.floor(req.passes)));
+    for (let k = 0; k < passes; k++) {
+      const d = new FrameDecoder({ reuse: req.reuse });
+      let bytes = 0;
+      const t0 = performance.now();
+      for (const m of req.messages) {
+        const f = d.decode(m);
+        bytes += f.positions.byteLength;
+        if (k === 0 && f.format === 2) chains.add(f.chain.join(' > '));
+      }
+      passMs.push(performance.now() - t0);
+      outBytes = bytes;
+    }
+    post({ type: 'decode-bench', session: req.session, id: req.id, passMs, outBytesPerPass: outBytes, frames: req.messages.length, chains: [...chains], error: null });
+  } catch (e) {
+    post({ type: 'decode-bench', session: req.session, id: req.id, passMs, outBytesPerPass: outBytes, frames: req.messages.length, chains: [...chains], error: (e as Error).message });
+  }
+}
+
 self.onmessage = (ev: MessageEvent<TrajectoryWorkerRequest>) => {
   const req = ev.data;
   switch (req.type) {
+    case 'decode-bench':
+      decodeBench(req);
+      break;
     case 'open':
       open(req);
       break;

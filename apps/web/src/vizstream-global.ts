@@ -83,6 +83,12 @@ export interface VizstreamApi {
   setMode(mode: PlaybackMode, opts?: { window?: number }): void;
   /** The open trajectory: frame on screen, frame count, counters (received / decoded by the worker, drawn), bytes, mode, longest main-thread task... */
   trajectory(): TrajectoryStats;
+  /**
+   * Benchmarks: decode these format 2 frame messages (in stream order) `passes` times in the
+   * page's trajectory worker with its own FrameDecoder (copies are posted; `reuse` as the player
+   * decodes: true); resolves with the ms of each pass and the decoded bytes per pass.
+   */
+  decodeInWorker(messages: ArrayBuffer[], passes: number, opts?: { reuse?: boolean }): Promise<{ passMs: number[]; outBytesPerPass: number; frames: number; chains: string[] }>;
   /** Tests: the trajectory frame last uploaded to the GPU (positions dequantized as the shader does, Å; `step` the u16 step per axis) and the atom radii. */
   trajectoryFrame(): TrajectoryFrameReadback;
   /** The volume on screen (`/?volume=ID`): bricks, bytes, first-image ms, share at full resolution, mode… */
@@ -259,6 +265,13 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       player.setMode(mode, w);
     },
     trajectory: () => player.stats(),
+    async decodeInWorker(messages: ArrayBuffer[], passes: number, opts?: { reuse?: boolean }) {
+      if (!Array.isArray(messages) || !messages.every((m) => m instanceof ArrayBuffer)) throw new Error('decodeInWorker(messages): messages must be an array of ArrayBuffer');
+      if (!(Number.isInteger(passes) && passes >= 1)) throw new Error(`decodeInWorker(messages, passes): passes must be an integer >= 1, got ${String(passes)}`);
+      const r = await trajectories.client.decodeBench(messages, passes, opts?.reuse ?? true);
+      if (r.error !== null) throw new Error(`decodeInWorker: ${r.error}`);
+      return { passMs: r.passMs, outBytesPerPass: r.outBytesPerPass, frames: r.frames, chains: r.chains };
+    },
     trajectoryFrame() {
       const scene = host.scene;
       if (!player.active || !scene || player.view().frame < 0) throw new Error('trajectoryFrame(): no trajectory frame on screen');

@@ -8,6 +8,7 @@ import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { runMdChains } from '../md-chains.ts';
+import { measureWorkerDecode, type WorkerDecodeRow } from '../worker-decode.ts';
 import { figure } from '../stats.ts';
 import type { BenchSuite, Section } from '../suite.ts';
 
@@ -48,6 +49,14 @@ const suite: BenchSuite = {
     }
     const md = await runMdChains(ctx.repoRoot, ctx.log);
     for (const r of md?.rows ?? []) if (![r.bytesPerAtomPerFrame, r.maxErrorAngstrom].every(Number.isFinite) || r.bytesPerAtomPerFrame <= 0) ctx.fail(`codec ${r.data} ${r.chain}: non-finite figure`);
+    let worker: WorkerDecodeRow[] | string;
+    try {
+      worker = await measureWorkerDecode(ctx);
+    } catch (e) {
+      worker = `worker decode failed: ${(e as Error).message}`;
+      ctx.fail(worker);
+    }
+    const workerRows = typeof worker === 'string' ? [] : worker;
     const first = runs[0]!;
     const rows = first.rows.map((r) => {
       const all = runs.map((j) => j.rows.find((x) => x.chain === r.chain)!).filter(Boolean);
@@ -69,8 +78,13 @@ const suite: BenchSuite = {
         note: `MB/s of Float32 input (12 bytes/atom); decode includes dequantization to Float32. md.xtc itself: ${md.xtcBytesPerAtomPerFrame.toFixed(3)} bytes/atom/frame.`,
         columns: [{ key: 'data', label: 'data' }, { key: 'chain', label: 'chain' }, { key: 'bytesPerAtomPerFrame', label: 'B/atom/frame', digits: 3 }, { key: 'maxErrorAngstrom', label: 'max error Å', digits: 4 }, { key: 'encodeMBs', label: 'enc MB/s', digits: 1 }, { key: 'decodeMBs', label: 'dec MB/s', digits: 1 }],
         rows: md.rows.map((r) => ({ ...r })),
-      }] : [])],
-      targets: md ? mdTargets(md.rows) : [],
+      }] : []), {
+        id: 'codecs-worker', title: 'Decode in the browser: the page\'s trajectory worker (Chromium), real MD frames from the server at 0.02 Å',
+        note: typeof worker === 'string' ? `Not measured: ${worker}` : 'Frames encoded by `vizstream serve` (key frame every 10) and received over /ws/trajectory in the page, then decoded in stream order by the trajectory worker\'s own FrameDecoder (`window.vizstream.decodeInWorker`), pass after pass. out MB/s = decoded u16 positions (6 bytes/atom) per second, median (min–max) over samples of ≥ 40 ms. "reused" = FrameDecoder({ reuse: true }), as the player decodes (two alternating buffers); otherwise a fresh array per frame.',
+        columns: [{ key: 'data', label: 'data' }, { key: 'chain', label: 'chain' }, { key: 'buffers', label: 'output buffers' }, { key: 'bytesPerAtomPerFrame', label: 'B/atom/frame', digits: 3 }, { key: 'outMBs', label: 'out MB/s', digits: 0 }, { key: 'range', label: 'min–max' }, { key: 'passes', label: 'passes' }],
+        rows: workerRows.map((r) => ({ data: r.data, chain: r.chain, buffers: r.reuse ? 'reused' : 'fresh', bytesPerAtomPerFrame: r.bytesPerAtomPerFrame, outMBs: r.outMBs, range: `${r.outMBsMin.toFixed(0)}–${r.outMBsMax.toFixed(0)}`, passes: r.passes })),
+      }],
+      targets: [...(md ? mdTargets(md.rows) : []), ...workerTargets(workerRows)],
       plots: [
         { kind: 'bar', id: 'codec-bytes', title: 'Bytes per atom per frame format', yLabel: 'bytes / atom', groups: rows.map((r) => ({ label: r.chain, bars: [{ name: 'B/atom', value: r.bytesPerAtom }] })) },
         { kind: 'bar', id: 'codec-decode', title: 'Decode throughput (input-equivalent MB/s)', yLabel: 'MB/s', yLog: true, groups: rows.map((r) => ({ label: r.chain, bars: [{ name: 'decode', value: r.decodeMBs.median, min: r.decodeMBs.min, max: r.decodeMBs.max }, { name: 'encode', value: r.encodeMBs.median, min: r.encodeMBs.min, max: r.encodeMBs.max }] })) },
@@ -82,10 +96,15 @@ const suite: BenchSuite = {
           ...(md?.rows ?? []).map((r) => [`${r.data} 0.02 Å ${r.chain}`, r.bytesPerAtomPerFrame.toFixed(3), (12 / r.bytesPerAtomPerFrame).toFixed(2), r.decodeMBs.toFixed(0)]),
         ],
       },
-      data: { runs, md },
+      data: { runs, md, worker },
     };
   },
 };
+
+/** Issue #3: decoding format 2 in a worker at >= 1 GB/s of output, for a chain within 3 B/atom/frame (reported, not gated). */
+function workerTargets(rows: WorkerDecodeRow[]): { name: string; value: string; met: boolean | null }[] {
+  return rows.filter((r) => r.reuse && r.chain.includes('[1,5,6]')).map((r) => ({ name: `${r.data} ${r.chain} decoded in the page's trajectory worker >= 1000 MB/s of output`, value: `${r.outMBs.toFixed(0)} MB/s (${r.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame)`, met: r.outMBs >= 1000 && r.bytesPerAtomPerFrame <= 3 }));
+}
 
 /** Issue #3: at most 3 bytes per atom per frame at 0.02 Å with the [1,5,6] chain (reported, not gated). */
 function mdTargets(rows: { data: string; chain: string; bytesPerAtomPerFrame: number; maxErrorAngstrom: number }[]): { name: string; value: string; met: boolean | null }[] {
