@@ -62,6 +62,7 @@ const loop = new RenderLoop(
         statsOverlay.end();
       }
     },
+    ready: (): boolean => volumes.active || trajectories.player.readyToDraw(),
     drawn(info) {
       if (volumes.active) return;
       atomsDrawn = info.atomsDrawn;

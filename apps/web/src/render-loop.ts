@@ -17,6 +17,11 @@ export interface FrameHooks {
   draw(sync: boolean): FrameInfo | null;
   /** After each drawn frame. */
   drawn(info: FrameInfo): void;
+  /**
+   * Optional: false to put an unsynced, unspun frame off to a later animation frame (e.g. while
+   * the GPU still runs the previous draw); frames someone waits for are drawn regardless.
+   */
+  ready?(): boolean;
 }
 
 export class RenderLoop {
@@ -84,6 +89,10 @@ export class RenderLoop {
     this.raf = 0;
     const spinning = this.spinDps !== 0;
     if (!spinning && !this.dirty) return;
+    if (!spinning && this.waiters.length === 0 && this.hooks.ready && !this.hooks.ready()) {
+      this.schedule();
+      return;
+    }
     this.dirty = false;
     try {
       if (spinning) {

@@ -96,6 +96,13 @@ export class TrajectoryPlayer {
   private mode: PlaybackMode = 'every-frame';
   /** Wire speed: the worker's window is running. */
   private streaming = false;
+  /** Wire speed: stream frames received, waiting for the GPU to upload them (oldest first). */
+  private streamQueue: FrameReply[] = [];
+  private uploadTimer: ReturnType<typeof setTimeout> | null = null;
+  /** Wire speed: when the last trajectory draw was issued (0 once seen finished), how long it ran, when it was seen done. */
+  private drawIssuedAt = 0;
+  private lastDrawGpuMs = 0;
+  private drawDoneAt = 0;
   /** Wire speed: a frame was uploaded and not drawn yet. */
   private undrawn = false;
   private openWaiter: { resolve(): void; reject(e: Error): void } | null = null;
@@ -214,6 +221,10 @@ export class TrajectoryPlayer {
     this.queuedSeek = null;
     this.playing = false;
     this.streaming = false;
+    this.streamQueue = [];
+    if (this.uploadTimer !== null) clearTimeout(this.uploadTimer);
+    this.uploadTimer = null;
+    this.drawIssuedAt = 0;
     this.undrawn = false;
     this.monitor.stop();
     const err = new Error(`trajectory ${reason}`);
@@ -373,6 +384,7 @@ export class TrajectoryPlayer {
     } else if (this.streaming) {
       // The worker stops its window when a stream request fails.
       this.streaming = false;
+      this.pumpUploads(); // drops what waits
       this.pause();
     }
     this.events.error(message);
@@ -408,6 +420,7 @@ export class TrajectoryPlayer {
 
   /** Right after the draw call was issued: count the frame and ask for the next one. */
   afterDraw(): void {
+    if (this.streaming) this.drawIssuedAt = performance.now();
     if (this.undrawn) {
       this.undrawn = false;
       this.counters.drawnOnce(performance.now());
@@ -492,14 +505,64 @@ export class TrajectoryPlayer {
   }
 
   /**
-   * Wire speed: a frame the worker's window asked for. Uploaded at once (the renderer
-   * double-buffers positions) and acknowledged, so the window moves on without waiting for a
-   * draw; the render loop draws whichever frame is newest when it gets to it.
+   * Wire speed: a frame the worker's window asked for. It waits in `streamQueue` until the GPU
+   * has finished the last draw (the renderer's fence, polled without blocking), is then uploaded
+   * (a ring of position buffers: never one a pending draw reads) and acknowledged, so the window
+   * moves on; the render loop draws whichever frame is newest when the GPU is free again. Nothing
+   * on the main thread waits for the GPU: on a CPU rasterizer an upload behind a 1 M-sphere draw
+   * used to block for the whole draw.
    */
   private onStreamFrame(f: FrameReply): void {
+    if (!this.streaming || !this.installed) {
+      // stopped (pause, seek, mode): in flight, dropped
+      this.client.uploaded(f.index);
+      return;
+    }
+    this.streamQueue.push(f);
+    this.pumpUploads();
+  }
+
+  /** Uploads queued stream frames while the GPU is idle; polls again shortly while some wait. */
+  private pumpUploads(): void {
+    if (this.uploadTimer !== null) clearTimeout(this.uploadTimer);
+    this.uploadTimer = null;
+    while (this.streamQueue.length > 0) {
+      if (!this.streaming || !this.installed) {
+        for (const f of this.streamQueue.splice(0)) this.client.uploaded(f.index);
+        return;
+      }
+      if (!this.gpuFree()) break;
+      this.uploadStreamFrame(this.streamQueue.shift()!);
+    }
+    if (this.streamQueue.length > 0) this.uploadTimer = setTimeout(() => this.pumpUploads(), 2);
+  }
+
+  /** GPU idle (last draw finished); notes when a draw was first seen finished (its duration). */
+  private gpuFree(): boolean {
+    if (!this.host.gpuIdle) return false;
+    if (this.drawIssuedAt > 0) {
+      this.lastDrawGpuMs = performance.now() - this.drawIssuedAt;
+      this.drawIssuedAt = 0;
+      this.drawDoneAt = performance.now();
+    }
+    return true;
+  }
+
+  /**
+   * Render loop gate: in wire-speed playback a frame is drawn only once the GPU has finished the
+   * previous draw, and, while frames are arriving, no sooner than that draw's own duration after
+   * it finished, so uploads keep at least half of the GPU's time.
+   */
+  readyToDraw(): boolean {
+    if (!this.streaming) return true;
+    if (!this.gpuFree()) return false;
+    if (this.streamQueue.length > 0) return false; // uploads first (pumpUploads runs them)
+    return performance.now() - this.drawDoneAt >= this.lastDrawGpuMs;
+  }
+
+  private uploadStreamFrame(f: FrameReply): void {
     const t0 = performance.now();
     try {
-      if (!this.streaming || !this.installed) return; // stopped (pause, seek, mode): in flight, dropped
       try {
         this.host.updatePositions(f.positions, f.bboxMin, f.bboxMax);
       } catch (e) {
@@ -545,6 +608,7 @@ export class TrajectoryPlayer {
     if (!this.streaming) return;
     this.streaming = false;
     this.client.stopStream();
+    this.pumpUploads(); // not streaming: drops and acknowledges what waits
   }
 
   /** Wire speed: new rate or loop for the running window, continuing where it is (`from` -1). */

@@ -128,6 +128,11 @@ export class ViewerHost {
     this.viewer.updatePositions(positions, bboxMin, bboxMax);
   }
 
+  /** False while the last trajectory draw is still running on the GPU (non-blocking; true without a viewer). */
+  get gpuIdle(): boolean {
+    return this.viewer?.gpuIdle ?? true;
+  }
+
   /** True when the current renderer can play trajectories. */
   get canUpdatePositions(): boolean {
     return this.viewer?.canUpdatePositions ?? false;

@@ -47,6 +47,9 @@ export function isSoftwareRenderer(gl: WebGL2RenderingContext): boolean {
   return /swiftshader|llvmpipe|softpipe|software/i.test(name);
 }
 
+/** Trajectory position buffers at most (the drawn one included). */
+const RING = 3;
+
 export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer {
   readonly kind: RendererKind = 'impostor';
   readonly canvas: HTMLCanvasElement;
@@ -60,8 +63,15 @@ export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer
   private readonly maxPointSize: number;
   private lastPrimitive: 'quads' | 'points' | 'mixed' = 'quads';
   private readonly buffers: { position: WebGLBuffer; radius: WebGLBuffer; color: WebGLBuffer };
-  /** Trajectory frames: the position buffer not drawn from (created by the first updatePositions). */
-  private backPosition: WebGLBuffer | null = null;
+  /**
+   * Trajectory frames: position buffers other than the drawn one (`buffers.position`), each with
+   * the fence of the last draw that read it (null once known finished). Created by updatePositions,
+   * at most RING - 1 of them.
+   */
+  private backPositions: { buffer: WebGLBuffer; fence: WebGLSync | null }[] = [];
+  /** Fence of the drawn position buffer's last draw, and of the last draw of all. */
+  private frontFence: WebGLSync | null = null;
+  private lastDrawFence: WebGLSync | null = null;
   private readonly background: [number, number, number, number];
   private readonly sortFrontToBack: boolean;
   private scene: SceneData | null = null;
@@ -114,9 +124,8 @@ export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer
     validateScene(scene, WHO);
     const gl = this.gl;
     const n = scene.atomCount;
-    // Another scene: the trajectory back buffer (sized for the old one) goes.
-    if (this.backPosition !== null) gl.deleteBuffer(this.backPosition);
-    this.backPosition = null;
+    // Another scene: the trajectory back buffers (sized for the old one) go.
+    this.dropBackPositions();
     gl.bindBuffer(gl.ARRAY_BUFFER, this.buffers.position);
     gl.bufferData(gl.ARRAY_BUFFER, scene.positions.subarray(0, 3 * n), gl.STATIC_DRAW);
     gl.bindBuffer(gl.ARRAY_BUFFER, this.buffers.radius);
@@ -129,27 +138,54 @@ export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer
     this.maxRadius = maxAtomRadius(scene);
   }
 
+  /** True when `fence` is null or the GPU has passed it (non-blocking query). */
+  private passed(fence: WebGLSync | null): boolean {
+    if (fence === null) return true;
+    const gl = this.gl;
+    return gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED;
+  }
+
+  /**
+   * Trajectory flow control (non-blocking): true when the last draw has finished on the GPU, so
+   * an upload now neither waits behind it in the command stream nor writes a buffer it reads.
+   */
+  get gpuIdle(): boolean {
+    if (this.lastDrawFence !== null && this.passed(this.lastDrawFence)) {
+      this.lastDrawFence = null;
+    }
+    return this.lastDrawFence === null;
+  }
+
   /**
    * A new frame of the same atoms: uploads only positions and takes the new quantization box,
-   * which the vertex shader uses to dequantize. Double-buffered: the frame goes into the position
-   * buffer the last draw did not read (`bufferSubData`, same size), which then becomes the one
-   * drawn, so an upload never has to wait for a draw still reading its buffer. Culling switches
-   * to spheres around the quantization box (no per-atom pass).
+   * which the vertex shader uses to dequantize. Ring of up to RING position buffers: the frame
+   * goes into a buffer no pending draw reads (its fence signalled; `bufferSubData`, same size),
+   * which then becomes the one drawn, so an upload never writes a buffer a queued draw reads.
+   * Call it when `gpuIdle` to never wait behind a draw at all (the player's wire-speed mode).
+   * Culling switches to spheres around the quantization box (no per-atom pass).
    */
   updatePositions(positions: Uint16Array, bboxMin: [number, number, number], bboxMax: [number, number, number]): void {
     if (!this.scene) throw new Error(`${WHO}: updatePositions before setScene`);
     validatePositions(this.scene, positions, bboxMin, bboxMax, WHO);
     const gl = this.gl;
     const n = this.scene.atomCount;
-    let back = this.backPosition;
-    if (back === null) {
-      back = gl.createBuffer()!;
-      gl.bindBuffer(gl.ARRAY_BUFFER, back);
+    // a back buffer whose last draw has finished, else a new one while the ring has room, else the oldest
+    let i = this.backPositions.findIndex((b) => this.passed(b.fence));
+    if (i < 0 && this.backPositions.length < RING - 1) {
+      const buffer = gl.createBuffer()!;
+      gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
       gl.bufferData(gl.ARRAY_BUFFER, 6 * n, gl.DYNAMIC_DRAW);
+      this.backPositions.push({ buffer, fence: null });
+      i = this.backPositions.length - 1;
     }
+    if (i < 0) i = 0;
+    const slot = this.backPositions.splice(i, 1)[0]!;
+    const back = slot.buffer;
     gl.bindBuffer(gl.ARRAY_BUFFER, back);
     gl.bufferSubData(gl.ARRAY_BUFFER, 0, positions, 0, 3 * n);
-    this.backPosition = this.buffers.position;
+    // the buffer drawn until now joins the ring's tail with the fence of its last draw
+    this.backPositions.push({ buffer: this.buffers.position, fence: this.frontFence });
+    this.frontFence = null;
     this.buffers.position = back;
     for (const vao of [this.vaoQuads, this.vaoPoints]) {
       gl.bindVertexArray(vao);
@@ -244,7 +280,27 @@ export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer
     this.frame.begin(this.canvas.width, this.canvas.height, opts.sync ?? false);
     const result = this.drawSpheres(view);
     this.frame.end(view);
+    if (this.backPositions.length > 0 || this.frontFence !== null || this.lastDrawFence !== null) {
+      // trajectory playing: fence this draw (the drawn buffer's and the last draw's)
+      const gl = this.gl;
+      // one fence per draw, shared by the drawn buffer and "last draw"; never deleted explicitly
+      // (a fence may sit in several places), the garbage collector releases it
+      const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+      if (fence !== null) {
+        this.frontFence = fence;
+        this.lastDrawFence = fence;
+        gl.flush();
+      }
+    }
     return result;
+  }
+
+  private dropBackPositions(): void {
+    const gl = this.gl;
+    for (const b of this.backPositions) gl.deleteBuffer(b.buffer);
+    this.backPositions = [];
+    this.frontFence = null;
+    this.lastDrawFence = null;
   }
 
   private drawSpheres(view: ViewState): DrawResult {
@@ -302,9 +358,8 @@ export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer
     this.programs.dispose();
     gl.deleteVertexArray(this.vaoQuads);
     gl.deleteVertexArray(this.vaoPoints);
+    this.dropBackPositions();
     for (const buf of Object.values(this.buffers)) gl.deleteBuffer(buf);
-    if (this.backPosition !== null) gl.deleteBuffer(this.backPosition);
-    this.backPosition = null;
     this.scene = null;
     this.bounds = null;
   }

@@ -96,6 +96,12 @@ export interface SceneRenderer {
    */
   updatePositions?(positions: Uint16Array, bboxMin: [number, number, number], bboxMax: [number, number, number]): void;
   draw(view: ViewState, opts?: DrawOptions): DrawResult;
+  /**
+   * Optional (impostor): false while the last draw of a playing trajectory is still running on
+   * the GPU (its fence not signalled; a non-blocking query). Uploading or drawing then would queue
+   * behind it, and on a CPU rasterizer block the calling thread for the length of that draw.
+   */
+  readonly gpuIdle?: boolean;
   /** Optional (impostor, grid): lighting mode and parameters (lighting/lighting-settings.ts); throws LightingError on a bad value. */
   setLighting?(change: Partial<LightingSettings>): void;
   /** Settings as set, and the mode actually drawn (phong when float render targets are missing). */

@@ -139,6 +139,11 @@ export class Viewer extends EventTarget {
     this.camera.setSceneBounds(min, max);
   }
 
+  /** False while the renderer's last trajectory draw is still running on the GPU (SceneRenderer.gpuIdle; true when it cannot tell). */
+  get gpuIdle(): boolean {
+    return this.renderer.gpuIdle ?? true;
+  }
+
   /** True when the current renderer can play trajectories (has `updatePositions`). */
   get canUpdatePositions(): boolean {
     return typeof this.renderer.updatePositions === 'function';
