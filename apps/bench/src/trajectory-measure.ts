@@ -93,7 +93,11 @@ export async function probe(p: TrajectoryPage, o: ProbeOptions): Promise<ProbeRe
   return within(o.capMs + (o.minFrames + 2) * o.idleMs, `probe of ${o.trajectory}`, p.page.evaluate((opts) => window.__vzTrajBench.probe(opts), o));
 }
 
-export interface PlaybackOptions { trajectory: string; format: 1 | 2; delta: boolean; snappy: boolean; warmMs: number; minMs: number; minFrames: number; capMs: number }
+export interface PlaybackOptions {
+  trajectory: string; format: 1 | 2; delta: boolean; snappy: boolean; warmMs: number; minMs: number; minFrames: number; capMs: number;
+  /** Bound on openTrajectory (frame 0 drawn) in the page; the size's open budget. */
+  openCapMs: number;
+}
 
 export interface PlaybackResult {
   fps: number;
@@ -107,49 +111,90 @@ export interface PlaybackResult {
   framesSkipped: number;
   distinctFrames: number;
   longestTaskMs: number;
+  /** ms from openTrajectory to frame 0 drawn */
+  openMs: number;
 }
 
-/** Every-frame playback (no rate limit, no skipping), frames counted by the player's receive counter. */
+/**
+ * Every-frame playback (no rate limit, no skipping), frames counted by the player's receive counter.
+ * Bounded on both sides: the page gives up on the open after `openCapMs` and on warm-up and
+ * measurement after `capMs` each (rejecting with what it waited for), and always pauses; when
+ * the Node-side bound fires first, the page is paused from here before the error propagates, so
+ * a late page-side loop never runs into the next measurement.
+ */
 export async function everyFrame(p: TrajectoryPage, o: PlaybackOptions): Promise<PlaybackResult> {
-  return within(o.capMs + o.warmMs + 90_000, `playback of ${o.trajectory}`, p.page.evaluate(async (opts) => {
-    const v = window.vizstream;
-    await v.openTrajectory({ trajectory: opts.trajectory, format: opts.format, delta: opts.delta, snappy: opts.snappy });
-    v.setLoop(true);
-    v.setPlaybackRate(0, false);
-    v.play();
-    try {
-      // Warm-up: at least warmMs and two frames played, so the window holds playback, not the open.
-      const w0 = v.trajectoryStats().framesReceived;
-      const tw = performance.now();
-      while ((performance.now() - tw < opts.warmMs || v.trajectoryStats().framesReceived - w0 < 2) && performance.now() - tw < opts.capMs) {
-        await new Promise((r) => setTimeout(r, 25));
+  const bound = o.openCapMs + 2 * o.capMs + o.warmMs + 30_000;
+  try {
+    return await within(bound, `playback of ${o.trajectory}`, p.page.evaluate(async (opts) => {
+      const v = window.vizstream;
+      const tOpen = performance.now();
+      let timer = 0;
+      try {
+        await Promise.race([
+          v.openTrajectory({ trajectory: opts.trajectory, format: opts.format, delta: opts.delta, snappy: opts.snappy }),
+          new Promise((_, fail) => { timer = window.setTimeout(() => fail(new Error(`openTrajectory: frame 0 not drawn within ${Math.round(opts.openCapMs / 1000)} s`)), opts.openCapMs); }),
+        ]);
+      } finally {
+        window.clearTimeout(timer);
       }
-      const s0 = v.trajectoryStats();
-      const t0 = performance.now();
-      const seen = new Set<number>();
-      let s1 = s0;
-      for (;;) {
-        await new Promise((r) => setTimeout(r, 50));
-        s1 = v.trajectoryStats();
-        seen.add(s1.frame);
-        const el = performance.now() - t0;
-        if ((el >= opts.minMs && s1.framesReceived - s0.framesReceived >= opts.minFrames) || el >= opts.capMs) break;
+      const openMs = performance.now() - tOpen;
+      v.setLoop(true);
+      v.setPlaybackRate(0, false);
+      v.play();
+      try {
+        // Warm-up: at least warmMs and two frames played, so the window holds playback, not the open.
+        const w0 = v.trajectoryStats().framesReceived;
+        const tw = performance.now();
+        while ((performance.now() - tw < opts.warmMs || v.trajectoryStats().framesReceived - w0 < 2) && performance.now() - tw < opts.capMs) {
+          await new Promise((r) => setTimeout(r, 25));
+        }
+        const s0 = v.trajectoryStats();
+        const t0 = performance.now();
+        const seen = new Set<number>();
+        let s1 = s0;
+        for (;;) {
+          await new Promise((r) => setTimeout(r, 50));
+          s1 = v.trajectoryStats();
+          seen.add(s1.frame);
+          const el = performance.now() - t0;
+          if ((el >= opts.minMs && s1.framesReceived - s0.framesReceived >= opts.minFrames) || el >= opts.capMs) break;
+        }
+        const ms = performance.now() - t0;
+        const frames = s1.framesReceived - s0.framesReceived;
+        return {
+          fps: (frames * 1000) / ms, frames, ms, msPerFrame: s1.msPerFrame, bytesPerFrame: s1.bytesPerFrame, decodeMs: s1.decodeMs,
+          chain: s1.chain, framesSkipped: s1.framesSkipped - s0.framesSkipped, distinctFrames: seen.size, longestTaskMs: window.__vzTrajBench.longestSince(t0), openMs,
+        };
+      } finally {
+        v.pause();
       }
-      const ms = performance.now() - t0;
-      const frames = s1.framesReceived - s0.framesReceived;
-      return {
-        fps: (frames * 1000) / ms, frames, ms, msPerFrame: s1.msPerFrame, bytesPerFrame: s1.bytesPerFrame, decodeMs: s1.decodeMs,
-        chain: s1.chain, framesSkipped: s1.framesSkipped - s0.framesSkipped, distinctFrames: seen.size, longestTaskMs: window.__vzTrajBench.longestSince(t0),
-      };
-    } finally {
-      v.pause();
-    }
-  }, o));
+    }, o));
+  } catch (e) {
+    await stopPlayback(p);
+    throw e;
+  }
+}
+
+/** Pauses the page's player (bounded; a page too busy to answer is left as it is). */
+export async function stopPlayback(p: TrajectoryPage): Promise<void> {
+  try {
+    await within(30_000, 'pause after a bounded wait', p.page.evaluate(async () => {
+      try {
+        window.vizstream.pause();
+        await window.vizstream.setMode('every-frame');
+      } catch {
+        /* no trajectory open */
+      }
+    }));
+  } catch {
+    /* reported by the caller's error */
+  }
 }
 
 /** Share of the canvas covered by the molecule (after a synced frame). */
 export async function coveredShare(p: TrajectoryPage, width: number, height: number): Promise<number> {
-  await p.page.evaluate(() => window.vizstream.frame());
+  // one synced frame: at ~1 M atoms on a CPU rasterizer that is seconds, never minutes
+  await within(120_000, 'a synced frame before the coverage screenshot', p.page.evaluate(() => window.vizstream.frame()));
   return coverage((await viewImage(p.page, width, height)).image).share;
 }
 
@@ -183,6 +228,15 @@ export async function hasWireSpeed(p: TrajectoryPage): Promise<boolean> {
 
 /** Wire speed: frames received, decoded and uploaded as fast as they come, over ≥ minMs. */
 export async function wireSpeed(p: TrajectoryPage, o: { warmMs: number; minMs: number; capMs: number }): Promise<WireSpeedResult> {
+  try {
+    return await wireSpeedIn(p, o);
+  } catch (e) {
+    await stopPlayback(p);
+    throw e;
+  }
+}
+
+function wireSpeedIn(p: TrajectoryPage, o: { warmMs: number; minMs: number; capMs: number }): Promise<WireSpeedResult> {
   return within(o.capMs + o.warmMs + 60_000, 'wire-speed playback', p.page.evaluate(async (opts) => {
     const v = window.vizstream as unknown as WireSpeedApi;
     await v.setMode('wire-speed');

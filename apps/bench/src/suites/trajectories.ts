@@ -17,7 +17,7 @@
 import { existsSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { startServer, type Running } from '../../../../e2e/server-process.ts';
-import { guardedContext } from '../browser.ts';
+import { guardedContext, within } from '../browser.ts';
 import type { BenchContext, BenchSuite, Section } from '../suite.ts';
 import { ensureLadderSize, ladderSizes, ladderSource, trajectoryCache, WIRE_SPEED_KEY, type LadderSize } from '../trajectory-ladder.ts';
 import { coveredShare, everyFrame, hasWireSpeed, httpCheck, NETWORKS, openTrajectoryPage, probe, setNetwork, wireSpeed, wsUrl, type TrajectoryPage } from '../trajectory-measure.ts';
@@ -97,11 +97,11 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
       for (const [k, c] of [['f1', 'f1'], ['f2raw', 'f2raw'], ['f2best', res.best]] as const) {
         const cfg = CONFIGS[c];
         try {
-          const r = await everyFrame(p, { trajectory: entry.id, format: cfg.format, delta: cfg.delta, snappy: cfg.snappy, ...b.play });
+          const r = await everyFrame(p, { trajectory: entry.id, format: cfg.format, delta: cfg.delta, snappy: cfg.snappy, ...b.play, openCapMs });
           if (!Number.isFinite(r.fps) || r.frames === 0) ctx.fail(`${tag} playback ${c}: no frames drawn`);
           if (r.framesSkipped !== 0) ctx.fail(`${tag} playback ${c}: ${r.framesSkipped} frames skipped in every-frame mode`);
           res.playback[k] = r;
-          ctx.log(`${tag} playback ${c}: ${r.fps.toFixed(1)} fps over ${r.frames} frames (${r.msPerFrame.toFixed(1)} ms request→draw, longest task ${r.longestTaskMs.toFixed(0)} ms)`);
+          ctx.log(`${tag} playback ${c}: ${r.fps.toFixed(1)} fps over ${r.frames} frames (${r.msPerFrame.toFixed(1)} ms request→draw, longest task ${r.longestTaskMs.toFixed(0)} ms; open ${(r.openMs / 1000).toFixed(1)} s)`);
         } catch (e) {
           res.playback[k] = { error: (e as Error).message };
           ctx.fail(`${tag} playback ${c}: ${(e as Error).message}`);
@@ -109,7 +109,7 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
       }
       res.coverage = await coveredShare(p, ctx.config.width, ctx.config.height);
       if (res.coverage < 0.002) ctx.fail(`${tag}: blank canvas after playback (${(res.coverage * 100).toFixed(2)} % covered)`);
-      const last = await p.page.evaluate(() => window.vizstream.lastError());
+      const last = await within(30_000, `${tag}: lastError()`, p.page.evaluate(() => window.vizstream.lastError()));
       if (last !== null) ctx.fail(`${tag}: page error: ${last}`);
       if (p.errors.length) ctx.fail(`${tag}: uncaught page errors: ${p.errors.join('; ')}`);
     } finally {
