@@ -9,7 +9,9 @@
  * decoder actually produces (u16 positions for vizstream chains: 6 bytes/atom; Float32 for the
  * baselines). Baselines: snappyjs alone and fflate (deflate) alone on the Float32 frames, and an
  * MMTF-style chain (fixed-point ×1000 Int32, delta along the atoms, recursive-index packing to
- * Int16, big-endian bytes: MMTF codec 10). This is a benchmark, never a unit test.
+ * Int16, big-endian bytes: MMTF codec 10). "reused output" rows decode with FrameDecoder({ reuse:
+ * true }) (two alternating output buffers, as the page's trajectory worker does) instead of a
+ * fresh array per frame. This is a benchmark, never a unit test.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -80,11 +82,11 @@ const asBytes = (f: Float32Array) => new Uint8Array(f.buffer, f.byteOffset, f.by
 const radii = new Float32Array(atomCount).fill(1.7);
 const colors = new Uint8Array(3 * atomCount).fill(200);
 
-function frame2(name: string, o: ConstructorParameters<typeof FrameEncoder>[0]): Chain {
+function frame2(name: string, o: ConstructorParameters<typeof FrameEncoder>[0], reuse = false): Chain {
   return {
     name,
     encode: () => { const e = new FrameEncoder(o); return frames.map((f, i) => e.encode(f, i)); },
-    decode: (ms) => { const d = new FrameDecoder(); let s = 0; for (const m of ms) s += (d.decode(m) as { positions: Uint16Array }).positions.byteLength; return s; },
+    decode: (ms) => { const d = new FrameDecoder({ reuse }); let s = 0; for (const m of ms) s += (d.decode(m) as { positions: Uint16Array }).positions.byteLength; return s; },
   };
 }
 
@@ -100,6 +102,8 @@ const chains: Chain[] = [
   frame2('f2 predict+bitpack+snappy [1,5,6,4] N=10', { ...traj, keyInterval: 10, pack: 'bitpack', snappy: true }),
   frame2('f2 delta+varint e=0.02Å (f32-safe) N=10', { ...traj, keyInterval: 10, errorBound: float32ErrorBound(0.02, lo, hi) }),
   frame2('f2 predict+bitpack e=0.02Å (f32-safe) N=10', { ...traj, keyInterval: 10, errorBound: float32ErrorBound(0.02, lo, hi), pack: 'bitpack' }),
+  // FrameDecoder({ reuse: true }): the two output buffers the trajectory worker decodes into (no allocation per frame)
+  frame2('f2 predict+bitpack e=0.02Å (f32-safe) N=10, reused output', { ...traj, keyInterval: 10, errorBound: float32ErrorBound(0.02, lo, hi), pack: 'bitpack' }, true),
   {
     name: 'f1 thesis (spheres, r+rgb each frame)',
     encode: () => frames.map((f) => encodeFrame1({ positions: f, radii, colors })),
