@@ -142,7 +142,9 @@ export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer
   private passed(fence: WebGLSync | null): boolean {
     if (fence === null) return true;
     const gl = this.gl;
-    return gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED;
+    const status = gl.getSyncParameter(fence, gl.SYNC_STATUS) as number | null;
+    // null: context lost (nothing is pending any more)
+    return status === null || status === gl.SIGNALED;
   }
 
   /**
