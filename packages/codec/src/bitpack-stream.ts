@@ -75,6 +75,10 @@ export class BitStream {
   private words = new Uint32Array(2);
   private p = 0;
   private L = BITPACK_MIN_LOG2_BLOCK;
+  /** words in the stream (not the padding), values in all, message offset of word 0 (errors) */
+  private nw = 0;
+  private count = 0;
+  private base = 0;
   /** values not unpacked yet */
   left = 0;
   /** zigzag residuals buf[pos..len); room for a carried remainder plus the largest block */
@@ -82,9 +86,15 @@ export class BitStream {
   len = 0;
   pos = 0;
 
-  /** `words` must have passed bitpackCheck(words, count, L). */
-  reset(words: Uint32Array, count: number, L: number): void {
+  /**
+   * `words` must have passed bitpackCheck(words, count, L), except for `temporal()`, which makes
+   * the same checks itself as it goes (`base`: message offset of words[0], for its errors).
+   */
+  reset(words: Uint32Array, count: number, L: number, base = 0): void {
     const nw = words.length;
+    this.nw = nw;
+    this.count = count;
+    this.base = base;
     if (this.words.length < nw + 2) this.words = new Uint32Array(nw + 2 + (nw >>> 3));
     this.words.set(words);
     this.words[nw] = 0;
@@ -131,17 +141,35 @@ export class BitStream {
   temporal(ref: Uint16Array, out: Uint16Array): number {
     const words = this.words;
     const L = this.L;
+    if (!(L >= BITPACK_MIN_LOG2_BLOCK && L <= BITPACK_MAX_LOG2_BLOCK)) throw new CodecError('invalid', this.base, `bitpack: block size 2^${L} is outside 2^5..2^8`);
+    const B = 1 << L;
+    const limit = this.nw * 32;
     let p = this.p;
     let k = 0;
     let bad = 0;
     while (this.left > 0) {
-      const len = Math.min(1 << L, this.left);
+      const len = Math.min(B, this.left);
       let w = p >>> 5;
       let o = p & 31;
+      // the checks of bitpackCheck, block by block, before the block is read
+      const blk = (this.count - this.left) >>> L;
+      const at = this.base + 4 * w;
+      if (p + 11 + L > limit) throw new CodecError('truncated', at, `bitpack: stream ends in the header of block ${blk} (${this.count} values)`);
       const h = (words[w]! >>> o) | ((words[w + 1]! << 1) << (31 - o));
       const b = h & 31;
       const x = (h >>> 5) & 31;
       const e = (h >>> 10) & ((2 << L) - 1);
+      if (b + x > BITPACK_MAX_BITS) throw new CodecError('invalid', at, `bitpack: block ${blk} width ${b} + ${x} exceeds ${BITPACK_MAX_BITS} bits`);
+      if (e > len) throw new CodecError('invalid', at, `bitpack: block ${blk} has ${e} exceptions for ${len} values`);
+      if (e === 0 && x !== 0) throw new CodecError('invalid', at, `bitpack: block ${blk} has an exception width ${x} but no exceptions`);
+      if (p + 11 + L + len * b + e * (L + x) > limit) throw new CodecError('truncated', at, `bitpack: block ${blk} needs ${len * b + e * (L + x)} bits, the stream has ${limit - p - 11 - L} left`);
+      if (len < B) {
+        const mj = (1 << L) - 1;
+        for (let i = 0, q = p + 11 + L + len * b; i < e; i++, q += L + x) {
+          const j = ((words[q >>> 5]! >>> (q & 31)) | ((words[(q >>> 5) + 1]! << 1) << (31 - (q & 31)))) & mj;
+          if (j >= len) throw new CodecError('invalid', this.base + 4 * (q >>> 5), `bitpack: exception index ${j} outside block ${blk} (${len} values)`);
+        }
+      }
       const p0 = p + 11 + L;
       const groups = len >>> 5;
       let bb = groups > 0 ? TEMPORAL[b]!(words, p0, ref, out, k, groups) : 0;
@@ -191,6 +219,7 @@ export class BitStream {
       p = pEnd;
       k += len;
     }
+    if (Math.ceil(p / 32) !== this.nw) throw new CodecError('invalid', this.base + 4 * Math.ceil(p / 32), `bitpack: ${this.nw - Math.ceil(p / 32)} trailing words after ${this.count} values`);
     this.p = p;
     this.len = 0;
     this.pos = 0;

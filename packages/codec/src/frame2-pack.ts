@@ -230,8 +230,9 @@ export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref:
     off += 12;
     if (w > (b.length - off) / 4) throw new CodecError('truncated', base + off - 4, `stream ${'AB'[s]}: ${w} words, ${Math.floor((b.length - off) / 4)} left in the payload`);
     const words = wordsAt(b, off, w);
-    bitpackCheck(words, m, L, base + off);
-    (s === 0 ? streamA : streamB).reset(words, m, L);
+    // temporal: stream A is checked block by block while it is decoded (BitStream.temporal)
+    if (!(s === 0 && p === Predictor.temporal)) bitpackCheck(words, m, L, base + off);
+    (s === 0 ? streamA : streamB).reset(words, m, L, base + off);
     off += 4 * w;
   }
   if (off !== b.length) throw new CodecError('invalid', base + off, `${b.length - off} trailing bytes in the payload`);

@@ -186,6 +186,43 @@ describe('chain [1,5,6] one-pass decode against the encoder input', () => {
     expect((err as CodecError).code).toBe('invalid');
   });
 
+  it('a corrupt temporal stream (checked while it is decoded) raises what bitpackCheck raises, at the same offset', () => {
+    const n = 300;
+    const r = rng(9);
+    const ref = Uint16Array.from({ length: 3 * n }, () => 1000 + Math.floor(r() * 100));
+    const q = Uint16Array.from(ref, (v) => v + Math.floor((r() - 0.5) * 20));
+    const msg = encodeFrame2(q, { frameIndex: 1, bboxMin: [0, 0, 0], bboxMax: [1, 1, 1], pack: 'bitpack', reference: { frameIndex: 0, positions: ref }, packOptions: { predictor: 'temporal', log2Block: 5 } });
+    const dv = new DataView(msg.buffer, msg.byteOffset, msg.byteLength);
+    // payload at 104: 4 bytes predictor header, stream A header at 108 (L, 3 × 0, m, w), words at 120
+    const L = msg[108]!;
+    const m = dv.getUint32(112, true);
+    const w = dv.getUint32(116, true);
+    const cases: Array<(words: Uint32Array) => void> = [
+      (words) => { words[0] = (words[0]! & ~0x3ff) | 17 | (5 << 5); }, // b + x > 17 in block 0
+      (words) => { words[0] = words[0]! | (0x3f << 10); }, // more exceptions than values in block 0
+    ];
+    for (const corrupt of cases) {
+      const bad = msg.slice();
+      const words = new Uint32Array(bad.buffer, 120, w);
+      corrupt(words);
+      let want: CodecError | null = null;
+      try {
+        bitpackCheck(words, m, L, 120);
+      } catch (e) {
+        want = e as CodecError;
+      }
+      expect(want).toBeInstanceOf(CodecError);
+      let got: unknown = null;
+      try {
+        decodeFrame(bad, ref);
+      } catch (e) {
+        got = e;
+      }
+      expect(got).toBeInstanceOf(CodecError);
+      expect({ code: (got as CodecError).code, offset: (got as CodecError).offset, message: (got as CodecError).message }).toEqual({ code: want!.code, offset: want!.offset, message: want!.message });
+    }
+  });
+
   it.skipIf(!hasSharedData)('adk_dims.dcd at 0.02 Å: every frame equals the encoder input, Float32 error <= 0.02 Å', () => {
     const { frames } = loadAdk();
     const lo = [Infinity, Infinity, Infinity];
