@@ -549,15 +549,18 @@ export class TrajectoryPlayer {
   }
 
   /**
-   * Render loop gate: in wire-speed playback a frame is drawn only once the GPU has finished the
-   * previous draw, and, while frames are arriving, no sooner than that draw's own duration after
-   * it finished, so uploads keep at least half of the GPU's time.
+   * Render loop gate: with a trajectory on screen a frame (and, in every-frame mode, the upload
+   * before it) is drawn only once the GPU has finished the previous draw, so the main thread never
+   * waits behind it; in wire-speed playback, while frames are arriving, also no sooner than that
+   * draw's own duration (at most 500 ms) after it finished, so uploads keep GPU time between draws.
    */
   readyToDraw(): boolean {
-    if (!this.streaming) return true;
+    // any trajectory view: never issue a draw (or the upload before it) behind one still running
+    if (!this.streaming) return !this.installed || this.host.gpuIdle;
     if (!this.gpuFree()) return false;
     if (this.streamQueue.length > 0) return false; // uploads first (pumpUploads runs them)
-    return performance.now() - this.drawDoneAt >= this.lastDrawGpuMs;
+    // (at most 500 ms: a CPU rasterizer's multi-second draw must not hide the newest frame for as long)
+    return performance.now() - this.drawDoneAt >= Math.min(this.lastDrawGpuMs, 500);
   }
 
   private uploadStreamFrame(f: FrameReply): void {
