@@ -234,3 +234,12 @@ describe('chain [1,5,6] one-pass decode against the encoder input', () => {
     checkTrajectory(frames, lo, hi, 0.02);
   });
 });
+
+describe('generated unpackers', () => {
+  it('src/bitpack-unpack.ts is what scripts/gen-unpack.ts writes', async () => {
+    const { generateUnpack } = await import('../scripts/gen-unpack.ts');
+    const { fs, packageDir } = await import('./helpers.ts');
+    const { decodeUtf8 } = await import('../src/bytes.ts');
+    expect(decodeUtf8(fs.readFileSync(packageDir + '/src/bitpack-unpack.ts'))).toBe(generateUnpack());
+  });
+});
