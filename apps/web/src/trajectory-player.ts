@@ -552,15 +552,21 @@ export class TrajectoryPlayer {
    * Render loop gate: with a trajectory on screen a frame (and, in every-frame mode, the upload
    * before it) is drawn only once the GPU has finished the previous draw, so the main thread never
    * waits behind it; in wire-speed playback, while frames are arriving, also no sooner than that
-   * draw's own duration (at most 500 ms) after it finished, so uploads keep GPU time between draws.
+   * draw's own duration (at most 500 ms) after it finished, so uploads keep GPU time between draws
+   * (and no later than twice that, uploads pending or not, so the screen keeps up).
    */
   readyToDraw(): boolean {
     // any trajectory view: never issue a draw (or the upload before it) behind one still running
     if (!this.streaming) return !this.installed || this.host.gpuIdle;
     if (!this.gpuFree()) return false;
-    if (this.streamQueue.length > 0) return false; // uploads first (pumpUploads runs them)
     // (at most 500 ms: a CPU rasterizer's multi-second draw must not hide the newest frame for as long)
-    return performance.now() - this.drawDoneAt >= Math.min(this.lastDrawGpuMs, 500);
+    const window = Math.min(this.lastDrawGpuMs, 500);
+    const sinceDraw = performance.now() - this.drawDoneAt;
+    // Uploads first (pumpUploads runs them), but frames arriving back to back must not starve the
+    // screen: past twice the window (+ one 60 Hz frame) the draw goes ahead and the queued frames
+    // are uploaded once it has finished, so drawing keeps at least about a third of the GPU's time.
+    if (this.streamQueue.length > 0) return sinceDraw >= 2 * window + 16;
+    return sinceDraw >= window;
   }
 
   private uploadStreamFrame(f: FrameReply): void {
