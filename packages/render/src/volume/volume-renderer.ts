@@ -20,7 +20,8 @@ import type { Vec3i, VolumeLayout } from './layout.ts';
 import { occupancyCellSize, rangeOpacityTable } from './occupancy.ts';
 import type { ResidencyScheme, UploadPlan } from './residency.ts';
 import { transferFunctionPreset } from './transfer-function.ts';
-import { UNIT, VolumeTextures } from './volume-textures.ts';
+import { checkContext, PreviewTextures, UNIT, VolumeTextures } from './volume-textures.ts';
+import type { VoxelArray } from './upsample.ts';
 import { chooseVoxelFormat, voxelCaps, type VoxelFormatName, type VoxelPrecision } from './voxel-format.ts';
 
 const WHO = 'volume renderer';
@@ -82,12 +83,16 @@ export class VolumeRenderer {
   private readonly transferTex: WebGLTexture;
   private readonly rangeTex: WebGLTexture;
   private textures: VolumeTextures | null = null;
+  /** The first image's texture (the coarsest brick alone) until the full-size textures exist. */
+  private preview: PreviewTextures | null = null;
   private setup: VolumeSetup | null = null;
   private voxelToWorld: Float32Array = new Float32Array(16);
   private worldToVoxel: Float32Array = new Float32Array(16);
   private occupancyCell = 8;
   private occupancyCells: Vec3i = [1, 1, 1];
   private tf: Uint8Array = transferFunctionPreset('grey');
+  /** Fence after the last draw (null once the GPU has finished it). */
+  private fence: WebGLSync | null = null;
   settings: VolumeRenderSettings = { ...DEFAULT_VOLUME_SETTINGS };
 
   constructor(opts: RendererOptions & { gl?: WebGL2RenderingContext } = {}) {
@@ -147,21 +152,57 @@ export class VolumeRenderer {
 
   /** The volume's layout and scheme, once data for it arrives (allocates the textures; drops the previous volume). */
   setVolume(setup: VolumeSetup): void {
+    this.place(setup);
+    this.allocate();
+  }
+
+  /**
+   * The volume's layout and scheme with only its coarsest brick (`level`, a single brick covering
+   * the volume): the first image is drawn from that brick in a texture of its own size, marched
+   * at a step scaled to its voxels, so the time to it does not grow with the volume. The
+   * full-size textures are allocated by the first `apply` (drops the previous volume).
+   */
+  setPreview(setup: VolumeSetup, level: number, data: VoxelArray): void {
+    const preview = new PreviewTextures(this.gl, setup.layout, level, data, this.voxelFormatFor(setup.bits ?? 8));
+    if ((setup.bits ?? 8) !== preview.voxel.bits) {
+      preview.dispose();
+      throw new Error(`this GPU has no filterable 16-bit volume texture: open the volume with bits 8`);
+    }
+    this.place(setup);
+    this.textures?.dispose();
+    this.textures = null;
+    this.preview?.dispose();
+    this.preview = preview;
+  }
+
+  private place(setup: VolumeSetup): void {
+    checkContext(this.gl, WHO);
     const cell = setup.occupancyCell ?? occupancyCellSize(setup.layout);
-    const cells = setup.layout.dims.map((d) => Math.ceil(d / cell)) as Vec3i;
-    const next = new VolumeTextures(this.gl, setup.layout, setup.scheme, cells, this.voxelFormatFor(setup.bits ?? 8));
+    this.setup = setup;
+    this.occupancyCell = cell;
+    this.occupancyCells = setup.layout.dims.map((d) => Math.ceil(d / cell)) as Vec3i;
+    const p = setup.placement;
+    this.voxelToWorld = p.voxelToWorld ? Float32Array.from(p.voxelToWorld) : voxelToWorldMatrix(p.spacing, p.origin);
+    this.worldToVoxel = mat4Invert(this.voxelToWorld);
+  }
+
+  /** The full-size textures of the placed volume (replacing the previous volume's). */
+  private allocate(): VolumeTextures {
+    const setup = this.setup!;
+    this.textures?.dispose();
+    this.textures = null;
+    const next = new VolumeTextures(this.gl, setup.layout, setup.scheme, this.occupancyCells, this.voxelFormatFor(setup.bits ?? 8));
     if ((setup.bits ?? 8) !== next.voxel.bits) {
       next.dispose();
       throw new Error(`this GPU has no filterable 16-bit volume texture: open the volume with bits 8`);
     }
-    this.textures?.dispose();
     this.textures = next;
-    this.setup = setup;
-    this.occupancyCell = cell;
-    this.occupancyCells = cells;
-    const p = setup.placement;
-    this.voxelToWorld = p.voxelToWorld ? Float32Array.from(p.voxelToWorld) : voxelToWorldMatrix(p.spacing, p.origin);
-    this.worldToVoxel = mat4Invert(this.voxelToWorld);
+    return next;
+  }
+
+  /** True while the image comes from the coarsest brick alone (no full-size texture yet). */
+  get previewing(): boolean {
+    return this.preview !== null && this.textures === null;
   }
 
   /** The texture format a precision gets on this GPU (16 falls back to 'r8' when nothing 16-bit filters). */
@@ -171,11 +212,11 @@ export class VolumeRenderer {
 
   /** Format of the current volume's voxel texture. */
   get voxelFormat(): VoxelFormatName | null {
-    return this.textures?.voxel.name ?? null;
+    return (this.textures ?? this.preview)?.voxel.name ?? null;
   }
 
   get hasVolume(): boolean {
-    return this.textures !== null;
+    return this.textures !== null || this.preview !== null;
   }
 
   get scheme(): ResidencyScheme | null {
@@ -184,17 +225,23 @@ export class VolumeRenderer {
 
   /** GPU bytes of the current volume's textures. */
   get textureBytes(): number {
-    return this.textures?.bytes ?? 0;
+    return (this.textures?.bytes ?? 0) + (this.preview?.bytes ?? 0);
   }
 
   /** Upload what one brick changed (UploadPlan of a BrickResidency with the same layout and scheme). */
   apply(plan: UploadPlan): void {
-    const t = this.textures;
-    if (!t) throw new Error('VolumeRenderer.apply: no volume (call setVolume first)');
+    if (!this.setup) throw new Error('VolumeRenderer.apply: no volume (call setVolume or setPreview first)');
+    // After a preview: the full-size textures now (the first plan is the coarsest brick's, so
+    // they hold what the preview showed once it is applied).
+    const t = this.textures ?? this.allocate();
     for (const f of plan.full) t.uploadFull(f.box, f.data);
     if (plan.mip) t.uploadLevel(plan.level, plan.mip.box, plan.mip.data);
     if (plan.residency) t.uploadResidency(plan.residency.box, plan.residency.data);
     if (plan.occupancy) t.uploadOccupancy(plan.occupancy.box, plan.occupancy.data);
+    if (this.preview) {
+      this.preview.dispose();
+      this.preview = null;
+    }
   }
 
   /** 256 RGBA u8 entries (transfer-function.ts). */
@@ -253,11 +300,13 @@ export class VolumeRenderer {
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     }
     const tex = this.textures;
+    const pre = tex ? null : this.preview;
     const setup = this.setup;
-    if (!tex || !setup) return { frameMs: performance.now() - t0, drawn: false };
+    if ((!tex && !pre) || !setup) return { frameMs: performance.now() - t0, drawn: false };
     const s = this.settings;
     const depth = opts.depth ?? null;
-    const prog = this.program(s, setup.scheme, view.perspective, depth !== null);
+    // The preview is one texture addressed like the thesis scheme's (no indirection).
+    const prog = this.program(s, pre ? 'thesis' : setup.scheme, view.perspective, depth !== null);
     gl.useProgram(prog.program);
     const viewProj = mat4Multiply(view.projection, view.view);
     const voxelToClip = mat4Multiply(viewProj, this.voxelToWorld);
@@ -268,23 +317,26 @@ export class VolumeRenderer {
     const fwd = transformDirection(this.worldToVoxel, [-view.viewInverse[8]!, -view.viewInverse[9]!, -view.viewInverse[10]!]);
     const fl = Math.hypot(...fwd) || 1;
     gl.uniform3f(prog.u('uViewDirVoxel'), fwd[0] / fl, fwd[1] / fl, fwd[2] / fl);
-    gl.uniform1f(prog.u('uStep'), s.step);
+    // The preview's voxels are 2^L level-0 voxels wide: the step scales with them.
+    gl.uniform1f(prog.u('uStep'), pre ? s.step * 2 ** pre.level : s.step);
     const b = this.voxelToWorld;
     const w = this.worldToVoxel;
     gl.uniformMatrix3fv(prog.u('uBoxToWorld3'), false, [b[0]!, b[1]!, b[2]!, b[4]!, b[5]!, b[6]!, b[8]!, b[9]!, b[10]!]);
     gl.uniformMatrix3fv(prog.u('uGradToWorld'), false, [w[0]!, w[4]!, w[8]!, w[1]!, w[5]!, w[9]!, w[2]!, w[6]!, w[10]!]);
     gl.uniform2f(prog.u('uViewport'), view.width, view.height);
-    gl.uniform3f(prog.u('uTexScale'), 1 / tex.base[0], 1 / tex.base[1], 1 / tex.base[2]);
+    if (pre) gl.uniform3f(prog.u('uTexScale'), ...pre.texScale);
+    else gl.uniform3f(prog.u('uTexScale'), 1 / tex!.base[0], 1 / tex!.base[1], 1 / tex!.base[2]);
     gl.uniform1f(prog.u('uBrickSize'), setup.layout.brickSize);
     gl.uniform3i(prog.u('uResidencyDims'), ...setup.layout.levels[0]!.bricks);
-    gl.uniform1f(prog.u('uCellSize'), this.occupancyCell);
-    gl.uniform3i(prog.u('uCellDims'), ...this.occupancyCells);
+    gl.uniform1f(prog.u('uCellSize'), pre ? Math.max(...dims) : this.occupancyCell);
+    if (pre) gl.uniform3i(prog.u('uCellDims'), 1, 1, 1);
+    else gl.uniform3i(prog.u('uCellDims'), ...this.occupancyCells);
     gl.uniform1i(prog.u('uVolume'), UNIT.volume);
     gl.uniform1i(prog.u('uTransfer'), UNIT.transfer);
     gl.uniform1i(prog.u('uResidency'), UNIT.residency);
     gl.uniform1i(prog.u('uOccupancy'), UNIT.occupancy);
     gl.uniform1i(prog.u('uRangeOpacity'), UNIT.rangeOpacity);
-    tex.bind();
+    (tex ?? pre)!.bind();
     gl.activeTexture(gl.TEXTURE0 + UNIT.transfer);
     gl.bindTexture(gl.TEXTURE_2D, this.transferTex);
     gl.activeTexture(gl.TEXTURE0 + UNIT.rangeOpacity);
@@ -309,7 +361,26 @@ export class VolumeRenderer {
     gl.cullFace(gl.BACK);
     gl.depthMask(true);
     gl.enable(gl.DEPTH_TEST);
+    if (this.fence) gl.deleteSync(this.fence);
+    this.fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    gl.flush();
     return { frameMs: performance.now() - t0, drawn: true };
+  }
+
+  /**
+   * False while the GPU is still working on the last draw. A caller that redraws on every brick
+   * asks this first, so draws never queue up behind each other on a slow GPU (a software
+   * rasterizer takes seconds per frame of a large volume) with the brick uploads stuck behind them.
+   */
+  get idle(): boolean {
+    const f = this.fence;
+    if (!f) return true;
+    const gl = this.gl;
+    if (gl.isContextLost()) return true;
+    if (gl.getSyncParameter(f, gl.SYNC_STATUS) !== gl.SIGNALED) return false;
+    gl.deleteSync(f);
+    this.fence = null;
+    return true;
   }
 
   /** RGBA of one pixel of the drawing buffer, (0, 0) = top left (right after draw, in the same task). */
@@ -325,7 +396,11 @@ export class VolumeRenderer {
     const gl = this.gl;
     this.textures?.dispose();
     this.textures = null;
+    this.preview?.dispose();
+    this.preview = null;
     this.setup = null;
+    if (this.fence) gl.deleteSync(this.fence);
+    this.fence = null;
     gl.deleteTexture(this.transferTex);
     gl.deleteTexture(this.rangeTex);
     gl.deleteBuffer(this.cube);

@@ -10,6 +10,10 @@
  *                       (mip l has base/2^l ≥ ceil(dims/2^l) texels, so every level fits and
  *                       p / base addresses level-0 voxel p on every level); LINEAR_MIPMAP_NEAREST.
  *          uResidency   R8UI, one texel per level-0 brick region: finest resident level, 255 = none.
+ *  preview      (PreviewTextures, before either) uVolume = the coarsest brick alone, its level's
+ *               dims, 1 level, LINEAR, addressed like mip level L (p / (dims_L · 2^L)); uOccupancy
+ *               one texel (0, 255): nothing skipped. The first image is drawn from it, so no
+ *               full-size texture is allocated before the first image.
  *  both    uOccupancy   RG8, one texel per occupancy cell: (min, max), see occupancy.ts.
  *          uRangeOpacity R8, 256 × 256: max TF alpha over [min, max], see occupancy.ts.
  *          uTransfer    RGBA8, 256 × 1, LINEAR: the transfer function.
@@ -21,6 +25,78 @@ import type { VoxelArray } from './upsample.ts';
 import { u16ToUnitFloat, voxelFormat, type VoxelFormat, type VoxelFormatName } from './voxel-format.ts';
 
 export const UNIT = { volume: 0, transfer: 1, residency: 2, occupancy: 3, rangeOpacity: 4, depth: 5 } as const;
+
+/** The WebGL state a lost context or a failed allocation leaves, as a clear error. */
+export function checkContext(gl: WebGL2RenderingContext, what: string): void {
+  if (gl.isContextLost()) throw new Error(`WebGL context lost (${what}): reload the page or open the volume again`);
+}
+
+function checkAllocation(gl: WebGL2RenderingContext, what: string): void {
+  const e = gl.getError();
+  if (e === gl.OUT_OF_MEMORY) throw new Error(`${what}: the GPU is out of memory`);
+  checkContext(gl, what);
+}
+
+/** The first image's textures: the single coarsest brick, sampled like the thesis scheme's texture. */
+export class PreviewTextures {
+  readonly volume: WebGLTexture;
+  readonly occupancy: WebGLTexture;
+  /** 1 / (dims_L · 2^L) per axis: level-0 voxel space → the brick's texture coordinates. */
+  readonly texScale: [number, number, number];
+  readonly voxel: VoxelFormat;
+  readonly bytes: number;
+
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    readonly layout: VolumeLayout,
+    readonly level: number,
+    data: VoxelArray,
+    format: VoxelFormatName = 'r8',
+  ) {
+    checkContext(gl, 'volume preview');
+    const l = layout.levels[level];
+    if (!l || l.bricks.some((b) => b !== 1)) throw new Error(`preview: level ${level} is not a single brick`);
+    const dims = l.dims;
+    if (data.length !== dims[0] * dims[1] * dims[2]) throw new Error(`preview: ${data.length} voxels, level ${level} is ${dims.join('x')}`);
+    this.voxel = voxelFormat(gl, format);
+    const v = this.voxel;
+    const wide = data instanceof Uint16Array;
+    if (wide !== (v.bits === 16)) throw new Error(`preview texture is ${v.name}: it takes ${v.bits === 16 ? 'u16' : 'u8'} voxels, got ${wide ? 'u16' : 'u8'}`);
+    const f = 2 ** level;
+    this.texScale = [1 / (dims[0] * f), 1 / (dims[1] * f), 1 / (dims[2] * f)];
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    this.volume = gl.createTexture()!;
+    gl.activeTexture(gl.TEXTURE0 + UNIT.volume);
+    gl.bindTexture(gl.TEXTURE_3D, this.volume);
+    gl.texStorage3D(gl.TEXTURE_3D, 1, v.internal, ...dims);
+    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    for (const w of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R]) gl.texParameteri(gl.TEXTURE_3D, w, gl.CLAMP_TO_EDGE);
+    gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, 0, ...dims, v.format, v.type, v.float ? u16ToUnitFloat(data as Uint16Array) : data);
+    this.occupancy = gl.createTexture()!;
+    gl.activeTexture(gl.TEXTURE0 + UNIT.occupancy);
+    gl.bindTexture(gl.TEXTURE_3D, this.occupancy);
+    gl.texStorage3D(gl.TEXTURE_3D, 1, gl.RG8, 1, 1, 1);
+    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, 0, 1, 1, 1, gl.RG, gl.UNSIGNED_BYTE, new Uint8Array([0, 255]));
+    this.bytes = v.bytes * dims[0] * dims[1] * dims[2] + 2;
+    checkAllocation(gl, 'volume preview');
+  }
+
+  bind(): void {
+    const gl = this.gl;
+    gl.activeTexture(gl.TEXTURE0 + UNIT.volume);
+    gl.bindTexture(gl.TEXTURE_3D, this.volume);
+    gl.activeTexture(gl.TEXTURE0 + UNIT.occupancy);
+    gl.bindTexture(gl.TEXTURE_3D, this.occupancy);
+  }
+
+  dispose(): void {
+    this.gl.deleteTexture(this.volume);
+    this.gl.deleteTexture(this.occupancy);
+  }
+}
 
 export class VolumeTextures {
   readonly volume: WebGLTexture;
@@ -40,8 +116,10 @@ export class VolumeTextures {
     readonly occupancyCells: Vec3i,
     format: VoxelFormatName = 'r8',
   ) {
+    checkContext(gl, 'volume textures');
     this.voxel = voxelFormat(gl, format);
-    const max = gl.getParameter(gl.MAX_3D_TEXTURE_SIZE) as number;
+    const max = gl.getParameter(gl.MAX_3D_TEXTURE_SIZE) as number | null;
+    if (typeof max !== 'number' || !(max > 0)) throw new Error(`WebGL reports no 3D texture limit (${String(max)}): the context is unusable`);
     const L = layout.levels.length - 1;
     const f = 2 ** L;
     this.base = scheme === 'mip' ? (layout.dims.map((d) => Math.ceil(d / f) * f) as Vec3i) : [...layout.dims];
@@ -78,6 +156,7 @@ export class VolumeTextures {
     for (let i = 0; i < n; i++) empty[2 * i] = 255;
     gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, 0, ...occupancyCells, gl.RG, gl.UNSIGNED_BYTE, empty);
     this.bytes = bytes + 2 * n;
+    checkAllocation(gl, `volume textures (${this.base.join('x')})`);
   }
 
   private nearest(target: number): void {
