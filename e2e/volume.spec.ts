@@ -175,6 +175,44 @@ test.describe('volumes', () => {
     expect(await page.evaluate(() => window.vizstream.lastError())).toBeNull();
   });
 
+  test('the first image comes from the coarsest brick alone (no full-size texture before it), both schemes', async ({ page }) => {
+    const id = await volumeId(SYNTHETIC_VOLUME);
+    await openLink(page, { volume: id, variant: '32-thesis', vmode: 'mip' });
+    // 48×40×36 in 32³ bricks: the coarsest level is one 24×20×18 brick.
+    const coarseBytes = 24 * 20 * 18;
+    for (const scheme of ['thesis', 'mip'] as const) {
+      expect(await reopen(page, { volume: id, variant: '32-thesis', scheme, holdAfter: 1 })).toBeNull();
+      const first = await stats(page);
+      expect(first.firstImage.textureBytes, `${scheme}: GPU bytes at the first image`).toBeLessThanOrEqual(coarseBytes + 16);
+      expect(first.firstImage.metaMs).toBeGreaterThan(0);
+      expect(first.firstImage.drawMs).toBeGreaterThan(0);
+      expect(fraction(foreground(await canvasImage(page))), `${scheme}: the first image is not blank`).toBeGreaterThan(0.05);
+      await page.evaluate(() => window.vizstream.releaseVolume());
+      await refined(page);
+      const done = await stats(page);
+      expect(done).toMatchObject({ scheme, bricksLoaded: 9, fullResolutionFraction: 1 });
+      expect(done.textureBytes, `${scheme}: full-size textures after the first image`).toBeGreaterThanOrEqual(48 * 40 * 36);
+    }
+  });
+
+  test('a lost WebGL context: a clear message, and the next volume loads on a fresh context', async ({ page }) => {
+    const id = await volumeId(SYNTHETIC_VOLUME);
+    await openLink(page, { volume: id, variant: '32-thesis', vmode: 'mip', scheme: 'mip' });
+    // What a GPU that cannot hold an allocation does (SwiftShader loses the context on a 1 GiB texture).
+    await page.evaluate(() => {
+      const c = document.querySelector<HTMLCanvasElement>('[data-testid=volume-canvas]')!;
+      c.getContext('webgl2')!.getExtension('WEBGL_lose_context')!.loseContext();
+    });
+    await page.waitForFunction(() => window.vizstream.volume().error !== null);
+    expect((await stats(page)).error).toMatch(/WebGL context lost/);
+    // Before: "exceeds this GPU's 3D texture limit of null per axis" for every later volume.
+    expect(await reopen(page, { volume: id, variant: '32-thesis', scheme: 'mip' })).toBeNull();
+    await refined(page);
+    expect(await stats(page)).toMatchObject({ scheme: 'mip', bricksLoaded: 9, fullResolutionFraction: 1, error: null });
+    expect(await page.locator('[data-testid=volume-canvas]').count()).toBe(1);
+    expect(fraction(foreground(await canvasImage(page))), 'the image on the new context').toBeGreaterThan(0.05);
+  });
+
   test('a corrupt volume and a brick that does not decode show the error banner; the image stays', async ({ page }) => {
     const id = await volumeId(SYNTHETIC_VOLUME);
     await openLink(page, { volume: id, variant: '32-thesis', vmode: 'tf', tf: 'hot' });

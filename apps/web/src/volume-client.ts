@@ -4,10 +4,11 @@
  */
 import type { ResidencyScheme } from '@vizstream/render/volume-core';
 import type { ImportanceMeasure } from './volume-meta.ts';
-import type { VolumeBrickReply, VolumeMetaReply, VolumeWorkerReply, VolumeWorkerRequest } from './volume-protocol.ts';
+import type { VolumeBrickReply, VolumeMetaReply, VolumePreviewReply, VolumeWorkerReply, VolumeWorkerRequest } from './volume-protocol.ts';
 
 export interface VolumeListener {
   meta(r: VolumeMetaReply): void;
+  preview(r: VolumePreviewReply): void;
   brick(r: VolumeBrickReply): void;
   done(ms: number): void;
   error(message: string): void;
@@ -69,6 +70,8 @@ export class VolumeClient {
     switch (r.type) {
       case 'meta':
         return this.listener.meta(r);
+      case 'preview':
+        return this.listener.preview(r);
       case 'brick':
         return this.listener.brick(r);
       case 'done':

@@ -11,14 +11,14 @@
  * with their depth texture, so rays stop at the atoms), with the molecule's camera and a fit to
  * the union of both boxes. `setVisible` hides and shows it without re-streaming.
  */
-import { OrbitCamera, VolumeRenderer, boxToWorldFromAffine, transferFunctionPreset, type ResidencyScheme, type SceneOverlay, type TransferFunctionPreset, type ViewState, type VolumeRenderSettings } from '@vizstream/render';
+import { OrbitCamera, VolumeRenderer, type VolumeSetup, boxToWorldFromAffine, transferFunctionPreset, type ResidencyScheme, type SceneOverlay, type TransferFunctionPreset, type ViewState, type VolumeRenderSettings } from '@vizstream/render';
 import { ViewDeferred as Deferred } from './deferred.ts';
 import type { FrameInfo, RenderLoop } from './render-loop.ts';
 import { listVolumes, variantBase } from './volume-api.ts';
 import { VolumeClient } from './volume-client.ts';
 import { VolumeControls } from './volume-controls.ts';
 import { isImportanceMeasure, type ImportanceMeasure, type VolumeMetaDoc } from './volume-meta.ts';
-import type { VolumeBrickReply, VolumeMetaReply } from './volume-protocol.ts';
+import type { VolumeBrickReply, VolumeMetaReply, VolumePreviewReply } from './volume-protocol.ts';
 import type { VolumeStats } from './volume-stats.ts';
 import { transferFunctionFromFile } from './volume-tf-file.ts';
 import { DEFAULT_VARIANT, isVariant, readVolumeFromUrl, sixteenBitVariant, writeVolumeToUrl, type VolumeLink } from './volume-url.ts';
@@ -88,6 +88,12 @@ interface Request {
   first: Deferred<void>;
   done: Deferred<void>;
   received: number;
+  /** Plans that arrived before the first image (from the preview) was drawn: applied right after it. */
+  pending: VolumeBrickReply[];
+  /** The worker's done came while plans were pending. */
+  donePending: boolean;
+  /** The first image came from a preview (its bytes are counted there). */
+  previewed: boolean;
 }
 
 export class VolumeMode {
@@ -110,10 +116,14 @@ export class VolumeMode {
   private importance: ImportanceMeasure = 'entropy';
   private preset: TransferFunctionPreset | null = 'grey';
   private settings: VolumeRenderSettings | null = null;
-  private stats_: Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible' | 'bits' | 'voxelFormat'> = VolumeMode.emptyStats();
+  private stats_: Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible' | 'bits' | 'voxelFormat' | 'textureBytes'> = VolumeMode.emptyStats();
+  /** ms from the request to meta.json at the main thread, for the request not shown yet. */
+  private metaMs: number | null = null;
   private scheme: ResidencyScheme = 'thesis';
   private bits: 8 | 16 = 8;
   private firstPending = false;
+  /** Timer of a streamed frame waiting for the GPU (0: none). */
+  private frameWait = 0;
   private lastReadout = 0;
   private readonly observer: ResizeObserver;
   private cssSize: [number, number] = [1, 1];
@@ -121,6 +131,7 @@ export class VolumeMode {
   constructor(private readonly d: VolumeModeDeps) {
     this.client = new VolumeClient({
       meta: (r) => this.onMeta(r),
+      preview: (r) => this.onPreview(r),
       brick: (r) => this.onBrick(r),
       done: () => this.onDone(),
       error: (m) => this.onError(m),
@@ -149,8 +160,8 @@ export class VolumeMode {
     this.observer.observe(d.container);
   }
 
-  private static emptyStats(): Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible' | 'bits' | 'voxelFormat'> {
-    return { volume: null, variant: null, bricksLoaded: 0, bricksTotal: 0, bytesReceived: 0, firstImageMs: null, firstBrickMs: null, refinementMs: null, fullResolutionFraction: 0, bricksRedundant: 0, frameMs: 0, dims: null, levels: 0, loading: false, error: null };
+  private static emptyStats(): Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible' | 'bits' | 'voxelFormat' | 'textureBytes'> {
+    return { firstImage: { metaMs: null, fetchMs: null, decodeMs: null, brickMs: null, uploadMs: null, drawMs: null, textureBytes: null }, volume: null, variant: null, bricksLoaded: 0, bricksTotal: 0, bytesReceived: 0, firstImageMs: null, firstBrickMs: null, refinementMs: null, fullResolutionFraction: 0, bricksRedundant: 0, frameMs: 0, dims: null, levels: 0, loading: false, error: null };
   }
 
   /** The volume has the viewport to itself (its own canvas and camera). */
@@ -183,16 +194,21 @@ export class VolumeMode {
    */
   private rendererFor(ctx: WebGL2RenderingContext | null): VolumeRenderer {
     const cur = this.renderer;
-    if (cur && (ctx ? this.inScene && cur.gl === ctx : !this.inScene)) return cur;
+    // A renderer whose context is lost (e.g. an allocation the GPU could not hold) is replaced by
+    // one on a fresh canvas and context: the next volume loads instead of failing on a dead one.
+    if (cur && !cur.gl.isContextLost() && (ctx ? this.inScene && cur.gl === ctx : !this.inScene)) return cur;
     const r = ctx ? new VolumeRenderer({ gl: ctx }) : new VolumeRenderer();
     if (!ctx) {
       r.canvas.dataset.testid = 'volume-canvas';
       r.canvas.style.display = 'none';
-      r.canvas.addEventListener('webglcontextlost', (e) => {
-        e.preventDefault();
-        this.d.error('WebGL context lost (volume renderer)');
+      r.canvas.addEventListener('webglcontextlost', () => {
+        this.onError('WebGL context lost (volume renderer): the GPU gave up on this volume');
       });
-      this.d.container.appendChild(r.canvas);
+      if (cur && !this.inScene) {
+        // Take the old canvas's place (and visibility) in the viewport.
+        r.canvas.style.display = cur.canvas.style.display;
+        cur.canvas.replaceWith(r.canvas);
+      } else this.d.container.appendChild(r.canvas);
     }
     r.setTransferFunction(this.tf);
     if (this.settings) r.setSettings(this.settings);
@@ -382,7 +398,7 @@ export class VolumeMode {
     if (this.request && this.request !== this.shown) this.request.first.reject(new Error('superseded by another volume request'));
     const startedAt = performance.now();
     const seq = this.client.open({ base: variantBase(o.volume, fetched), scheme: this.scheme, measure: this.importance, holdAfter: o.holdAfter ?? null, bits });
-    const req: Request = { seq, volume: o.volume, variant: fetched, scheme: this.scheme, bits, startedAt, meta: null, first: new Deferred<void>(), done: new Deferred<void>(), received: 0 };
+    const req: Request = { seq, volume: o.volume, variant: fetched, scheme: this.scheme, bits, startedAt, meta: null, first: new Deferred<void>(), done: new Deferred<void>(), received: 0, pending: [], donePending: false, previewed: false };
     req.first.promise.catch(() => undefined);
     req.done.promise.catch(() => undefined);
     this.request = req;
@@ -406,6 +422,52 @@ export class VolumeMode {
     const req = this.request;
     if (!req || req.seq !== r.seq) return;
     req.meta = r;
+    this.metaMs = performance.now() - req.startedAt;
+  }
+
+  /** The renderer shows request `req` from now on (its first data arrived): stats, camera, overlay, link. */
+  private show(req: Request, r: VolumeRenderer, setVolume: (r: VolumeRenderer, setup: VolumeSetup) => void): boolean {
+    const meta: VolumeMetaDoc = req.meta!.meta;
+    const sameVolume = this.fittedVolume === req.volume;
+    const arrived = performance.now();
+    try {
+      const layout = { dims: meta.dims, brickSize: meta.brickSize, levels: meta.levels.map((l) => ({ dims: l.dims, bricks: l.bricks })) };
+      const placement = { spacing: meta.spacing, origin: meta.origin, ...(meta.voxelToWorld ? { voxelToWorld: boxToWorldFromAffine(meta.voxelToWorld) } : {}) };
+      setVolume(r, { layout, scheme: req.scheme, placement, occupancyCell: req.meta!.occupancyCell, bits: req.bits });
+    } catch (e) {
+      this.onError((e as Error).message);
+      return false;
+    }
+    this.shown = req;
+    const uploaded = performance.now();
+    this.stats_ = { ...VolumeMode.emptyStats(), volume: req.volume, variant: req.variant, bricksTotal: req.meta!.bricksTotal, dims: meta.dims, levels: meta.levels.length, loading: true, firstBrickMs: arrived - req.startedAt };
+    this.stats_.firstImage = { metaMs: this.metaMs, fetchMs: null, decodeMs: null, brickMs: arrived - req.startedAt, uploadMs: uploaded - arrived, drawMs: null, textureBytes: null };
+    const box = r.worldBounds()!;
+    if (this.inScene) {
+      this.d.molecule.setOverlay(this.visible ? this.overlay : null, this.visible ? box : null);
+      if (!sameVolume) this.d.molecule.fit();
+    } else if (!sameVolume) {
+      this.camera.fit(box.min, box.max, this.cssSize[0] / this.cssSize[1]);
+    }
+    this.fittedVolume = req.volume;
+    this.firstPending = true;
+    this.d.ok();
+    writeVolumeToUrl(this.link());
+    return true;
+  }
+
+  /** The coarsest brick alone: the first image, in a texture of its size (no full-size allocation yet). */
+  private onPreview(p: VolumePreviewReply): void {
+    const req = this.request;
+    if (!req || req.seq !== p.seq || !req.meta || this.shown === req) return;
+    const r = this.ensureRenderer();
+    if (!this.show(req, r, (rr, setup) => rr.setPreview(setup, p.level, p.data))) return;
+    req.previewed = true;
+    this.stats_.firstImage.fetchMs = p.fetchMs;
+    this.stats_.firstImage.decodeMs = p.decodeMs;
+    this.stats_.bytesReceived += p.bytes;
+    this.stats_.bricksLoaded = 1;
+    this.d.loop.request();
   }
 
   private onBrick(b: VolumeBrickReply): void {
@@ -413,31 +475,25 @@ export class VolumeMode {
     if (!req || req.seq !== b.seq || !req.meta) return;
     const r = this.ensureRenderer();
     if (this.shown !== req) {
-      // The first brick of a new request: the new volume replaces the old image now.
-      const meta: VolumeMetaDoc = req.meta.meta;
-      const sameVolume = this.fittedVolume === req.volume;
-      try {
-        const layout = { dims: meta.dims, brickSize: meta.brickSize, levels: meta.levels.map((l) => ({ dims: l.dims, bricks: l.bricks })) };
-        const placement = { spacing: meta.spacing, origin: meta.origin, ...(meta.voxelToWorld ? { voxelToWorld: boxToWorldFromAffine(meta.voxelToWorld) } : {}) };
-        r.setVolume({ layout, scheme: req.scheme, placement, occupancyCell: req.meta.occupancyCell, bits: req.bits });
-      } catch (e) {
-        this.onError((e as Error).message);
-        return;
-      }
-      this.shown = req;
-      this.stats_ = { ...VolumeMode.emptyStats(), volume: req.volume, variant: req.variant, bricksTotal: req.meta.bricksTotal, dims: meta.dims, levels: meta.levels.length, loading: true, firstBrickMs: performance.now() - req.startedAt };
-      const box = r.worldBounds()!;
-      if (this.inScene) {
-        this.d.molecule.setOverlay(this.visible ? this.overlay : null, this.visible ? box : null);
-        if (!sameVolume) this.d.molecule.fit();
-      } else if (!sameVolume) {
-        this.camera.fit(box.min, box.max, this.cssSize[0] / this.cssSize[1]);
-      }
-      this.fittedVolume = req.volume;
-      this.firstPending = true;
-      this.d.ok();
-      writeVolumeToUrl(this.link());
+      // The first brick of a new request without a preview: the new volume replaces the old image now.
+      const t = performance.now();
+      if (!this.show(req, r, (rr, setup) => rr.setVolume(setup))) return;
+      this.stats_.firstImage.fetchMs = b.fetchMs;
+      this.stats_.firstImage.decodeMs = b.decodeMs;
+      this.applyBrick(b);
+      this.stats_.firstImage.uploadMs = performance.now() - t;
+      return;
+    } else if (this.firstPending || req.pending.length > 0) {
+      // The first image (from the preview) is not drawn yet: no full-size texture before it.
+      req.pending.push(b);
+      return;
     }
+    this.applyBrick(b);
+  }
+
+  private applyBrick(b: VolumeBrickReply): void {
+    const r = this.renderer;
+    if (!r) return;
     try {
       r.apply(b.plan);
     } catch (e) {
@@ -446,15 +502,54 @@ export class VolumeMode {
     }
     const s = this.stats_;
     s.bricksLoaded = b.delivered;
-    s.bytesReceived += b.bytes;
+    // The preview already counted the first brick's bytes.
+    if (b.delivered > 1 || !this.shown?.previewed) s.bytesReceived += b.bytes;
     s.fullResolutionFraction = b.plan.fullResolutionFraction;
     if (b.plan.claimed === 0) s.bricksRedundant++;
-    this.d.loop.request();
+    this.requestStreamFrame();
+  }
+
+  /**
+   * A frame for newly uploaded bricks: at once when the GPU has finished the last one, else as
+   * soon as it has (polled), so at most one streamed frame is queued on the GPU.
+   */
+  private requestStreamFrame(): void {
+    const r = this.renderer;
+    if (!r || r.idle) {
+      this.d.loop.request();
+      return;
+    }
+    if (this.frameWait !== 0) return;
+    const poll = () => {
+      this.frameWait = 0;
+      if (this.renderer !== r) return;
+      if (r.idle) this.d.loop.request();
+      else this.frameWait = window.setTimeout(poll, 8);
+    };
+    this.frameWait = window.setTimeout(poll, 8);
+  }
+
+  /** After the first image: the plans that waited for it (the first allocates the full-size textures). */
+  private flushPending(req: Request): void {
+    if (this.request !== req || this.shown !== req) return;
+    const queued = req.pending.splice(0);
+    for (const b of queued) {
+      this.applyBrick(b);
+      if (this.request !== req) return;
+    }
+    if (req.donePending) {
+      req.donePending = false;
+      this.onDone();
+    }
   }
 
   private onDone(): void {
     const req = this.request;
     if (!req || this.shown !== req) return;
+    if (req.pending.length > 0 || this.firstPending) {
+      req.donePending = true;
+      return;
+    }
     this.stats_.refinementMs = performance.now() - req.startedAt;
     this.stats_.loading = false;
     void this.d.loop.nextFrame().then(
@@ -486,8 +581,14 @@ export class VolumeMode {
     if (!r || !this.active_ || this.inScene) return null;
     const [w, h] = [r.canvas.width, r.canvas.height];
     const view = this.camera.viewState(w, h);
+    const first = this.firstPending;
+    const t0 = performance.now();
     const res = r.draw(view);
     if (sync || this.firstPending) r.readPixel(0, 0);
+    if (first && res.drawn) {
+      this.stats_.firstImage.drawMs = performance.now() - t0;
+      this.stats_.firstImage.textureBytes = r.textureBytes;
+    }
     return this.afterDraw(res);
   }
 
@@ -507,6 +608,9 @@ export class VolumeMode {
       this.firstPending = false;
       this.stats_.firstImageMs = performance.now() - this.shown.startedAt;
       this.shown.first.resolve();
+      const req = this.shown;
+      // The rest once this frame is out (a task later: the first image is not held up by it).
+      if (req.pending.length > 0 || req.donePending) setTimeout(() => this.flushPending(req), 0);
     }
     const now = performance.now();
     if (now - this.lastReadout > 200 || !this.stats_.loading) {
@@ -518,7 +622,7 @@ export class VolumeMode {
 
   stats(): VolumeStats {
     const s = this.settings ?? this.renderer?.settings;
-    return { ...this.stats_, mode: s?.mode ?? 'tf', step: s?.step ?? 0.5, importance: this.importance, scheme: this.shown?.scheme ?? this.scheme, combined: this.inScene, visible: this.visible, bits: this.shown?.bits ?? this.bits, voxelFormat: this.renderer?.voxelFormat ?? null };
+    return { ...this.stats_, firstImage: { ...this.stats_.firstImage }, textureBytes: this.renderer?.textureBytes ?? 0, mode: s?.mode ?? 'tf', step: s?.step ?? 0.5, importance: this.importance, scheme: this.shown?.scheme ?? this.scheme, combined: this.inScene, visible: this.visible, bits: this.shown?.bits ?? this.bits, voxelFormat: this.renderer?.voxelFormat ?? null };
   }
 
   /** Rendering settings; resolves once a frame with them is drawn. */

@@ -49,8 +49,26 @@ export interface VolumeBrickReply {
   delivered: number;
 }
 
+/**
+ * The coarsest brick (one brick covering the whole volume), decoded and converted, posted before
+ * its upload plan: the page draws the first image from it alone in a small texture and allocates
+ * the full-size textures only afterwards.
+ */
+export interface VolumePreviewReply {
+  type: 'preview';
+  seq: number;
+  level: number;
+  brick: [number, number, number];
+  /** The brick's voxels (x fastest), u8 or u16 as the request's bits. */
+  data: Uint8Array | Uint16Array;
+  bytes: number;
+  fetchMs: number;
+  decodeMs: number;
+}
+
 export type VolumeWorkerReply =
   | VolumeMetaReply
+  | VolumePreviewReply
   | VolumeBrickReply
   | { type: 'done'; seq: number; ms: number }
   | { type: 'error'; seq: number; message: string };

@@ -17,6 +17,15 @@ export interface VolumeStats {
   firstImageMs: number | null;
   /** From the request to the first brick's arrival on the main thread (before upload and draw), ms. */
   firstBrickMs: number | null;
+  /**
+   * Where the time to the first image went (ms, page clock from the request): meta.json at the
+   * main thread (`metaMs`), the first brick's fetch and decode in the worker (`fetchMs`,
+   * `decodeMs`), its arrival (`brickMs` = firstBrickMs), the texture allocation + upload of the
+   * first image's data (`uploadMs`), and the first draw until the GPU finished it (`drawMs`).
+   */
+  firstImage: { metaMs: number | null; fetchMs: number | null; decodeMs: number | null; brickMs: number | null; uploadMs: number | null; drawMs: number | null; textureBytes: number | null };
+  /** GPU bytes of the volume's textures now (the first image needs only the coarsest brick's). */
+  textureBytes: number;
   /** From the request until every brick was uploaded, ms. */
   refinementMs: number | null;
   /** Share of the volume's voxels resident at level 0. */

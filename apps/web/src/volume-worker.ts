@@ -1,6 +1,8 @@
 /**
- * Brick-fetch worker (thesis §6.2.3): reads meta.json and importance.json of a variant, then
- * fetches the bricks in importance order (coarsest first) with a bounded number in flight,
+ * Brick-fetch worker (thesis §6.2.3): reads meta.json of a variant, fetches the single coarsest
+ * brick at once (it is always first in importance order, so it needs no importance list) and
+ * posts it as a `preview` before any residency work, then reads importance.json and
+ * fetches the remaining bricks in importance order with a bounded number in flight,
  * decodes them (`decodeBrickAsync`: Snappy when flagged), converts them to u8, runs the level map
  * (coarse never overwrites fine) and — for the thesis scheme — the upsampling, and posts each
  * UploadPlan with its buffers as transferables. Any failure (HTTP status, a brick that does not
@@ -24,6 +26,8 @@ interface Session {
   /** importance.json as parsed (every measure), for re-sorting. */
   importance: unknown;
   queue: BrickRef[];
+  /** importance.json has been read and the queue filled. */
+  ordered: boolean;
   inFlight: number;
   started: number;
   delivered: number;
@@ -75,7 +79,7 @@ function transferables(plan: UploadPlan): Transferable[] {
   return [...set].filter((b): b is ArrayBuffer => b instanceof ArrayBuffer);
 }
 
-async function fetchBrick(s: Session, ref: BrickRef): Promise<void> {
+async function fetchBrick(s: Session, ref: BrickRef, preview = false): Promise<void> {
   const label = `brick ${ref.level}/${ref.brick.join('_')}`;
   const t0 = performance.now();
   const res = await fetch(brickUrl(s.meta, s.req.base, ref.level, ref.brick), { signal: s.abort.signal });
@@ -102,6 +106,12 @@ async function fetchBrick(s: Session, ref: BrickRef): Promise<void> {
     throw new Error(`${label} does not decode: ${(e as Error).message}`);
   }
   if (currentSeq !== s.req.seq || s.failed) return;
+  if (preview) {
+    // The first image is drawn from this brick alone (a small texture), before the thesis
+    // scheme's upsampling or any full-size texture: a copy, the plan below takes the original.
+    const copy = data.slice();
+    post({ type: 'preview', seq: s.req.seq, level: ref.level, brick: ref.brick, data: copy, bytes: bytes.byteLength, fetchMs: t1 - t0, decodeMs: performance.now() - t1 }, [copy.buffer as ArrayBuffer]);
+  }
   const plan = s.residency.ingest(ref.level, ref.brick, data);
   s.delivered++;
   post({ type: 'brick', seq: s.req.seq, plan, bytes: bytes.byteLength, fetchMs: t1 - t0, decodeMs: performance.now() - t1, delivered: s.delivered }, transferables(plan));
@@ -109,14 +119,14 @@ async function fetchBrick(s: Session, ref: BrickRef): Promise<void> {
 
 function pump(s: Session): void {
   if (s.failed || currentSeq !== s.req.seq) return;
-  while (s.queue.length > 0 && s.inFlight < s.req.maxInFlight && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
+  while (s.ordered && s.queue.length > 0 && s.inFlight < s.req.maxInFlight && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
     const ref = s.queue.shift()!;
     s.inFlight++;
     s.started++;
     fetchBrick(s, ref).then(
       () => {
         s.inFlight--;
-        if (s.queue.length === 0 && s.inFlight === 0 && !s.failed && currentSeq === s.req.seq) post({ type: 'done', seq: s.req.seq, ms: performance.now() - s.t0 });
+        if (s.ordered && s.queue.length === 0 && s.inFlight === 0 && !s.failed && currentSeq === s.req.seq) post({ type: 'done', seq: s.req.seq, ms: performance.now() - s.t0 });
         pump(s);
       },
       (e: unknown) => {
@@ -136,17 +146,42 @@ async function open(req: VolumeOpenRequest): Promise<void> {
   const t0 = performance.now();
   try {
     const { meta, layout } = parseMeta(await getJson(new URL('meta.json', req.base).href, abort.signal, 'meta.json'));
-    const importance = await getJson(new URL('importance.json', req.base).href, abort.signal, 'importance.json');
-    const order = brickOrder(importance, layout, req.measure);
     if (currentSeq !== req.seq) return;
     const cell = occupancyCellSize(layout);
-    const s: Session = { req, abort, meta, layout, residency: new BrickResidency(layout, req.scheme, cell), importance, queue: order.slice(), inFlight: 0, started: 0, delivered: 0, t0, failed: false };
+    const top = layout.levels.length - 1;
+    const first: BrickRef = { level: top, brick: [0, 0, 0], importance: Infinity };
+    const s: Session = { req, abort, meta, layout, residency: new BrickResidency(layout, req.scheme, cell), importance: null, queue: [], ordered: false, inFlight: 0, started: 0, delivered: 0, t0, failed: false };
     current = s;
-    post({ type: 'meta', seq: req.seq, meta, bricksTotal: totalBricks(layout), occupancyCell: cell, order: order.slice(0, 10) });
+    post({ type: 'meta', seq: req.seq, meta, bricksTotal: totalBricks(layout), occupancyCell: cell, order: [first] });
+    // The coarsest brick now (no round trip for the importance list on the way to the first
+    // image); importance.json once its bytes are in, so the two do not share the link.
+    s.inFlight++;
+    s.started++;
+    const firstBrick = fetchBrick(s, first, true);
+    firstBrick.then(
+      () => {
+        s.inFlight--;
+        if (s.ordered && s.queue.length === 0 && s.inFlight === 0 && !s.failed && currentSeq === s.req.seq) post({ type: 'done', seq: s.req.seq, ms: performance.now() - s.t0 });
+        pump(s);
+      },
+      (e: unknown) => {
+        s.inFlight--;
+        if ((e as Error).name === 'AbortError') return;
+        fail(s, (e as Error).message);
+      },
+    );
+    const importance = await getJson(new URL('importance.json', req.base).href, abort.signal, 'importance.json');
+    if (currentSeq !== req.seq || s.failed) return;
+    const order = brickOrder(importance, layout, s.req.measure);
+    s.importance = importance;
+    s.queue = order.filter((r) => !(r.level === top && r.brick[0] === 0 && r.brick[1] === 0 && r.brick[2] === 0));
+    s.ordered = true;
+    if (s.queue.length === 0 && s.inFlight === 0) post({ type: 'done', seq: s.req.seq, ms: performance.now() - s.t0 });
     pump(s);
   } catch (e) {
     if ((e as Error).name === 'AbortError' || currentSeq !== req.seq) return;
-    post({ type: 'error', seq: req.seq, message: (e as Error).message });
+    if (current?.req.seq === req.seq) fail(current, (e as Error).message);
+    else post({ type: 'error', seq: req.seq, message: (e as Error).message });
   }
 }
 
@@ -159,10 +194,11 @@ self.onmessage = (ev: MessageEvent<VolumeWorkerRequest>) => {
     case 'measure': {
       const s = current;
       if (!s || s.req.seq !== m.seq) return;
+      s.req = { ...s.req, measure: m.measure };
+      if (!s.ordered) break;
       // Re-sort what has not been requested yet (the coarsest brick first if it is still queued).
       const queued = new Set(s.queue.map(key));
       s.queue = brickOrder(s.importance, s.layout, m.measure).filter((r) => queued.has(key(r)));
-      s.req = { ...s.req, measure: m.measure };
       break;
     }
     case 'hold': {
