@@ -195,6 +195,21 @@ test.describe('volumes', () => {
     }
   });
 
+  test('no-upsampling scheme with level 0 in z slabs (what 1024³ needs) converges to the reference image', async ({ page }) => {
+    const id = await volumeId(SYNTHETIC_VOLUME);
+    // Reference: the volume as one 64³ brick, one texture.
+    await openLink(page, { volume: id, variant: '64-thesis', vmode: 'tf', tf: 'rainbow' });
+    const reference = await canvasImage(page);
+    // A texture budget below level 0 (48×40×36 u8 = 69120 bytes): two slabs of 32 and 4 planes (+ aprons).
+    expect(await reopen(page, { volume: id, variant: '32-thesis', scheme: 'mip', textureBudget: 48 * 40 * 34 })).toBeNull();
+    await refined(page);
+    expect(await stats(page)).toMatchObject({ scheme: 'mip', slabs: 2, bricksLoaded: 9, fullResolutionFraction: 1, error: null });
+    const slabbed = await canvasImage(page);
+    const d = imageDifference(slabbed, reference, 24);
+    expect(d.mean, 'slabbed mip scheme vs reference').toBeLessThan(1.5);
+    expect(d.bigShare).toBeLessThan(0.01);
+  });
+
   test('a lost WebGL context: a clear message, and the next volume loads on a fresh context', async ({ page }) => {
     const id = await volumeId(SYNTHETIC_VOLUME);
     await openLink(page, { volume: id, variant: '32-thesis', vmode: 'mip', scheme: 'mip' });

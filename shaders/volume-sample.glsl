@@ -12,13 +12,37 @@ uniform highp usampler3D uResidency;
 uniform float uBrickSize;
 uniform ivec3 uResidencyDims;
 #endif
+#ifdef SLABS
+// Level 0 in z slabs (volume-textures.ts planSlabs); uVolume's mip l-1 holds level l.
+uniform highp sampler3D uSlab0;
+uniform highp sampler3D uSlab1;
+uniform highp sampler3D uSlab2;
+uniform highp sampler3D uSlab3;
+uniform vec4 uSlabCore1;  // end of each slab's core (level-0 z); unused slabs: +inf
+uniform vec4 uSlabStart;  // first texture plane of each slab
+uniform vec4 uSlabSize;   // planes of each slab texture
+uniform vec2 uSlabXY;     // level-0 voxels along x and y
+
+float sampleLevel0(vec3 p) {
+  vec2 xy = p.xy / uSlabXY;
+  if (p.z < uSlabCore1.x) return texture(uSlab0, vec3(xy, (p.z - uSlabStart.x) / uSlabSize.x)).r;
+  if (p.z < uSlabCore1.y) return texture(uSlab1, vec3(xy, (p.z - uSlabStart.y) / uSlabSize.y)).r;
+  if (p.z < uSlabCore1.z) return texture(uSlab2, vec3(xy, (p.z - uSlabStart.z) / uSlabSize.z)).r;
+  return texture(uSlab3, vec3(xy, (p.z - uSlabStart.w) / uSlabSize.w)).r;
+}
+#endif
 
 float sampleVolume(vec3 p) {
 #ifdef SCHEME_MIP
   ivec3 c = clamp(ivec3(floor(p / uBrickSize)), ivec3(0), uResidencyDims - 1);
   uint level = texelFetch(uResidency, c, 0).r;
   if (level == 255u) return 0.0;
+#ifdef SLABS
+  if (level == 0u) return sampleLevel0(p);
+  return textureLod(uVolume, p * uTexScale, float(level) - 1.0).r;
+#else
   return textureLod(uVolume, p * uTexScale, float(level)).r;
+#endif
 #else
   return texture(uVolume, p * uTexScale).r;
 #endif

@@ -62,6 +62,8 @@ export interface OpenVolumeOptions {
    * brick size); falls back to 8 where the GPU filters no 16-bit format. Default: as before (8).
    */
   bits?: 8 | 16;
+  /** Test hook: largest single 3D texture of the mip scheme in bytes (a larger level 0 goes into z slabs). */
+  textureBudget?: number;
 }
 
 export interface RenderingChange {
@@ -83,6 +85,7 @@ interface Request {
   scheme: ResidencyScheme;
   /** Precision of this request's plans (16 only where the GPU takes it). */
   bits: 8 | 16;
+  textureBudget: number | undefined;
   startedAt: number;
   meta: VolumeMetaReply | null;
   first: Deferred<void>;
@@ -116,7 +119,7 @@ export class VolumeMode {
   private importance: ImportanceMeasure = 'entropy';
   private preset: TransferFunctionPreset | null = 'grey';
   private settings: VolumeRenderSettings | null = null;
-  private stats_: Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible' | 'bits' | 'voxelFormat' | 'textureBytes'> = VolumeMode.emptyStats();
+  private stats_: Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible' | 'bits' | 'voxelFormat' | 'textureBytes' | 'slabs'> = VolumeMode.emptyStats();
   /** ms from the request to meta.json at the main thread, for the request not shown yet. */
   private metaMs: number | null = null;
   private scheme: ResidencyScheme = 'thesis';
@@ -160,7 +163,7 @@ export class VolumeMode {
     this.observer.observe(d.container);
   }
 
-  private static emptyStats(): Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible' | 'bits' | 'voxelFormat' | 'textureBytes'> {
+  private static emptyStats(): Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible' | 'bits' | 'voxelFormat' | 'textureBytes' | 'slabs'> {
     return { firstImage: { metaMs: null, fetchMs: null, decodeMs: null, brickMs: null, uploadMs: null, drawMs: null, textureBytes: null }, volume: null, variant: null, bricksLoaded: 0, bricksTotal: 0, bytesReceived: 0, firstImageMs: null, firstBrickMs: null, refinementMs: null, fullResolutionFraction: 0, bricksRedundant: 0, frameMs: 0, dims: null, levels: 0, loading: false, error: null };
   }
 
@@ -398,7 +401,7 @@ export class VolumeMode {
     if (this.request && this.request !== this.shown) this.request.first.reject(new Error('superseded by another volume request'));
     const startedAt = performance.now();
     const seq = this.client.open({ base: variantBase(o.volume, fetched), scheme: this.scheme, measure: this.importance, holdAfter: o.holdAfter ?? null, bits });
-    const req: Request = { seq, volume: o.volume, variant: fetched, scheme: this.scheme, bits, startedAt, meta: null, first: new Deferred<void>(), done: new Deferred<void>(), received: 0, pending: [], donePending: false, previewed: false };
+    const req: Request = { seq, volume: o.volume, variant: fetched, scheme: this.scheme, bits, textureBudget: o.textureBudget, startedAt, meta: null, first: new Deferred<void>(), done: new Deferred<void>(), received: 0, pending: [], donePending: false, previewed: false };
     req.first.promise.catch(() => undefined);
     req.done.promise.catch(() => undefined);
     this.request = req;
@@ -433,7 +436,7 @@ export class VolumeMode {
     try {
       const layout = { dims: meta.dims, brickSize: meta.brickSize, levels: meta.levels.map((l) => ({ dims: l.dims, bricks: l.bricks })) };
       const placement = { spacing: meta.spacing, origin: meta.origin, ...(meta.voxelToWorld ? { voxelToWorld: boxToWorldFromAffine(meta.voxelToWorld) } : {}) };
-      setVolume(r, { layout, scheme: req.scheme, placement, occupancyCell: req.meta!.occupancyCell, bits: req.bits });
+      setVolume(r, { layout, scheme: req.scheme, placement, occupancyCell: req.meta!.occupancyCell, bits: req.bits, ...(req.textureBudget !== undefined ? { maxTextureBytes: req.textureBudget } : {}) });
     } catch (e) {
       this.onError((e as Error).message);
       return false;
@@ -622,7 +625,7 @@ export class VolumeMode {
 
   stats(): VolumeStats {
     const s = this.settings ?? this.renderer?.settings;
-    return { ...this.stats_, firstImage: { ...this.stats_.firstImage }, textureBytes: this.renderer?.textureBytes ?? 0, mode: s?.mode ?? 'tf', step: s?.step ?? 0.5, importance: this.importance, scheme: this.shown?.scheme ?? this.scheme, combined: this.inScene, visible: this.visible, bits: this.shown?.bits ?? this.bits, voxelFormat: this.renderer?.voxelFormat ?? null };
+    return { ...this.stats_, firstImage: { ...this.stats_.firstImage }, textureBytes: this.renderer?.textureBytes ?? 0, slabs: this.renderer?.slabCount ?? 0, mode: s?.mode ?? 'tf', step: s?.step ?? 0.5, importance: this.importance, scheme: this.shown?.scheme ?? this.scheme, combined: this.inScene, visible: this.visible, bits: this.shown?.bits ?? this.bits, voxelFormat: this.renderer?.voxelFormat ?? null };
   }
 
   /** Rendering settings; resolves once a frame with them is drawn. */

@@ -26,6 +26,8 @@ export interface VolumeStats {
   firstImage: { metaMs: number | null; fetchMs: number | null; decodeMs: number | null; brickMs: number | null; uploadMs: number | null; drawMs: number | null; textureBytes: number | null };
   /** GPU bytes of the volume's textures now (the first image needs only the coarsest brick's). */
   textureBytes: number;
+  /** Mip scheme: level-0 z slabs (0 = level 0 is a mip level of the one volume texture). */
+  slabs: number;
   /** From the request until every brick was uploaded, ms. */
   refinementMs: number | null;
   /** Share of the volume's voxels resident at level 0. */

@@ -58,6 +58,8 @@ export interface VolumeSetup {
   occupancyCell?: number;
   /** Voxel precision of the uploads (default 8): 16 takes u16 voxels (see `voxelFormatFor`). */
   bits?: VoxelPrecision;
+  /** Mip scheme: largest single 3D texture in bytes (default SLAB_BUDGET); a larger level 0 goes into z slabs. */
+  maxTextureBytes?: number;
 }
 
 export interface VolumeDrawOptions {
@@ -137,7 +139,7 @@ export class VolumeRenderer {
     for (const mode of ['tf', 'mip'] as const) for (const scheme of ['thesis', 'mip'] as const) this.program({ ...this.settings, mode }, scheme, true, false);
   }
 
-  private program(s: VolumeRenderSettings, scheme: ResidencyScheme, perspective: boolean, depth: boolean): ProgramInfo {
+  private program(s: VolumeRenderSettings, scheme: ResidencyScheme, perspective: boolean, depth: boolean, slabs = false): ProgramInfo {
     return this.programs.get('volume.vert', volumeVert, 'volume.frag', volumeFrag, {
       MODE_MIP: s.mode === 'mip',
       SCHEME_MIP: scheme === 'mip',
@@ -147,6 +149,7 @@ export class VolumeRenderer {
       SKIP: s.skipping,
       EARLY_EXIT: s.earlyTermination,
       DEPTH_INPUT: depth,
+      SLABS: slabs && scheme === 'mip',
     });
   }
 
@@ -191,7 +194,7 @@ export class VolumeRenderer {
     const setup = this.setup!;
     this.textures?.dispose();
     this.textures = null;
-    const next = new VolumeTextures(this.gl, setup.layout, setup.scheme, this.occupancyCells, this.voxelFormatFor(setup.bits ?? 8));
+    const next = new VolumeTextures(this.gl, setup.layout, setup.scheme, this.occupancyCells, this.voxelFormatFor(setup.bits ?? 8), setup.maxTextureBytes);
     if ((setup.bits ?? 8) !== next.voxel.bits) {
       next.dispose();
       throw new Error(`this GPU has no filterable 16-bit volume texture: open the volume with bits 8`);
@@ -221,6 +224,11 @@ export class VolumeRenderer {
 
   get scheme(): ResidencyScheme | null {
     return this.setup?.scheme ?? null;
+  }
+
+  /** Level-0 slab textures of the mip scheme (0: level 0 is a mip level of one texture). */
+  get slabCount(): number {
+    return this.textures?.slabs.length ?? 0;
   }
 
   /** GPU bytes of the current volume's textures. */
@@ -306,7 +314,8 @@ export class VolumeRenderer {
     const s = this.settings;
     const depth = opts.depth ?? null;
     // The preview is one texture addressed like the thesis scheme's (no indirection).
-    const prog = this.program(s, pre ? 'thesis' : setup.scheme, view.perspective, depth !== null);
+    const slabs = !pre && tex!.slabs.length > 0;
+    const prog = this.program(s, pre ? 'thesis' : setup.scheme, view.perspective, depth !== null, slabs);
     gl.useProgram(prog.program);
     const viewProj = mat4Multiply(view.projection, view.view);
     const voxelToClip = mat4Multiply(viewProj, this.voxelToWorld);
@@ -325,7 +334,20 @@ export class VolumeRenderer {
     gl.uniformMatrix3fv(prog.u('uGradToWorld'), false, [w[0]!, w[4]!, w[8]!, w[1]!, w[5]!, w[9]!, w[2]!, w[6]!, w[10]!]);
     gl.uniform2f(prog.u('uViewport'), view.width, view.height);
     if (pre) gl.uniform3f(prog.u('uTexScale'), ...pre.texScale);
-    else gl.uniform3f(prog.u('uTexScale'), 1 / tex!.base[0], 1 / tex!.base[1], 1 / tex!.base[2]);
+    else {
+      // With slabs uVolume's base is level 1's: level-0 p addresses it at p / (2 · base).
+      const k = slabs ? 2 : 1;
+      gl.uniform3f(prog.u('uTexScale'), 1 / (k * tex!.base[0]), 1 / (k * tex!.base[1]), 1 / (k * tex!.base[2]));
+    }
+    if (slabs) {
+      const sl = tex!.slabs;
+      const at = (i: number, f: (x: (typeof sl)[number]) => number, missing: number) => (sl[i] ? f(sl[i]!) : missing);
+      gl.uniform4f(prog.u('uSlabCore1'), ...([0, 1, 2, 3].map((i) => (i === sl.length - 1 ? 1e30 : at(i, (x) => x.core1, 1e30))) as [number, number, number, number]));
+      gl.uniform4f(prog.u('uSlabStart'), ...([0, 1, 2, 3].map((i) => at(i, (x) => x.start, 0)) as [number, number, number, number]));
+      gl.uniform4f(prog.u('uSlabSize'), ...([0, 1, 2, 3].map((i) => at(i, (x) => x.size, 1)) as [number, number, number, number]));
+      gl.uniform2f(prog.u('uSlabXY'), dims[0], dims[1]);
+      for (let i = 0; i < 4; i++) gl.uniform1i(prog.u(`uSlab${i}`), UNIT.slab0 + Math.min(i, sl.length - 1));
+    }
     gl.uniform1f(prog.u('uBrickSize'), setup.layout.brickSize);
     gl.uniform3i(prog.u('uResidencyDims'), ...setup.layout.levels[0]!.bricks);
     gl.uniform1f(prog.u('uCellSize'), pre ? Math.max(...dims) : this.occupancyCell);

@@ -10,6 +10,9 @@
  *                       (mip l has base/2^l ≥ ceil(dims/2^l) texels, so every level fits and
  *                       p / base addresses level-0 voxel p on every level); LINEAR_MIPMAP_NEAREST.
  *          uResidency   R8UI, one texel per level-0 brick region: finest resident level, 255 = none.
+ *          uSlab0…3     only when level 0 exceeds SLAB_BUDGET in one texture (1024³ u8): level 0 in
+ *                       z slabs of whole bricks plus one apron plane per inner edge (planSlabs),
+ *                       LINEAR; uVolume then starts at level 1 (mip l−1 = level l, base halved).
  *  preview      (PreviewTextures, before either) uVolume = the coarsest brick alone, its level's
  *               dims, 1 level, LINEAR, addressed like mip level L (p / (dims_L · 2^L)); uOccupancy
  *               one texel (0, 255): nothing skipped. The first image is drawn from it, so no
@@ -24,7 +27,58 @@ import type { ResidencyScheme } from './residency.ts';
 import type { VoxelArray } from './upsample.ts';
 import { u16ToUnitFloat, voxelFormat, type VoxelFormat, type VoxelFormatName } from './voxel-format.ts';
 
-export const UNIT = { volume: 0, transfer: 1, residency: 2, occupancy: 3, rangeOpacity: 4, depth: 5 } as const;
+export const UNIT = { volume: 0, transfer: 1, residency: 2, occupancy: 3, rangeOpacity: 4, depth: 5, slab0: 6 } as const;
+
+/** Level-0 slabs of the mip scheme at most (texture units slab0 … slab0 + MAX_SLABS − 1). */
+export const MAX_SLABS = 4;
+/**
+ * Largest single 3D texture the mip scheme allocates (bytes). Larger levels 0 go into z slabs:
+ * SwiftShader, for one, loses the context on a 1 GiB texture but holds two of 513 MiB.
+ */
+export const SLAB_BUDGET = 512 * 2 ** 20;
+
+/**
+ * One z slab of level 0: texture planes [start, start + size) of the level-0 volume; it is
+ * sampled for z in [core0, core1) and holds one apron plane beyond each inner core edge, so
+ * LINEAR filtering across a slab boundary reads the same voxels as one texture would.
+ */
+export interface Slab {
+  start: number;
+  size: number;
+  core0: number;
+  core1: number;
+}
+
+/**
+ * Level-0 slabs for a volume whose level 0 exceeds `budget` bytes in one texture (empty when it
+ * fits): cores of a whole number of bricks, as few as the budget allows. Pure.
+ */
+export function planSlabs(dims: readonly number[], brickSize: number, bytesPerVoxel: number, budget = SLAB_BUDGET): Slab[] {
+  const plane = dims[0]! * dims[1]! * bytesPerVoxel;
+  if (plane * dims[2]! <= budget) return [];
+  const bricksPerSlab = Math.floor((budget / plane - 2) / brickSize);
+  if (bricksPerSlab < 1) throw new Error(`volume ${dims.join('x')}: one ${brickSize}-voxel layer of bricks exceeds the ${budget >> 20} MiB texture budget`);
+  const depth = bricksPerSlab * brickSize;
+  const slabs: Slab[] = [];
+  for (let z = 0; z < dims[2]!; z += depth) {
+    const core0 = z, core1 = Math.min(dims[2]!, z + depth);
+    const start = Math.max(0, core0 - 1), end = Math.min(dims[2]!, core1 + 1);
+    slabs.push({ start, size: end - start, core0, core1 });
+  }
+  if (slabs.length > MAX_SLABS) throw new Error(`volume ${dims.join('x')} needs ${slabs.length} level-0 slabs of ${budget >> 20} MiB, at most ${MAX_SLABS} fit`);
+  return slabs;
+}
+
+/** The part of a level-0 box (x fastest data) each slab takes: z range in slab planes and the data's plane range. Pure. */
+export function slabParts(slabs: readonly Slab[], box: Box): { slab: number; z: number; planes: [number, number] }[] {
+  const out: { slab: number; z: number; planes: [number, number] }[] = [];
+  const z0 = box.min[2], z1 = box.min[2] + box.size[2];
+  slabs.forEach((s, i) => {
+    const a = Math.max(z0, s.start), b = Math.min(z1, s.start + s.size);
+    if (a < b) out.push({ slab: i, z: a - s.start, planes: [a - z0, b - z0] });
+  });
+  return out;
+}
 
 /** The WebGL state a lost context or a failed allocation leaves, as a clear error. */
 export function checkContext(gl: WebGL2RenderingContext, what: string): void {
@@ -81,7 +135,7 @@ export class PreviewTextures {
     gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
     gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, 0, 1, 1, 1, gl.RG, gl.UNSIGNED_BYTE, new Uint8Array([0, 255]));
     this.bytes = v.bytes * dims[0] * dims[1] * dims[2] + 2;
-    checkAllocation(gl, 'volume preview');
+    // No getError here: a synchronous round trip to the GPU process on the way to the first image.
   }
 
   bind(): void {
@@ -108,6 +162,9 @@ export class VolumeTextures {
   /** Bytes of GPU memory allocated for the 3D textures. */
   readonly bytes: number;
   readonly voxel: VoxelFormat;
+  /** Mip scheme, large volumes: level 0 in z slabs (uVolume then holds levels 1 … L as mips 0 … L−1). */
+  readonly slabs: Slab[] = [];
+  readonly slabTextures: WebGLTexture[] = [];
 
   constructor(
     private readonly gl: WebGL2RenderingContext,
@@ -115,6 +172,8 @@ export class VolumeTextures {
     readonly scheme: ResidencyScheme,
     readonly occupancyCells: Vec3i,
     format: VoxelFormatName = 'r8',
+    /** Largest single texture of the mip scheme (bytes); level 0 above it goes into slabs. */
+    maxTextureBytes: number = SLAB_BUDGET,
   ) {
     checkContext(gl, 'volume textures');
     this.voxel = voxelFormat(gl, format);
@@ -122,9 +181,13 @@ export class VolumeTextures {
     if (typeof max !== 'number' || !(max > 0)) throw new Error(`WebGL reports no 3D texture limit (${String(max)}): the context is unusable`);
     const L = layout.levels.length - 1;
     const f = 2 ** L;
-    this.base = scheme === 'mip' ? (layout.dims.map((d) => Math.ceil(d / f) * f) as Vec3i) : [...layout.dims];
+    if (scheme === 'mip' && L > 0) this.slabs = planSlabs(layout.dims, layout.brickSize, this.voxel.bytes, maxTextureBytes);
+    // With slabs the mip chain starts at level 1: base = level-1 dims rounded up to 2^(L-1).
+    const first = this.slabs.length > 0 ? 1 : 0;
+    this.base = scheme === 'mip' ? (layout.dims.map((d) => (Math.ceil(d / f) * f) >> first) as Vec3i) : [...layout.dims];
     if (this.base.some((d) => d > max)) throw new Error(`volume ${this.base.join('x')} exceeds this GPU's 3D texture limit of ${max} per axis`);
-    this.mipLevels = scheme === 'mip' ? L + 1 : 1;
+    if (this.slabs.length > 0 && (layout.dims[0] > max || layout.dims[1] > max)) throw new Error(`volume ${layout.dims.join('x')} exceeds this GPU's 3D texture limit of ${max} per axis`);
+    this.mipLevels = scheme === 'mip' ? L + 1 - first : 1;
     gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
     this.volume = gl.createTexture()!;
     gl.activeTexture(gl.TEXTURE0 + UNIT.volume);
@@ -135,6 +198,17 @@ export class VolumeTextures {
     for (const w of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R]) gl.texParameteri(gl.TEXTURE_3D, w, gl.CLAMP_TO_EDGE);
     let bytes = 0;
     for (let l = 0; l < this.mipLevels; l++) bytes += this.voxel.bytes * Math.max(1, this.base[0] >> l) * Math.max(1, this.base[1] >> l) * Math.max(1, this.base[2] >> l);
+    this.slabs.forEach((sl, i) => {
+      const t = gl.createTexture()!;
+      gl.activeTexture(gl.TEXTURE0 + UNIT.slab0 + i);
+      gl.bindTexture(gl.TEXTURE_3D, t);
+      gl.texStorage3D(gl.TEXTURE_3D, 1, this.voxel.internal, layout.dims[0], layout.dims[1], sl.size);
+      gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+      gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+      for (const w of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R]) gl.texParameteri(gl.TEXTURE_3D, w, gl.CLAMP_TO_EDGE);
+      this.slabTextures.push(t);
+      bytes += this.voxel.bytes * layout.dims[0] * layout.dims[1] * sl.size;
+    });
     if (scheme === 'mip') {
       const cells = layout.levels[0]!.bricks;
       const tex = gl.createTexture()!;
@@ -180,9 +254,22 @@ export class VolumeTextures {
     if (wide !== (v.bits === 16)) throw new Error(`volume texture is ${v.name}: it takes ${v.bits === 16 ? 'u16' : 'u8'} voxels, got ${wide ? 'u16' : 'u8'}`);
     const gl = this.gl;
     gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    const src = v.float ? u16ToUnitFloat(data as Uint16Array) : data;
+    if (this.slabs.length > 0) {
+      if (level === 0) {
+        const plane = box.size[0] * box.size[1];
+        for (const part of slabParts(this.slabs, box)) {
+          gl.activeTexture(gl.TEXTURE0 + UNIT.slab0 + part.slab);
+          gl.bindTexture(gl.TEXTURE_3D, this.slabTextures[part.slab]!);
+          gl.texSubImage3D(gl.TEXTURE_3D, 0, box.min[0], box.min[1], part.z, box.size[0], box.size[1], part.planes[1] - part.planes[0], v.format, v.type, src.subarray(part.planes[0] * plane, part.planes[1] * plane));
+        }
+        return;
+      }
+      level -= 1;
+    }
     gl.activeTexture(gl.TEXTURE0 + UNIT.volume);
     gl.bindTexture(gl.TEXTURE_3D, this.volume);
-    gl.texSubImage3D(gl.TEXTURE_3D, level, ...box.min, ...box.size, v.format, v.type, v.float ? u16ToUnitFloat(data as Uint16Array) : data);
+    gl.texSubImage3D(gl.TEXTURE_3D, level, ...box.min, ...box.size, v.format, v.type, src);
   }
 
   /** Thesis scheme: level-0 voxels (already upsampled). */
@@ -216,6 +303,10 @@ export class VolumeTextures {
       gl.activeTexture(gl.TEXTURE0 + UNIT.residency);
       gl.bindTexture(gl.TEXTURE_3D, this.residency);
     }
+    this.slabTextures.forEach((t, i) => {
+      gl.activeTexture(gl.TEXTURE0 + UNIT.slab0 + i);
+      gl.bindTexture(gl.TEXTURE_3D, t);
+    });
   }
 
   dispose(): void {
@@ -223,5 +314,6 @@ export class VolumeTextures {
     gl.deleteTexture(this.volume);
     gl.deleteTexture(this.occupancy);
     if (this.residency) gl.deleteTexture(this.residency);
+    for (const t of this.slabTextures) gl.deleteTexture(t);
   }
 }
