@@ -4,7 +4,7 @@ import type { Server } from 'node:http';
 import net, { type AddressInfo } from 'node:net';
 import path from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { decodeBrick, ensureSnappy } from '@vizstream/codec';
+import { decodeBrick, decodeVolumeHead, ensureSnappy } from '@vizstream/codec';
 import { downsample, syntheticVolume, type Vec3, type VolumeData, type VolumeMeta } from '@vizstream/volume';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { createApp } from '../src/app.ts';
@@ -185,6 +185,25 @@ describe('listing and metadata', () => {
     expect(doc.bricks[0].slice(0, 4)).toEqual([m.levelCount - 1, 0, 0, 0]);
     for (let i = 2; i < doc.bricks.length; i++) expect(doc.bricks[i - 1][4]).toBeGreaterThanOrEqual(doc.bricks[i][4]);
     expect(new Set(doc.bricks.map((b: number[]) => b.slice(0, 4).join('/'))).size).toBe(m.brickCount);
+  });
+});
+
+describe('head.bin', () => {
+  it('is meta.json and the coarsest brick byte for byte, in one response; ETag, no-cache, 304', async () => {
+    for (const variant of ['32-thesis', '32-u16-snappy']) {
+      const { meta: m } = await meta('syn_70x40x33_uint8.raw', variant);
+      const metaText = await (await fetch(url('syn_70x40x33_uint8.raw', `/${variant}/meta.json`))).text();
+      const brick = new Uint8Array(await (await fetch(url('syn_70x40x33_uint8.raw', `/${variant}/${brickUrl(m, m.levelCount - 1, [0, 0, 0])}`))).arrayBuffer());
+      const res = await fetch(url('syn_70x40x33_uint8.raw', `/${variant}/head.bin`));
+      expect(res.status).toBe(200);
+      expect(res.headers.get('content-type')).toBe('application/octet-stream');
+      expect(res.headers.get('cache-control')).toBe('no-cache');
+      const head = decodeVolumeHead(new Uint8Array(await res.arrayBuffer()));
+      expect(head.metaJson).toBe(metaText);
+      expect(Array.from(head.brick)).toEqual(Array.from(brick));
+      const again = await fetch(url('syn_70x40x33_uint8.raw', `/${variant}/head.bin`), { headers: { 'If-None-Match': res.headers.get('etag')! } });
+      expect(again.status).toBe(304);
+    }
   });
 });
 

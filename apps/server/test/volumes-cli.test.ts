@@ -37,7 +37,7 @@ function filesUnder(dir: string, rel = ''): string[] {
 /** Fetches meta.json, importance.json and every brick of a variant; compares each with the pack. */
 async function expectPackEqualsHttp(id: string, variant: string, dir: string): Promise<number> {
   const prefix = `${base}/api/volumes/${encodeURIComponent(id)}/${variant}/`;
-  const expected = ['meta.json', 'importance.json'];
+  const expected = ['meta.json', 'importance.json', 'head.bin'];
   const metaRes = await fetch(prefix + 'meta.json');
   expect(metaRes.status).toBe(200);
   const metaBytes = new Uint8Array(await metaRes.arrayBuffer());
@@ -45,6 +45,8 @@ async function expectPackEqualsHttp(id: string, variant: string, dir: string): P
   expect(new Uint8Array(readFileSync(path.join(dir, 'meta.json')))).toEqual(metaBytes);
   const imp = new Uint8Array(await (await fetch(prefix + 'importance.json')).arrayBuffer());
   expect(new Uint8Array(readFileSync(path.join(dir, 'importance.json')))).toEqual(imp);
+  const head = new Uint8Array(await (await fetch(prefix + 'head.bin')).arrayBuffer());
+  if (Buffer.compare(head, new Uint8Array(readFileSync(path.join(dir, 'head.bin')))) !== 0) throw new Error('head.bin differs between the pack and HTTP');
   let bricks = 0;
   for (const l of m.levels)
     for (let z = 0; z < l.bricks[2]; z++)
@@ -93,7 +95,7 @@ describe('vizstream bricks pack', () => {
     expect(r.stderr).toBe('');
     expect(r.code).toBe(0);
     const summary = JSON.parse(r.stdout);
-    expect(summary).toMatchObject({ dims: [70, 40, 33], dtype: 'uint16', variant: '32-u16-snappy', levels: 3, bricks: 15, files: 17 });
+    expect(summary).toMatchObject({ dims: [70, 40, 33], dtype: 'uint16', variant: '32-u16-snappy', levels: 3, bricks: 15, files: 18 });
     expect(await expectPackEqualsHttp('syn_70x40x33_uint16.raw', '32-u16-snappy', out)).toBe(15);
     // packing again into the same directory replaces the previous pack
     const again = run(['bricks', 'pack', path.join(root, 'syn_70x40x33_uint16.raw'), '--out', out, '--brick', '64']);

@@ -1,6 +1,7 @@
 /**
- * Brick-fetch worker (thesis §6.2.3): reads meta.json of a variant, fetches the single coarsest
- * brick at once (it is always first in importance order, so it needs no importance list) and
+ * Brick-fetch worker (thesis §6.2.3): reads head.bin of a variant (meta.json + the single coarsest
+ * brick in one response; without one, meta.json and then that brick — it is always first in
+ * importance order, so it needs no importance list) and
  * posts it as a `preview` before any residency work, then reads importance.json and
  * fetches the remaining bricks in importance order with a bounded number in flight,
  * decodes them (`decodeBrickAsync`: Snappy when flagged), converts them to u8, runs the level map
@@ -9,7 +10,7 @@
  * decode or does not match the layout) ends the request with one error reply.
  */
 /// <reference lib="webworker" />
-import { decodeBrickAsync } from '@vizstream/codec';
+import { decodeBrickAsync, decodeVolumeHead, type VolumeHead } from '@vizstream/codec';
 import { BrickResidency, brickBox, occupancyCellSize, totalBricks, type UploadPlan, type VolumeLayout } from '@vizstream/render/volume-core';
 import { brickToU16, brickToU8 } from './volume-convert.ts';
 import { brickOrder, brickUrl, parseMeta, type BrickRef, type VolumeMetaDoc } from './volume-meta.ts';
@@ -63,6 +64,38 @@ async function getJson(url: string, signal: AbortSignal, what: string): Promise<
   }
 }
 
+function parseJsonText(text: string, what: string): unknown {
+  try {
+    return JSON.parse(text) as unknown;
+  } catch {
+    throw new Error(`${what} is not JSON`);
+  }
+}
+
+/** The variant's head.bin (meta.json + the coarsest brick), or null where there is none (404: an older server or pack). */
+async function getHead(url: string, signal: AbortSignal): Promise<VolumeHead | null> {
+  const res = await fetch(url, { signal });
+  if (res.status === 404) {
+    await res.body?.cancel();
+    return null;
+  }
+  if (!res.ok) {
+    let msg = '';
+    try {
+      msg = ((await res.json()) as { error?: string }).error ?? '';
+    } catch {
+      /* not JSON */
+    }
+    throw new Error(`head.bin: ${msg || res.statusText} (HTTP ${res.status})`);
+  }
+  const bytes = new Uint8Array(await res.arrayBuffer());
+  try {
+    return decodeVolumeHead(bytes);
+  } catch (e) {
+    throw new Error(`head.bin does not decode: ${(e as Error).message}`);
+  }
+}
+
 function fail(s: Session, message: string): void {
   if (s.failed || currentSeq !== s.req.seq) return;
   s.failed = true;
@@ -93,6 +126,12 @@ async function fetchBrick(s: Session, ref: BrickRef, preview = false): Promise<v
     throw new Error(`${label}: ${msg || res.statusText} (HTTP ${res.status})`);
   }
   const bytes = new Uint8Array(await res.arrayBuffer());
+  await ingestBrick(s, ref, bytes, performance.now() - t0, preview);
+}
+
+/** A brick message as received: checked against the layout, converted, previewed, planned and posted. */
+async function ingestBrick(s: Session, ref: BrickRef, bytes: Uint8Array, fetchMs: number, preview: boolean): Promise<void> {
+  const label = `brick ${ref.level}/${ref.brick.join('_')}`;
   const t1 = performance.now();
   let data: Uint8Array | Uint16Array;
   try {
@@ -110,11 +149,11 @@ async function fetchBrick(s: Session, ref: BrickRef, preview = false): Promise<v
     // The first image is drawn from this brick alone (a small texture), before the thesis
     // scheme's upsampling or any full-size texture: a copy, the plan below takes the original.
     const copy = data.slice();
-    post({ type: 'preview', seq: s.req.seq, level: ref.level, brick: ref.brick, data: copy, bytes: bytes.byteLength, fetchMs: t1 - t0, decodeMs: performance.now() - t1 }, [copy.buffer as ArrayBuffer]);
+    post({ type: 'preview', seq: s.req.seq, level: ref.level, brick: ref.brick, data: copy, bytes: bytes.byteLength, fetchMs, decodeMs: performance.now() - t1 }, [copy.buffer as ArrayBuffer]);
   }
   const plan = s.residency.ingest(ref.level, ref.brick, data);
   s.delivered++;
-  post({ type: 'brick', seq: s.req.seq, plan, bytes: bytes.byteLength, fetchMs: t1 - t0, decodeMs: performance.now() - t1, delivered: s.delivered }, transferables(plan));
+  post({ type: 'brick', seq: s.req.seq, plan, bytes: bytes.byteLength, fetchMs, decodeMs: performance.now() - t1, delivered: s.delivered }, transferables(plan));
 }
 
 function pump(s: Session): void {
@@ -145,7 +184,12 @@ async function open(req: VolumeOpenRequest): Promise<void> {
   const abort = new AbortController();
   const t0 = performance.now();
   try {
-    const { meta, layout } = parseMeta(await getJson(new URL('meta.json', req.base).href, abort.signal, 'meta.json'));
+    // head.bin: meta.json and the coarsest brick in one response (one round trip to the first
+    // image); a server or pack without it: meta.json, then the brick.
+    const th = performance.now();
+    const head = await getHead(new URL('head.bin', req.base).href, abort.signal);
+    const headMs = performance.now() - th;
+    const { meta, layout } = parseMeta(head ? parseJsonText(head.metaJson, 'meta.json in head.bin') : await getJson(new URL('meta.json', req.base).href, abort.signal, 'meta.json'));
     if (currentSeq !== req.seq) return;
     const cell = occupancyCellSize(layout);
     const top = layout.levels.length - 1;
@@ -157,7 +201,9 @@ async function open(req: VolumeOpenRequest): Promise<void> {
     // image); importance.json once its bytes are in, so the two do not share the link.
     s.inFlight++;
     s.started++;
-    const firstBrick = fetchBrick(s, first, true);
+    const firstBrick = head ? ingestBrick(s, first, head.brick, headMs, true).catch((e: unknown) => {
+      throw new Error(`head.bin: ${(e as Error).message}`);
+    }) : fetchBrick(s, first, true);
     firstBrick.then(
       () => {
         s.inFlight--;

@@ -25,6 +25,7 @@ export const MessageKind = {
   frame: 3,
   mesh: 4,
   brick: 5,
+  volumeHead: 6,
 } as const;
 export type MessageKindName = keyof typeof MessageKind;
 

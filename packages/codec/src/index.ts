@@ -38,6 +38,7 @@ export {
 export { type PackOptions } from './frame2-pack.ts';
 export { type PredictorName } from './predict.ts';
 export { ensureSnappy, setSnappy, getSnappy, type SnappyCodec } from './snappy.ts';
+export { encodeVolumeHead, decodeVolumeHead, VOLUME_HEAD_VERSION, type VolumeHead } from './volume-head.ts';
 export { peekHeader, MessageKind, type MessageHeader, type MessageKindName } from './bytes.ts';
 export {
   encodeMolecule,

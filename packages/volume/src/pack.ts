@@ -5,6 +5,7 @@
  *
  *   meta.json                               volumeMeta() as JSON (2-space indent, trailing \n)
  *   importance.json                         importanceDoc() as JSON (compact, trailing \n)
+ *   head.bin                                meta.json + the coarsest brick in one volume head message
  *   bricks/<level>/<bx>_<by>_<bz>.bin       one brick message (encode.ts); level 0 = full resolution
  *
  * meta.json's `brickUrl` is the template `bricks/{level}/{x}_{y}_{z}.bin?v=<version>`: static servers
@@ -12,6 +13,7 @@
  * caller's content hash of the source file, so the documents depend only on the file's bytes and
  * the variant — never on paths, times or the machine.
  */
+import { encodeVolumeHead } from '@vizstream/codec';
 import { allBricks, brickLayout, type BrickLayout } from './bricking.ts';
 import { checkEncodable, encodeBrickRegion, encodingInfo, type EncodingInfo } from './encode.ts';
 import { IMPORTANCE_MEASURES, sortByImportance, type BrickImportance, type ImportanceMeasure } from './importance.ts';
@@ -126,11 +128,15 @@ export interface PackEntry {
   body: string | Uint8Array;
 }
 
-/** Every file of a pack, meta.json and importance.json first, then the bricks level by level. */
+/** Every file of a pack: meta.json, importance.json, head.bin, then the bricks level by level. */
 export function* packEntries(pyramid: Pyramid, variant: Variant, version: string, measures: readonly BrickImportance[], layout: BrickLayout = brickLayout(pyramid, variant.brickSize)): Generator<PackEntry> {
   checkEncodable(pyramid, layout, variant);
-  yield { path: 'meta.json', body: metaJson(volumeMeta(pyramid, layout, variant, version)) };
+  const meta = metaJson(volumeMeta(pyramid, layout, variant, version));
+  yield { path: 'meta.json', body: meta };
   yield { path: 'importance.json', body: importanceJson(importanceDoc(layout, measures, version)) };
   const info = encodingInfo(pyramid, variant);
-  for (const r of allBricks(layout)) yield { path: brickPath(r.level, r.brick), body: encodeBrickRegion(pyramid, r, variant, info) };
+  const regions = [...allBricks(layout)];
+  const coarsest = regions[regions.length - 1]!;
+  yield { path: 'head.bin', body: encodeVolumeHead(meta, encodeBrickRegion(pyramid, coarsest, variant, info)) };
+  for (const r of regions) yield { path: brickPath(r.level, r.brick), body: encodeBrickRegion(pyramid, r, variant, info) };
 }

@@ -1,5 +1,5 @@
 /** The pack layout (paths, meta.json, importance.json) and the synthetic generator. */
-import { decodeBrick } from '@vizstream/codec';
+import { decodeVolumeHead, decodeBrick } from '@vizstream/codec';
 import { describe, expect, it } from 'vitest';
 import { brickLayout, buildPyramid, fillSyntheticSlab, measureBricks, packEntries, syntheticVolume, volumeMeta, type VolumeMeta } from '../src/index.ts';
 
@@ -10,8 +10,8 @@ describe('pack layout', () => {
     const layout = brickLayout(p, 32);
     const variant = { brickSize: 32, encoding: 'thesis' as const, snappy: false };
     const entries = [...packEntries(p, variant, 'abcdef0123456789', measureBricks(p, layout))];
-    expect(entries.map((e) => e.path).slice(0, 3)).toEqual(['meta.json', 'importance.json', 'bricks/0/0_0_0.bin']);
-    expect(entries).toHaveLength(2 + layout.brickCount);
+    expect(entries.map((e) => e.path).slice(0, 4)).toEqual(['meta.json', 'importance.json', 'head.bin', 'bricks/0/0_0_0.bin']);
+    expect(entries).toHaveLength(3 + layout.brickCount);
     const meta = JSON.parse(entries[0]!.body as string) as VolumeMeta;
     expect(meta).toMatchObject({
       format: 'vizstream-volume',
@@ -30,10 +30,14 @@ describe('pack layout', () => {
     });
     expect(meta.levels[2]).toEqual({ level: 2, dims: [18, 10, 9], bricks: [1, 1, 1], voxelSize: [2, 2, 8] });
     expect(meta.overhead).toBeCloseTo((70 * 40 * 33 + 35 * 20 * 17 + 18 * 10 * 9) / (70 * 40 * 33), 12);
-    for (const e of entries.slice(2)) {
+    for (const e of entries.slice(3)) {
       const m = decodeBrick(e.body as Uint8Array);
       expect(e.path).toBe(`bricks/${m.level}/${m.brick.join('_')}.bin`);
     }
+    // head.bin: meta.json and the coarsest brick, byte for byte.
+    const head = decodeVolumeHead(entries[2]!.body as Uint8Array);
+    expect(head.metaJson).toBe(entries[0]!.body);
+    expect(Array.from(head.brick)).toEqual(Array.from(entries.find((e) => e.path === 'bricks/2/0_0_0.bin')!.body as Uint8Array));
     expect(JSON.stringify(volumeMeta(p, layout, variant, 'x'))).not.toContain('/work');
   });
 });

@@ -74,7 +74,7 @@ async function prepareOut(dir: string): Promise<void> {
     if (!st.isDirectory()) throw new CliError(`--out ${dir} is not a directory`);
     const entries = await fs.readdir(dir);
     if (entries.length > 0 && !entries.includes('meta.json')) throw new CliError(`--out ${dir} is not empty and not a previous pack (no meta.json): refusing to write into it`);
-    for (const e of ['meta.json', 'importance.json', 'bricks']) await fs.rm(path.join(dir, e), { recursive: true, force: true });
+    for (const e of ['meta.json', 'importance.json', 'head.bin', 'bricks']) await fs.rm(path.join(dir, e), { recursive: true, force: true });
   }
   await fs.mkdir(dir, { recursive: true });
 }

@@ -6,6 +6,7 @@
  *   <id>                                      → summary (variants, base URL)
  *   <id>/<variant>/meta.json                  → meta.json
  *   <id>/<variant>/importance.json            → importance.json
+ *   <id>/<variant>/head.bin                   → meta.json + the coarsest brick (volume head message)
  *   <id>/<variant>/bricks/<level>/<x>_<y>_<z>.bin → one brick
  *
  * A variant segment that is not `<32|64|128|256|512>-<thesis|u8|u16|native>[-snappy]` is a 400.
@@ -18,6 +19,7 @@ export type VolumeTarget =
   | { kind: 'summary'; id: string }
   | { kind: 'meta'; id: string; variant: Variant }
   | { kind: 'importance'; id: string; variant: Variant }
+  | { kind: 'head'; id: string; variant: Variant }
   | { kind: 'brick'; id: string; variant: Variant; level: number; brick: [number, number, number] };
 
 export const VARIANT_HELP = `<${BRICK_SIZES.join('|')}>-<thesis|u8|u16|native>[-snappy]`;
@@ -49,10 +51,10 @@ export function parseVolumePath(rawPath: string): VolumeTarget {
     if (Number.isNaN(level) || m === null) throw new HttpError(400, `bad brick path "${parts.slice(n - 3).join('/')}" (expected bricks/<level>/<x>_<y>_<z>.bin)`);
     return { kind: 'brick', id: idOf(parts.slice(0, n - 4)), variant: variantOf(parts[n - 4]!), level, brick: [Number(m[1]), Number(m[2]), Number(m[3])] };
   }
-  if (n >= 3 && (last === 'meta.json' || last === 'importance.json')) {
+  if (n >= 3 && (last === 'meta.json' || last === 'importance.json' || last === 'head.bin')) {
     const id = idOf(parts.slice(0, n - 2));
     const variant = variantOf(parts[n - 2]!);
-    return last === 'meta.json' ? { kind: 'meta', id, variant } : { kind: 'importance', id, variant };
+    return last === 'meta.json' ? { kind: 'meta', id, variant } : last === 'head.bin' ? { kind: 'head', id, variant } : { kind: 'importance', id, variant };
   }
   return { kind: 'summary', id: idOf(parts) };
 }

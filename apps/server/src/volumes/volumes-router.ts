@@ -2,6 +2,8 @@
  * `/api/volumes` routes (paths: volume-paths.ts; API reference: apps/server/README.md "Volumes").
  *
  *   meta.json, importance.json   application/json, ETag, Cache-Control: no-cache (revalidate)
+ *   head.bin                     application/octet-stream (volume head: meta.json + the coarsest
+ *                                brick in one message), ETag, Cache-Control: no-cache
  *   bricks/…/x_y_z.bin           application/octet-stream, ETag; with ?v=<version> equal to the
  *                                content version: Cache-Control: public, max-age=31536000, immutable;
  *                                without v: no-cache; with another v: 404 (the file has changed)
@@ -9,6 +11,7 @@
  * If-None-Match is answered 304 before any loading when the file identity has been seen before.
  */
 import { Router, type Request, type Response } from 'express';
+import { encodeVolumeHead } from '@vizstream/codec';
 import { BRICK_ENCODINGS, BRICK_SIZES, DEFAULT_VARIANT, variantName } from '@vizstream/volume';
 import { HttpError } from '../http-error.ts';
 import type { BuiltVolume } from './built-volume.ts';
@@ -100,6 +103,7 @@ async function serve(library: VolumeLibrary, req: Request, res: Response): Promi
     const tag = (version: string) => {
       if (t.kind === 'meta') return `"${version}-${variantName(v)}-meta"`;
       if (t.kind === 'importance') return `"${version}-${v.brickSize}-importance"`;
+      if (t.kind === 'head') return `"${version}-${variantName(v)}-head"`;
       return `"${version}-${variantName(v)}-${t.level}-${t.brick.join('_')}"`;
     };
     const asked = t.kind === 'brick' && typeof req.query.v === 'string' ? req.query.v : undefined;
@@ -116,6 +120,13 @@ async function serve(library: VolumeLibrary, req: Request, res: Response): Promi
     timing(res, b, cached);
     if (t.kind === 'meta') return send(req, res, b.metaJson(v), 'application/json');
     if (t.kind === 'importance') return send(req, res, b.importanceJson(v.brickSize), 'application/json');
+    if (t.kind === 'head') {
+      const top = b.layout(v.brickSize).levels.length - 1;
+      const brick = await library.brick(h, b, v, top, [0, 0, 0], () => gone);
+      if (brick === 'gone') return;
+      if (brick === null) throw new HttpError(500, `volume "${h.id}": no coarsest brick`);
+      return send(req, res, encodeVolumeHead(b.metaJson(v), brick), 'application/octet-stream');
+    }
     const bytes = await library.brick(h, b, v, t.level, t.brick, () => gone);
     if (bytes === 'gone') return;
     if (bytes === null) {
