@@ -18,9 +18,9 @@ import { warmVariant } from './volume-server.ts';
 
 export const FRAME_VARIANT = '64-thesis';
 
-export interface FirstImage { scheme: 'thesis' | 'mip'; firstImageMs: number | null; firstBrickMs: number | null }
+export interface FirstImage { scheme: 'thesis' | 'mip'; firstImageMs: number | null; firstBrickMs: number | null; error?: string }
 export interface FrameRate { label: string; mode: 'mip' | 'tf'; accel: boolean; fps: number; frames: number; ms: number; frameMsMedian: number }
-export interface VolumeFrames { first: FirstImage[]; refineMs: number | null; coverage: number; rates: FrameRate[] }
+export interface VolumeFrames { first: FirstImage[]; refineMs: number | null; coverage: number; rates: FrameRate[]; /** Scheme of the refined load the frame rates were measured on. */ refinedScheme: 'thesis' | 'mip' }
 
 export interface FramesOptions {
   server: string;
@@ -51,18 +51,34 @@ export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOption
       const r = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme, mode: 'mip' }, capMs);
       first.push({ scheme, firstImageMs: r.stats.firstImageMs, firstBrickMs: r.stats.firstBrickMs });
       o.log(`${o.label} ${scheme}: first image ${r.stats.firstImageMs?.toFixed(0)} ms on ${o.wifi.id} (first brick ${r.stats.firstBrickMs?.toFixed(0)} ms)`);
+    } catch (e) {
+      // One scheme's limit (the thesis scheme's single 1 GiB texture at 1024³) must not hide the other's figure.
+      if (o.voxels < 1024 ** 3) throw e;
+      const msg = (e as Error).message.split('\n')[0]!;
+      first.push({ scheme, firstImageMs: null, firstBrickMs: null, error: msg });
+      o.log(`${o.label} ${scheme}: not measured (${msg})`);
     } finally {
       await emulate(cdp, null);
     }
   }
-  const full = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme: 'thesis', mode: 'tf' }, capMs);
-  o.log(`${o.label}: refined (thesis scheme, unthrottled) in ${full.stats.refinementMs?.toFixed(0)} ms`);
+  let refinedScheme: 'thesis' | 'mip' = 'thesis';
+  let full;
+  try {
+    full = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme: 'thesis', mode: 'tf' }, capMs);
+  } catch (e) {
+    // 1024³: the thesis scheme's one full-resolution texture (1 GiB) may not fit; the mip scheme's slabs do.
+    if (o.voxels < 1024 ** 3) throw e;
+    o.log(`${o.label}: thesis scheme not refined (${(e as Error).message.split('\n')[0]}); frame rates with the mip scheme`);
+    refinedScheme = 'mip';
+    full = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme: 'mip', mode: 'tf' }, capMs);
+  }
+  o.log(`${o.label}: refined (${refinedScheme} scheme, unthrottled) in ${full.stats.refinementMs?.toFixed(0)} ms`);
   await page.evaluate(() => window.vizstream.frame());
   // The element itself (as e2e/page-helpers.ts canvasImage): the volume canvas sits below the
   // hidden molecule canvas in #viewport's flow, outside the pinned top-left rectangle.
   const image = decodePng(await page.locator('[data-testid=volume-canvas]').screenshot({ animations: 'disabled', timeout: c.loadCapMs }));
   const cov = coverage(image).share;
-  images.push(thumbnail(`${o.label}: transfer function, ${FRAME_VARIANT}, thesis scheme`, image));
+  images.push(thumbnail(`${o.label}: transfer function, ${FRAME_VARIANT}, ${refinedScheme} scheme`, image));
   const rates: FrameRate[] = [];
   const spin = async (label: string, mode: 'mip' | 'tf', accel: boolean) => {
     await page.evaluate(({ mode, accel }) => window.vizstream.setRendering({ mode, skipping: accel, earlyTermination: accel }), { mode, accel });
@@ -78,5 +94,5 @@ export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOption
     await spin('TF', 'tf', true);
   }
   await page.evaluate(() => window.vizstream.setRendering({ skipping: true, earlyTermination: true }));
-  return { first, refineMs: full.stats.refinementMs, coverage: cov, rates };
+  return { first, refineMs: full.stats.refinementMs, coverage: cov, rates, refinedScheme };
 }

@@ -116,7 +116,7 @@ async function run(ctx: BenchContext): Promise<Section> {
           const frames = await measureFrames(vp.page, cdp, { server: server.url, id: d.file!, label: d.label, molecule: d.role === 'molecule', voxels: voxels(d), wifi: NETWORKS.find((n) => n.id === 'wifi')!, config: cfg, log: ctx.log }, images);
           for (const r of frames.rates) if (!Number.isFinite(r.fps) || r.frames === 0) ctx.fail(`volumes: ${d.label} ${r.label}: no finished frames`);
           if (frames.coverage < 0.002) ctx.fail(`volumes: ${d.label}: blank canvas (${(frames.coverage * 100).toFixed(2)} % covered)`);
-          for (const f of frames.first) if (f.firstImageMs === null || !Number.isFinite(f.firstImageMs)) ctx.fail(`volumes: ${d.label} ${f.scheme}: no time to first image`);
+          for (const f of frames.first) if (!f.error && (f.firstImageMs === null || !Number.isFinite(f.firstImageMs))) ctx.fail(`volumes: ${d.label} ${f.scheme}: no time to first image`);
           framesResults.push({ dataset: d, frames });
         } catch (e) {
           const msg = (e as Error).message.split('\n')[0]!;
@@ -154,7 +154,7 @@ function summarize(ctx: BenchContext, r: Results): Section {
       covered: f.frames ? f.frames.coverage * 100 : null, refineMs: f.frames?.refineMs ?? null,
       thesisFirst: f.frames?.first.find((x) => x.scheme === 'thesis')?.firstImageMs ?? null,
       mipFirst: f.frames?.first.find((x) => x.scheme === 'mip')?.firstImageMs ?? null,
-      status: f.error ? `not measured: ${f.error}` : 'ok',
+      status: f.error ? `not measured: ${f.error}` : [f.frames?.refinedScheme === 'mip' ? 'ok (fps on the mip scheme)' : 'ok', ...(f.frames?.first.filter((x) => x.error).map((x) => `${x.scheme}: ${x.error}`) ?? [])].join('; '),
     };
   });
   const fpsTable: Table = {
