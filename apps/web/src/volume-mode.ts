@@ -486,7 +486,7 @@ export class VolumeMode {
       this.applyBrick(b);
       this.stats_.firstImage.uploadMs = performance.now() - t;
       return;
-    } else if (this.firstPending || req.pending.length > 0) {
+    } else if ((this.firstPending && (!this.inScene || this.visible)) || req.pending.length > 0) {
       // The first image (from the preview) is not drawn yet: no full-size texture before it.
       req.pending.push(b);
       return;
@@ -549,7 +549,7 @@ export class VolumeMode {
   private onDone(): void {
     const req = this.request;
     if (!req || this.shown !== req) return;
-    if (req.pending.length > 0 || this.firstPending) {
+    if (req.pending.length > 0 || (this.firstPending && (!this.inScene || this.visible))) {
       req.donePending = true;
       return;
     }

@@ -326,8 +326,10 @@ export class VolumeRenderer {
     const fwd = transformDirection(this.worldToVoxel, [-view.viewInverse[8]!, -view.viewInverse[9]!, -view.viewInverse[10]!]);
     const fl = Math.hypot(...fwd) || 1;
     gl.uniform3f(prog.u('uViewDirVoxel'), fwd[0] / fl, fwd[1] / fl, fwd[2] / fl);
-    // The preview's voxels are 2^L level-0 voxels wide: the step scales with them.
-    gl.uniform1f(prog.u('uStep'), pre ? s.step * 2 ** pre.level : s.step);
+    // The preview's voxels are 2^L level-0 voxels wide: the step scales with them (at most one
+    // sample per preview voxel: it is a coarse image the next brick replaces, and its cost must
+    // stay that of a small volume whatever the full one's size).
+    gl.uniform1f(prog.u('uStep'), pre ? Math.max(s.step, 1) * 2 ** pre.level : s.step);
     const b = this.voxelToWorld;
     const w = this.worldToVoxel;
     gl.uniformMatrix3fv(prog.u('uBoxToWorld3'), false, [b[0]!, b[1]!, b[2]!, b[4]!, b[5]!, b[6]!, b[8]!, b[9]!, b[10]!]);
