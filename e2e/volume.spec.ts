@@ -175,6 +175,59 @@ test.describe('volumes', () => {
     expect(await page.evaluate(() => window.vizstream.lastError())).toBeNull();
   });
 
+  test('the first image comes from the coarsest brick alone (no full-size texture before it), both schemes', async ({ page }) => {
+    const id = await volumeId(SYNTHETIC_VOLUME);
+    await openLink(page, { volume: id, variant: '32-thesis', vmode: 'mip' });
+    // 48×40×36 in 32³ bricks: the coarsest level is one 24×20×18 brick.
+    const coarseBytes = 24 * 20 * 18;
+    for (const scheme of ['thesis', 'mip'] as const) {
+      expect(await reopen(page, { volume: id, variant: '32-thesis', scheme, holdAfter: 1 })).toBeNull();
+      const first = await stats(page);
+      expect(first.firstImage.textureBytes, `${scheme}: GPU bytes at the first image`).toBeLessThanOrEqual(coarseBytes + 16);
+      expect(first.firstImage.metaMs).toBeGreaterThan(0);
+      expect(first.firstImage.drawMs).toBeGreaterThan(0);
+      expect(fraction(foreground(await canvasImage(page))), `${scheme}: the first image is not blank`).toBeGreaterThan(0.05);
+      await page.evaluate(() => window.vizstream.releaseVolume());
+      await refined(page);
+      const done = await stats(page);
+      expect(done).toMatchObject({ scheme, bricksLoaded: 9, fullResolutionFraction: 1 });
+      expect(done.textureBytes, `${scheme}: full-size textures after the first image`).toBeGreaterThanOrEqual(48 * 40 * 36);
+    }
+  });
+
+  test('no-upsampling scheme with level 0 in z slabs (what 1024³ needs) converges to the reference image', async ({ page }) => {
+    const id = await volumeId(SYNTHETIC_VOLUME);
+    // Reference: the volume as one 64³ brick, one texture.
+    await openLink(page, { volume: id, variant: '64-thesis', vmode: 'tf', tf: 'rainbow' });
+    const reference = await canvasImage(page);
+    // A texture budget below level 0 (48×40×36 u8 = 69120 bytes): two slabs of 32 and 4 planes (+ aprons).
+    expect(await reopen(page, { volume: id, variant: '32-thesis', scheme: 'mip', textureBudget: 48 * 40 * 34 })).toBeNull();
+    await refined(page);
+    expect(await stats(page)).toMatchObject({ scheme: 'mip', slabs: 2, bricksLoaded: 9, fullResolutionFraction: 1, error: null });
+    const slabbed = await canvasImage(page);
+    const d = imageDifference(slabbed, reference, 24);
+    expect(d.mean, 'slabbed mip scheme vs reference').toBeLessThan(1.5);
+    expect(d.bigShare).toBeLessThan(0.01);
+  });
+
+  test('a lost WebGL context: a clear message, and the next volume loads on a fresh context', async ({ page }) => {
+    const id = await volumeId(SYNTHETIC_VOLUME);
+    await openLink(page, { volume: id, variant: '32-thesis', vmode: 'mip', scheme: 'mip' });
+    // What a GPU that cannot hold an allocation does (SwiftShader loses the context on a 1 GiB texture).
+    await page.evaluate(() => {
+      const c = document.querySelector<HTMLCanvasElement>('[data-testid=volume-canvas]')!;
+      c.getContext('webgl2')!.getExtension('WEBGL_lose_context')!.loseContext();
+    });
+    await page.waitForFunction(() => window.vizstream.volume().error !== null);
+    expect((await stats(page)).error).toMatch(/WebGL context lost/);
+    // Before: "exceeds this GPU's 3D texture limit of null per axis" for every later volume.
+    expect(await reopen(page, { volume: id, variant: '32-thesis', scheme: 'mip' })).toBeNull();
+    await refined(page);
+    expect(await stats(page)).toMatchObject({ scheme: 'mip', bricksLoaded: 9, fullResolutionFraction: 1, error: null });
+    expect(await page.locator('[data-testid=volume-canvas]').count()).toBe(1);
+    expect(fraction(foreground(await canvasImage(page))), 'the image on the new context').toBeGreaterThan(0.05);
+  });
+
   test('a corrupt volume and a brick that does not decode show the error banner; the image stays', async ({ page }) => {
     const id = await volumeId(SYNTHETIC_VOLUME);
     await openLink(page, { volume: id, variant: '32-thesis', vmode: 'tf', tf: 'hot' });
