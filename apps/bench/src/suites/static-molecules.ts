@@ -89,7 +89,7 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
   const s0 = A.stats;
   await A.page.close();
   const B = await openOurs(ctxPages.context, base, params, c.width, c.height, c.loadCapMs);
-  const page: Page = B.page;
+  let page: Page = B.page;
   try {
     const run: OurRun = {
       rep,
@@ -105,6 +105,7 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
     if (analytic.spheres === null && rep === 0) analytic.spheres = await spheresFromServer(base, id, d.assembly);
     const expected = analytic.spheres ? analyticMask(camera, analytic.spheres, c.width, c.height) : null;
 
+    let timedOut = false;
     for (const r of RENDERERS) {
       if (res.unavailable[r]) continue;
       try {
@@ -130,10 +131,12 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
         const msg = (e as Error).message;
         if (isLimit(msg)) { res.unavailable[r] = msg; ctx.log(`${tag} ${r}: unavailable (${msg})`); continue; }
         if (e instanceof TimeoutError) {
-          // Slow, not broken: keep what was measured; the page is still busy drawing, so stop here.
+          // Slow, not broken: keep what was measured. The page is still busy drawing: the
+          // matched-coverage spin below runs on a fresh page; the client-grid columns are skipped.
           run.renderers[r] = { error: `too slow: ${msg}` };
-          ctx.log(`${tag} ${r}: too slow (${msg}); remaining measurements on this page skipped`);
-          return run;
+          ctx.log(`${tag} ${r}: too slow (${msg}); the other renderers' measurements go on in a fresh page`);
+          timedOut = true;
+          break;
         }
         throw e;
       }
@@ -144,12 +147,18 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
     const own = RENDERERS.flatMap((k) => { const m = run.renderers[k]; return m && 'fps' in m ? [{ k, fps: m.fps, coverage: m.coverage }] : []; });
     const top = Math.max(0, ...own.map((o) => o.fps));
     if (matchCoverage !== null) {
+      if (timedOut) {
+        await page.close();
+        page = (await openOurs(ctxPages.context, base, params, c.width, c.height, c.loadCapMs)).page;
+        await ourStill(page, camera);
+      }
       for (const o of own.filter((x) => x.fps >= top / 2)) {
         await ourChange(page, 'renderer', o.k, c.loadCapMs);
         const m = await matchedSpin(ctx, page, camera, o.k, o.coverage, matchCoverage, tag);
         if (m && (!run.matched || m.fps > run.matched.fps)) run.matched = m;
       }
     }
+    if (timedOut) return run;
     // The grid built in the worker instead (Table 4.1's client-side columns); any grid renderer will do.
     if (!res.unavailable['grid-webgl1'] || !res.unavailable.grid) {
       const gridRenderer = !res.unavailable.grid ? 'grid' : 'grid-webgl1';
