@@ -156,24 +156,29 @@ async function ingestBrick(s: Session, ref: BrickRef, bytes: Uint8Array, fetchMs
   post({ type: 'brick', seq: s.req.seq, plan, bytes: bytes.byteLength, fetchMs, decodeMs: performance.now() - t1, delivered: s.delivered }, transferables(plan));
 }
 
+/** One brick in flight settled: free its slot, report the end of the stream or the failure, go on. */
+function settleBrick(s: Session, brick: Promise<unknown>): void {
+  brick.then(
+    () => {
+      s.inFlight--;
+      if (s.ordered && s.queue.length === 0 && s.inFlight === 0 && !s.failed && currentSeq === s.req.seq) post({ type: 'done', seq: s.req.seq, ms: performance.now() - s.t0 });
+      pump(s);
+    },
+    (e: unknown) => {
+      s.inFlight--;
+      if ((e as Error).name === 'AbortError') return;
+      fail(s, (e as Error).message);
+    },
+  );
+}
+
 function pump(s: Session): void {
   if (s.failed || currentSeq !== s.req.seq) return;
   while (s.ordered && s.queue.length > 0 && s.inFlight < s.req.maxInFlight && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
     const ref = s.queue.shift()!;
     s.inFlight++;
     s.started++;
-    fetchBrick(s, ref).then(
-      () => {
-        s.inFlight--;
-        if (s.ordered && s.queue.length === 0 && s.inFlight === 0 && !s.failed && currentSeq === s.req.seq) post({ type: 'done', seq: s.req.seq, ms: performance.now() - s.t0 });
-        pump(s);
-      },
-      (e: unknown) => {
-        s.inFlight--;
-        if ((e as Error).name === 'AbortError') return;
-        fail(s, (e as Error).message);
-      },
-    );
+    settleBrick(s, fetchBrick(s, ref));
   }
 }
 
@@ -204,18 +209,7 @@ async function open(req: VolumeOpenRequest): Promise<void> {
     const firstBrick = head ? ingestBrick(s, first, head.brick, headMs, true).catch((e: unknown) => {
       throw new Error(`head.bin: ${(e as Error).message}`);
     }) : fetchBrick(s, first, true);
-    firstBrick.then(
-      () => {
-        s.inFlight--;
-        if (s.ordered && s.queue.length === 0 && s.inFlight === 0 && !s.failed && currentSeq === s.req.seq) post({ type: 'done', seq: s.req.seq, ms: performance.now() - s.t0 });
-        pump(s);
-      },
-      (e: unknown) => {
-        s.inFlight--;
-        if ((e as Error).name === 'AbortError') return;
-        fail(s, (e as Error).message);
-      },
-    );
+    settleBrick(s, firstBrick);
     const importance = await getJson(new URL('importance.json', req.base).href, abort.signal, 'importance.json');
     if (currentSeq !== req.seq || s.failed) return;
     const order = brickOrder(importance, layout, s.req.measure);
