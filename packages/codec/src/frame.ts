@@ -649,6 +649,8 @@ export interface FrameEncoderOptions {
  */
 export class FrameEncoder {
   private prev: { frameIndex: number; positions: Uint16Array } | undefined;
+  /** The quantized positions of the frame before prev, reused for the next frame (the message never aliases them). */
+  private spare: Uint16Array | undefined;
   private readonly o: Required<Pick<FrameEncoderOptions, 'keyInterval' | 'delta' | 'snappy' | 'pack'>> & FrameEncoderOptions;
   constructor(opts: FrameEncoderOptions = {}) {
     this.o = { keyInterval: 10, delta: true, snappy: false, pack: 'varint', ...opts };
@@ -674,9 +676,11 @@ export class FrameEncoder {
   // Float32[] xyz -> Uint8Array frame message
   encode(xyz: Float32Array, frameIndex: number, time?: number): Uint8Array {
     const box = this.quantizationBox(xyz);
-    const q = quantizeInterleaved(xyz, box.bboxMin, box.bboxMax);
+    const spare = this.spare !== undefined && this.spare.length === xyz.length ? this.spare : undefined;
+    const q = quantizeInterleaved(xyz, box.bboxMin, box.bboxMax, spare);
     const useDelta = this.o.delta && this.prev !== undefined && this.prev.frameIndex === frameIndex - 1 && frameIndex % this.o.keyInterval !== 0 && this.prev.positions.length === q.length;
     const bytes = encodeFrame2(q, { frameIndex, time, ...box, snappy: this.o.snappy, pack: this.o.pack, reference: useDelta ? this.prev : undefined });
+    this.spare = this.prev?.positions;
     this.prev = { frameIndex, positions: q };
     return bytes;
   }

@@ -101,12 +101,41 @@ export function quantizeInterleaved(xyz: ArrayLike<number>, bboxMin: Vec3Like, b
   const mx = bboxMin[0]!;
   const my = bboxMin[1]!;
   const mz = bboxMin[2]!;
+  if (xyz instanceof Float32Array) {
+    quantizeFloat32(xyz, mx, my, mz, sx, sy, sz, q);
+    return q;
+  }
   for (let j = 0; j < xyz.length; j += 3) {
     q[j] = clampRound((xyz[j]! - mx) * sx);
     q[j + 1] = clampRound((xyz[j + 1]! - my) * sy);
     q[j + 2] = clampRound((xyz[j + 2]! - mz) * sz);
   }
   return q;
+}
+
+/**
+ * The same levels as clampRound, in a loop that only ever sees Float32Array and Uint16Array and
+ * rounds without Math.round (which costs ~2.5× the rest of the loop in V8): for 0 < t < 65535,
+ * r = trunc(t + 0.5) is floor(t + 0.5) = Math.round(t) unless t + 0.5 rounded up to the integer r
+ * in float64 (t just below 0.5, e.g. 0.49999999999999994); then r - 0.5 > t, which is exact for
+ * an integer r >= 1, and r - 1 is the right level. 959 k atoms: ~14 ms instead of ~40 on this
+ * machine (loaded).
+ */
+function quantizeFloat32(xyz: Float32Array, mx: number, my: number, mz: number, sx: number, sy: number, sz: number, q: Uint16Array): void {
+  const n = xyz.length;
+  for (let j = 0; j < n; j += 3) {
+    q[j] = level((xyz[j]! - mx) * sx);
+    q[j + 1] = level((xyz[j + 1]! - my) * sy);
+    q[j + 2] = level((xyz[j + 2]! - mz) * sz);
+  }
+}
+
+/** clampRound(t) without Math.round (see quantizeFloat32). */
+function level(t: number): number {
+  if (!(t > 0)) return 0;
+  if (!(t < U16_LEVELS)) return U16_LEVELS;
+  const r = (t + 0.5) | 0;
+  return r - 0.5 > t ? r - 1 : r;
 }
 
 function clampRound(t: number): number {

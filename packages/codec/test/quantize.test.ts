@@ -92,3 +92,42 @@ describe('quantizePositions', () => {
   });
 });
 
+
+describe('quantizeInterleaved on Float32Array (the fast loop) against a plain array (the generic loop)', () => {
+  it('gives the same levels for in-box, edge, outside, NaN, infinite and degenerate-axis values', () => {
+    const edge = [0, 10, 5, 1e-9, 10 - 1e-6, -1e-30, -3, 13, NaN, Infinity, -Infinity, 10 * (0.5 / 65535), 10 * (1.5 / 65535)];
+    const xyz = new Float32Array(3 * 400);
+    for (let i = 0; i < xyz.length; i++) xyz[i] = i < 3 * edge.length ? edge[Math.floor(i / 3)]! : Math.sin(i * 12.9898) * 8 + 5;
+    for (const [min, max] of [[[0, 0, 0], [10, 10, 10]], [[-2, 3, 5], [11, 3, 6]], [[1, 1, 1], [0, NaN, Infinity]]] as const) {
+      const fast = quantizeInterleaved(xyz, min, max);
+      const generic = quantizeInterleaved(Array.from(xyz), min, max);
+      expect(Array.from(fast)).toEqual(Array.from(generic));
+    }
+  });
+  it('property: identical for random frames and boxes', () => {
+    fc.assert(
+      fc.property(fc.float32Array({ minLength: 0, maxLength: 60 }).map((a) => a.subarray(0, a.length - (a.length % 3))), fc.tuple(fc.double({ min: -100, max: 100, noNaN: true }), fc.double({ min: 0, max: 200, noNaN: true })), (xyz, [lo, ext]) => {
+        const min = [lo, lo - 1, lo + 1];
+        const max = [lo + ext, lo - 1 + ext / 2, lo + 1 + ext * 2];
+        expect(Array.from(quantizeInterleaved(xyz, min, max))).toEqual(Array.from(quantizeInterleaved(Array.from(xyz), min, max)));
+      }),
+    );
+  });
+});
+
+describe('quantizeInterleaved rounding', () => {
+  it('rounds exactly like Math.round next to every half level, including t = 0.5 - 2^-54', () => {
+    // box [0, 65535]: t = x exactly, so the float32 input is the level to round
+    const vals: number[] = [0.49999997, 0.5, 0.50000006, 1.4999999, 1.5, 2.5, 65534.5, 65534.496, 65534.504, 65535, 65536];
+    const xyz = new Float32Array(vals.flatMap((v) => [v, v, v]));
+    const got = Array.from(quantizeInterleaved(xyz, [0, 0, 0], [65535, 65535, 65535]));
+    expect(got).toEqual(Array.from(xyz, (v) => Math.min(65535, Math.round(v))));
+    // t just below one half in float64 (not a float32 value), where trunc(t + 0.5) alone gives 1:
+    // made through the box's scale (65535 / extent = t exactly, checked)
+    const t = 0.5 - 2 ** -54;
+    const e = 65535 / t;
+    expect(65535 / e).toBe(t);
+    expect((t + 0.5) | 0).toBe(1);
+    expect(Array.from(quantizeInterleaved(new Float32Array([1, 1, 1]), [0, 0, 0], [e, e, e]))).toEqual([0, 0, 0]);
+  });
+});
