@@ -50,6 +50,9 @@ importers:
       '@vizstream/codec':
         specifier: workspace:*
         version: link:../../packages/codec
+      ws:
+        specifier: ^8.18.0
+        version: 8.23.2
     devDependencies:
       3dmol:
         specifier: ^2.5.5

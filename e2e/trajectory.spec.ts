@@ -296,6 +296,8 @@ test.describe('trajectory view: frames against the file, clients, wire speed, to
     const t0 = await page.evaluate(() => window.vizstream.trajectory());
     expect(t0.mode).toBe('wire-speed');
     expect(t0.window).toBe(3);
+    expect(t0.transport, "'auto' keeps adk's small frames on the socket").toBe('websocket');
+    expect(await page.evaluate(() => { try { window.vizstream.setMode('wire-speed', { transport: 'carrier-pigeon' as never }); return null; } catch (e) { return (e as Error).message; } })).toMatch(/transport must be auto, http, websocket, got carrier-pigeon/);
     expect(await page.evaluate(() => { try { window.vizstream.setMode('wire-speed', { window: 99 }); return null; } catch (e) { return (e as Error).message; } })).toMatch(/window must be an integer in \[1, 8\], got 99/);
     expect(await page.evaluate(() => { try { window.vizstream.setMode('fast' as never); return null; } catch (e) { return (e as Error).message; } })).toMatch(/mode must be every-frame or wire-speed, got fast/);
     await page.evaluate(() => window.vizstream.setMode('wire-speed', { window: 4 }));
@@ -346,6 +348,24 @@ test.describe('trajectory view: frames against the file, clients, wire speed, to
     // Paused: no requests, so nothing arrives over a bounded wait.
     await page.waitForTimeout(1200);
     expect((await page.evaluate(() => window.vizstream.trajectory())).framesReceived, 'no frames while paused').toBe(paused.framesReceived);
+
+    // The same playback with the frames streamed over HTTP (GET /api/trajectory-frames), then back.
+    const overHttp = await page.evaluate(async () => {
+      const v = window.vizstream;
+      v.setMode('wire-speed', { transport: 'http' });
+      const before = v.trajectory().framesDecoded;
+      v.play();
+      await new Promise((r) => setTimeout(r, 1500));
+      v.pause();
+      const s = v.trajectory();
+      v.setMode('wire-speed', { transport: 'auto' });
+      return { transport: s.transport, decoded: s.framesDecoded - before, received: s.framesReceived, decodedAll: s.framesDecoded, error: v.lastError() };
+    });
+    expect(overHttp.transport).toBe('http');
+    expect(overHttp.error).toBeNull();
+    expect(overHttp.decoded, 'frames advance over the HTTP stream').toBeGreaterThan(3);
+    expect(overHttp.received, 'every frame received is decoded').toBe(overHttp.decodedAll);
+    await settle(page);
 
     // Seek while playing at wire speed lands on the asked frame, the file's frame.
     await page.evaluate(() => window.vizstream.play());

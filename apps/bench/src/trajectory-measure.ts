@@ -200,9 +200,9 @@ export async function coveredShare(p: TrajectoryPage, width: number, height: num
 
 /** The other branch's contract: `/?trajectory=&top=&mode=`, `setMode`, `setRate`, `trajectory()`. */
 interface WireSpeedApi {
-  setMode(mode: 'every-frame' | 'wire-speed'): unknown;
+  setMode(mode: 'every-frame' | 'wire-speed', opts?: { transport?: string }): unknown;
   setRate?(r: number): unknown;
-  trajectory(): { frame: number; frames: number; framesReceived: number; framesDecoded: number; framesDrawn: number; bytesReceived: number; mode: string; longestTaskMs?: number };
+  trajectory(): { frame: number; frames: number; framesReceived: number; framesDecoded: number; framesDrawn: number; bytesReceived: number; mode: string; longestTaskMs?: number; window?: number; transport?: string };
   play(): void;
   pause(): void;
 }
@@ -216,6 +216,10 @@ export type WireSpeedResult =
     /** The page's own `trajectory().longestTaskMs`, when it reports one (its own window). */
     pageLongestTaskMs: number | null;
     mode: string;
+    /** The player's window of frame requests in flight (trajectory().window), when it reports one. */
+    window: number | null;
+    /** How the frames travelled (trajectory().transport: http or websocket), when reported. */
+    transport: string | null;
   };
 
 /** Whether the page offers the wire-speed contract. */
@@ -227,7 +231,7 @@ export async function hasWireSpeed(p: TrajectoryPage): Promise<boolean> {
 }
 
 /** Wire speed: frames received, decoded and uploaded as fast as they come, over ≥ minMs. */
-export async function wireSpeed(p: TrajectoryPage, o: { warmMs: number; minMs: number; capMs: number }): Promise<WireSpeedResult> {
+export async function wireSpeed(p: TrajectoryPage, o: { warmMs: number; minMs: number; capMs: number; transport?: string }): Promise<WireSpeedResult> {
   try {
     return await wireSpeedIn(p, o);
   } catch (e) {
@@ -236,10 +240,10 @@ export async function wireSpeed(p: TrajectoryPage, o: { warmMs: number; minMs: n
   }
 }
 
-function wireSpeedIn(p: TrajectoryPage, o: { warmMs: number; minMs: number; capMs: number }): Promise<WireSpeedResult> {
+function wireSpeedIn(p: TrajectoryPage, o: { warmMs: number; minMs: number; capMs: number; transport?: string }): Promise<WireSpeedResult> {
   return within(o.capMs + o.warmMs + 60_000, 'wire-speed playback', p.page.evaluate(async (opts) => {
     const v = window.vizstream as unknown as WireSpeedApi;
-    await v.setMode('wire-speed');
+    await v.setMode('wire-speed', opts.transport !== undefined ? { transport: opts.transport } : undefined);
     v.setRate?.(0); // no fps bound: as fast as the socket delivers (the player's default bound is 30)
     v.play();
     try {
@@ -258,6 +262,8 @@ function wireSpeedIn(p: TrajectoryPage, o: { warmMs: number; minMs: number; capM
         ms, received, decoded, drawn, bytes: s1.bytesReceived - s0.bytesReceived,
         receivedFps: (received * 1000) / ms, decodedFps: (decoded * 1000) / ms, drawnFps: (drawn * 1000) / ms,
         longestTaskMs: window.__vzTrajBench.longestSince(t0), pageLongestTaskMs: typeof s1.longestTaskMs === 'number' ? s1.longestTaskMs : null, mode: s1.mode,
+        window: typeof s1.window === 'number' ? s1.window : null,
+        transport: typeof s1.transport === 'string' ? s1.transport : null,
       };
     } finally {
       v.pause();

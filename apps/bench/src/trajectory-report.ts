@@ -2,8 +2,8 @@
 import { bytesText, fmt } from './stats.ts';
 import type { BenchContext, Cell, LinePlot, Section, Table } from './suite.ts';
 import { WIRE_SPEED_KEY } from './trajectory-ladder.ts';
-import { NETWORKS } from './trajectory-measure.ts';
-import { CONFIGS, isPlayback, isWireMeasured, type RealResult, type SizeResult } from './trajectory-results.ts';
+import { NETWORKS, type WireSpeedResult } from './trajectory-measure.ts';
+import { CONFIGS, isPlayback, isWireMeasured, type RealResult, type SizeResult, WIRE_SMALL_CANVAS } from './trajectory-results.ts';
 
 const n = (x: number | undefined | null): Cell => (x === undefined || x === null || !Number.isFinite(x) ? null : x);
 
@@ -89,20 +89,26 @@ function playbackTable(results: SizeResult[]): Table {
   };
 }
 
-function wireTable(results: SizeResult[], wireKey: string): Table {
+function wireTable(results: SizeResult[], wireKey: string, canvas: { width: number; height: number }): Table {
   const r = results.find((x) => x.key === wireKey);
-  const w = r?.wireSpeed ?? null;
+  const row = (where: string, w: WireSpeedResult | null) => isWireMeasured(w)
+    ? { atoms: r!.atoms, where, status: `measured (${w.mode}${w.transport ? `, ${w.transport}` : ''}${w.window !== null ? `, window ${w.window}` : ''})`, rec: w.receivedFps, dec: w.decodedFps, drawn: w.drawnFps, mbs: w.bytes / 1000 / w.ms, long: w.longestTaskMs }
+    : { atoms: r!.atoms, where, status: w ? `skipped: ${w.skipped}` : 'not run', rec: null, dec: null, drawn: null, mbs: null, long: null };
+  const sock = r?.wireSocket ?? null;
+  const socketRow = sock === null
+    ? null
+    : 'error' in sock
+      ? { atoms: r!.atoms, where: 'server + socket alone (Node client)', status: `failed: ${sock.error}`, rec: null, dec: null, drawn: null, mbs: null, long: null }
+      : { atoms: r!.atoms, where: 'server + socket alone (Node client)', status: `measured (window ${sock.window}, ${sock.frames} frames)`, rec: sock.fps, dec: null, drawn: null, mbs: sock.mbs, long: null };
   return {
-    id: 'trajectory-wire', title: 'Wire speed (format 2, loopback)',
-    note: 'Page mode `wire-speed` (`/?trajectory=&top=&mode=wire-speed`, `setMode`, `trajectory()`): frames requested as fast as the socket delivers them, each received, decoded and uploaded; frames drawn at the display\'s pace. Target: ≥ 30 frames/s received + decoded + uploaded with the longest main-thread task < 50 ms.',
+    id: 'trajectory-wire', title: 'Wire speed (format 2 raw u16, loopback)',
+    note: `Page mode \`wire-speed\` (\`/?trajectory=&top=&mode=wire-speed\`, \`setMode\`, \`trajectory()\`): frames requested as fast as they are delivered (the player's window of frames in flight), each received, decoded and uploaded; the newest frame drawn whenever the rasterizer is free. The player's transport is \`auto\` (HTTP stream of GET /api/trajectory-frames from 1 MB frames, socket requests below; docs/wire-format.md); the default canvas is measured again with the frames as socket requests for the comparison. Measured on the default canvas (the target's row) and on a ${WIRE_SMALL_CANVAS.width}×${WIRE_SMALL_CANVAS.height} canvas, where SwiftShader's draws take less of the 2 cores that the server, the socket and the upload share; "server + socket alone" is a WebSocket client in the bench's Node process (no browser) on the same session type and window: server read + quantize + encode + send over loopback, the ceiling of the end-to-end figure on this machine. Target: ≥ 30 frames/s received + decoded + uploaded with the longest main-thread task < 50 ms.`,
     columns: [
-      { key: 'atoms', label: 'atoms', digits: 0 }, { key: 'status', label: 'status' },
+      { key: 'atoms', label: 'atoms', digits: 0 }, { key: 'where', label: 'measured where' }, { key: 'status', label: 'status' },
       { key: 'rec', label: 'received /s', digits: 1 }, { key: 'dec', label: 'decoded /s', digits: 1 }, { key: 'drawn', label: 'drawn /s', digits: 1 },
       { key: 'mbs', label: 'MB/s', digits: 1 }, { key: 'long', label: 'longest task ms', digits: 0 },
     ],
-    rows: r ? [isWireMeasured(w)
-      ? { atoms: r.atoms, status: `measured (${w.mode})`, rec: w.receivedFps, dec: w.decodedFps, drawn: w.drawnFps, mbs: w.bytes / 1000 / w.ms, long: w.longestTaskMs }
-      : { atoms: r.atoms, status: w ? `skipped: ${w.skipped}` : 'not run', rec: null, dec: null, drawn: null, mbs: null, long: null }] : [],
+    rows: r ? [row(`browser, ${canvas.width}×${canvas.height}`, r.wireSpeed), ...(r.wireSpeedSocket ? [row(`browser, ${canvas.width}×${canvas.height}, frames as socket requests`, r.wireSpeedSocket)] : []), ...(r.wireSpeedSmall ? [row(`browser, ${WIRE_SMALL_CANVAS.width}×${WIRE_SMALL_CANVAS.height}`, r.wireSpeedSmall)] : []), ...(socketRow ? [socketRow] : [])] : [],
   };
 }
 
@@ -143,7 +149,7 @@ export function buildSection(o: { ctx: BenchContext; quick: boolean; source: str
     ]),
   ];
   const http = httpTable(results);
-  const tables = [bytesTable(results), transferTable(results), ...(http ? [http] : []), playbackTable(results), wireTable(results, o.wireKey)];
+  const tables = [bytesTable(results), transferTable(results), ...(http ? [http] : []), playbackTable(results), wireTable(results, o.wireKey, o.ctx.config)];
   if (typeof real !== 'string') tables.push(realTable(real));
   const wr = results.find((r) => r.key === o.wireKey);
   const w = wr?.wireSpeed ?? null;
@@ -151,7 +157,13 @@ export function buildSection(o: { ctx: BenchContext; quick: boolean; source: str
   const targets: NonNullable<Section['targets']> = [];
   if (isWireMeasured(w)) {
     const rate = Math.min(w.receivedFps, w.decodedFps);
-    targets.push({ name: `wire speed ≥ 30 frames/s received+decoded+uploaded, ${wr!.atoms.toLocaleString('en-US')} atoms, loopback`, value: `${rate.toFixed(1)} frames/s${onTarget ? '' : ' (not the ~1 M-atom case: target not judged)'}`, met: onTarget ? rate >= 30 : null });
+    const small = wr!.wireSpeedSmall;
+    const sock = wr!.wireSocket;
+    const context = [
+      isWireMeasured(small) ? `${WIRE_SMALL_CANVAS.width}×${WIRE_SMALL_CANVAS.height} canvas ${Math.min(small.receivedFps, small.decodedFps).toFixed(1)}` : null,
+      sock && !('error' in sock) ? `server + socket alone ${sock.fps.toFixed(1)}` : null,
+    ].filter((x) => x !== null);
+    targets.push({ name: `wire speed ≥ 30 frames/s received+decoded+uploaded, ${wr!.atoms.toLocaleString('en-US')} atoms, loopback`, value: `${rate.toFixed(1)} frames/s at ${o.ctx.config.width}×${o.ctx.config.height}${context.length ? ` (${context.join('; ')})` : ''}${onTarget ? '' : ' (not the ~1 M-atom case: target not judged)'}`, met: onTarget ? rate >= 30 : null });
     targets.push({ name: 'main thread\'s longest task during wire-speed playback < 50 ms', value: `${w.longestTaskMs.toFixed(0)} ms`, met: onTarget ? w.longestTaskMs < 50 : null });
   } else {
     targets.push({ name: 'wire speed ≥ 30 frames/s at ~1 M atoms with longest task < 50 ms', value: w ? `skipped: ${w.skipped}` : 'not run', met: null });

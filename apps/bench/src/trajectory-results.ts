@@ -1,4 +1,5 @@
 /** Result types of the trajectory suite and their reduction to table rows (see suites/trajectories.ts). */
+import type { SocketRate } from './trajectory-socket-rate.ts';
 import type { PlaybackResult, WireSpeedResult } from './trajectory-measure.ts';
 import type { ProbeResult } from './trajectory-page-script.ts';
 
@@ -27,6 +28,9 @@ export interface ProbeSummary {
   error: string | null;
 }
 
+/** Canvas of the second wire-speed measurement (CSS pixels). */
+export const WIRE_SMALL_CANVAS = { width: 160, height: 120 } as const;
+
 export interface SizeResult {
   key: string;
   atoms: number;
@@ -39,6 +43,12 @@ export interface SizeResult {
   playback: Partial<Record<'f1' | 'f2raw' | 'f2best', PlaybackResult | { error: string }>>;
   coverage: number | null;
   wireSpeed: WireSpeedResult | null;
+  /** The same wire-speed playback on a small canvas (WIRE_SMALL_CANVAS): the rasterizer's share shrinks with the pixels. */
+  wireSpeedSmall: WireSpeedResult | null;
+  /** The default canvas again with the frames as socket requests (transport 'websocket'), for the transport comparison. */
+  wireSpeedSocket: WireSpeedResult | null;
+  /** Server + loopback socket alone (a Node WebSocket client, no browser), the page's window of requests. */
+  wireSocket: SocketRate | { error: string } | null;
   /** HTTP fetch of the app bundle per network (the emulation check), first size only. */
   http: Record<string, { bytes: number; msMedian: number }> | null;
 }

@@ -10,7 +10,8 @@ import { Library } from './library.ts';
 import { structuresRouter } from './routes/structures.ts';
 import { uploadRouter } from './routes/upload.ts';
 import { staticApp } from './static-app.ts';
-import { trajectoriesRouter } from './trajectories/router.ts';
+import { FRAME_STREAM_PATH } from './trajectories/frame-stream.ts';
+import { frameStreamRouter, trajectoriesRouter } from './trajectories/router.ts';
 import { TrajectoryService } from './trajectories/service.ts';
 import type { VolumeConfig } from './volumes/volume-config.ts';
 import { VolumeLibrary } from './volumes/volume-library.ts';
@@ -34,6 +35,7 @@ export function createApp(
   app.use('/api/structures', structuresRouter(library));
   app.use('/api/upload', uploadRouter(library, config.maxUploadBytes));
   app.use('/api/trajectories', trajectoriesRouter(trajectories));
+  app.use(FRAME_STREAM_PATH, frameStreamRouter(trajectories));
   app.use('/api/volumes', volumesRouter(volumes));
   app.use('/api', (req) => {
     throw new HttpError(404, `no API route ${req.method} ${req.originalUrl.split('?')[0]}`);

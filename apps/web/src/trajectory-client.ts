@@ -9,6 +9,7 @@ import type {
   FrameReply,
   OpenedReply,
   TrajectoryCodecOptions,
+  StreamTransport,
   TrajectoryFormat,
   TrajectoryWorkerReply,
   TrajectoryWorkerRequest,
@@ -76,7 +77,7 @@ export class TrajectoryClient {
   }
 
   /** Wire speed: the worker keeps up to `window` requests in flight from frame `from` on. */
-  stream(o: { from: number; frames: number; loop: boolean; window: number; fps: number }): void {
+  stream(o: { from: number; frames: number; loop: boolean; window: number; fps: number; transport: StreamTransport }): void {
     if (this.open_) this.send({ type: 'stream', session: this.session, ...o });
   }
 

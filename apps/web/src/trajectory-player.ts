@@ -17,7 +17,7 @@ import { MainThreadMonitor } from './main-thread-monitor.ts';
 import type { RenderLoop } from './render-loop.ts';
 import type { TrajectoryClient } from './trajectory-client.ts';
 import { nextFrame, type PaceState } from './trajectory-pacing.ts';
-import type { AtomsReply, FrameReply, OpenedReply, TrajectoryFormat } from './trajectory-protocol.ts';
+import { resolveTransport, type AtomsReply, type FrameReply, type OpenedReply, type StreamTransport, type StreamTransportChoice, type TrajectoryFormat } from './trajectory-protocol.ts';
 import { PlaybackCounters, type PlaybackMode, type TrajectoryStats } from './trajectory-stats.ts';
 import { DEFAULT_WINDOW } from './trajectory-window.ts';
 import type { ColorScheme } from './view-state.ts';
@@ -111,6 +111,8 @@ export class TrajectoryPlayer {
   readonly monitor = new MainThreadMonitor();
   /** Wire speed: requests in flight at most. */
   window = DEFAULT_WINDOW;
+  /** How wire-speed frames travel: 'auto' picks by frame size (trajectory-protocol.ts resolveTransport). */
+  transport: StreamTransportChoice = 'auto';
 
   constructor(
     private readonly host: ViewerHost,
@@ -152,6 +154,7 @@ export class TrajectoryPlayer {
       playing: this.playing,
       mode: this.mode,
       window: this.mode === 'wire-speed' ? this.window : 1,
+      transport: this.mode === 'wire-speed' ? this.streamTransport : 'websocket',
       deliveredFps: c.deliveredFps(now),
       drawnFps: c.drawnFps(now),
       bytesPerFrame: c.mean('bytes'),
@@ -262,15 +265,24 @@ export class TrajectoryPlayer {
     this.restreamIfRunning();
   }
 
-  /** every-frame or wire-speed (with `window` requests in flight at most); playing goes on in the new mode. */
-  setMode(mode: PlaybackMode, window: number = this.window): void {
-    if (mode === this.mode && window === this.window) return;
+  /**
+   * every-frame or wire-speed (with `window` frames in flight at most, over `transport`); playing
+   * goes on in the new mode.
+   */
+  setMode(mode: PlaybackMode, window: number = this.window, transport: StreamTransportChoice = this.transport): void {
+    if (mode === this.mode && window === this.window && transport === this.transport) return;
     const wasPlaying = this.playing;
     if (wasPlaying) this.pause();
     this.mode = mode;
     this.window = window;
+    this.transport = transport;
     this.emit();
     if (wasPlaying) this.play();
+  }
+
+  /** The transport wire-speed frames use for this trajectory. */
+  private get streamTransport(): StreamTransport {
+    return resolveTransport(this.transport, this.atoms?.atomCount ?? this.opened?.atoms ?? 0);
   }
 
   get playbackMode(): PlaybackMode {
@@ -610,7 +622,7 @@ export class TrajectoryPlayer {
       from = 0;
     }
     this.streaming = true;
-    this.client.stream({ from, frames: n, loop: this.loop, window: this.window, fps: this.fps });
+    this.client.stream({ from, frames: n, loop: this.loop, window: this.window, fps: this.fps, transport: this.streamTransport });
   }
 
   private stopStream(): void {
@@ -623,7 +635,7 @@ export class TrajectoryPlayer {
   /** Wire speed: new rate or loop for the running window, continuing where it is (`from` -1). */
   private restreamIfRunning(): void {
     if (!this.streaming) return;
-    this.client.stream({ from: -1, frames: this.frames, loop: this.loop, window: this.window, fps: this.fps });
+    this.client.stream({ from: -1, frames: this.frames, loop: this.loop, window: this.window, fps: this.fps, transport: this.streamTransport });
   }
 
   private scheduleNext(): void {

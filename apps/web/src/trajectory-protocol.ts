@@ -54,6 +54,32 @@ export interface StreamRequest {
   window: number;
   /** Upper bound on frames per second; 0 = none. */
   fps: number;
+  /**
+   * How the frames travel: 'http', one streamed fetch of GET /api/trajectory-frames (Chromium
+   * reads it ~10× faster than WebSocket messages), or 'websocket', `frame` requests on the
+   * session's socket (the player picks with resolveTransport).
+   */
+  transport: StreamTransport;
+}
+
+export type StreamTransport = 'http' | 'websocket';
+/** The player's choice: a transport, or 'auto' (resolveTransport). */
+export type StreamTransportChoice = StreamTransport | 'auto';
+export const STREAM_TRANSPORTS: readonly StreamTransportChoice[] = ['auto', 'http', 'websocket'];
+
+/**
+ * Raw frame size (6 B/atom) from which 'auto' streams over HTTP. Measured on this project's
+ * 2-core SwiftShader machine, same run: at 959 k atoms (5.75 MB frames) a streamed fetch
+ * delivers ~3× the frames of socket requests (the socket alone tops out at 12–30 MB/s in
+ * Chromium, a fetch body at 150–480 MB/s); with small frames the socket is ahead (adk,
+ * 20 kB: ~3600 against ~1500 frames/s; md, 104 kB: ~470 against ~320). Between 104 kB and
+ * 5.75 MB nothing was measured: 1 MB (~170 k atoms) is the guess in between.
+ */
+export const AUTO_HTTP_FRAME_BYTES = 1_000_000;
+
+export function resolveTransport(choice: StreamTransportChoice, atoms: number): StreamTransport {
+  if (choice !== 'auto') return choice;
+  return 6 * atoms >= AUTO_HTTP_FRAME_BYTES ? 'http' : 'websocket';
 }
 
 /** Stop issuing stream requests (those in flight are still answered). */

@@ -22,6 +22,8 @@ export interface TrajectoryStats {
   mode: PlaybackMode;
   /** Frame requests in flight at most (every-frame: 1). */
   window: number;
+  /** How frames travel: every-frame: 'websocket'; wire-speed: the stream transport ('http' or 'websocket'). */
+  transport: 'http' | 'websocket';
   /** Trajectory frames received, decoded and uploaded to the GPU over the last second (every-frame: each is drawn too). */
   deliveredFps: number;
   /** Trajectory frames that reached the screen over the last second. */

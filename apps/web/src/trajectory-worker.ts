@@ -27,6 +27,7 @@ import type {
   WorkerTotals,
 } from './trajectory-protocol.ts';
 import { RequestWindow } from './trajectory-window.ts';
+import { HttpFrameStream } from './frame-stream-fetch.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -39,6 +40,10 @@ interface Session {
   expected: { index: number; stream: boolean; at: number }[];
   /** Wire-speed window (null when not streaming) and its requests not yet uploaded by the main thread. */
   window: RequestWindow | null;
+  /** Wire-speed frames over HTTP instead (transport 'http'; null when not streaming that way). */
+  http: HttpFrameStream | null;
+  /** Decodes the HTTP stream's frames: its delta chain is not the socket session's. */
+  httpDecoder: FrameDecoder;
   streamInFlight: number;
   pumpTimer: ReturnType<typeof setTimeout> | null;
   totals: WorkerTotals;
@@ -155,12 +160,12 @@ async function onBinary(s: Session, data: ArrayBuffer): Promise<void> {
   }
 }
 
-async function decodeFrameMessage(s: Session, data: ArrayBuffer, entry: Session['expected'][number] | undefined): Promise<void> {
+async function decodeFrameMessage(s: Session, data: ArrayBuffer, entry: Session['expected'][number] | undefined, decoder: FrameDecoder = s.decoder): Promise<void> {
   const asked = entry?.index;
   const t0 = performance.now();
   // Snappy is loaded once, on the first message that needs it.
   if (s.open.codec.snappy) await ensureSnappy();
-  const f = s.decoder.decode(data);
+  const f = decoder.decode(data);
   const decodeMs = performance.now() - t0;
   s.totals.framesDecoded++;
   let index: number;
@@ -222,6 +227,8 @@ function open(req: OpenRequest): void {
     decoder: new FrameDecoder({ reuse: true }),
     expected: [],
     window: null,
+    http: null,
+    httpDecoder: new FrameDecoder({ reuse: true }),
     streamInFlight: 0,
     pumpTimer: null,
     totals: { framesReceived: 0, framesDecoded: 0, bytesReceived: 0 },
@@ -288,11 +295,16 @@ function startStream(req: StreamRequest): void {
   const s = current;
   if (!s || s.id !== req.session || s.closed) return;
   // from -1: the same stream with another rate or loop, going on from where its window is.
-  if (req.from < 0 && !s.window) return; // nothing running to go on with
-  const from = req.from < 0 && s.window ? s.window.nextIndex : req.from;
-  const wasDone = req.from < 0 && s.window?.done === true && !req.loop;
+  const running = s.window ?? s.http;
+  if (req.from < 0 && !running) return; // nothing running to go on with
+  const from = req.from < 0 && running ? running.nextIndex : req.from;
+  const wasDone = req.from < 0 && running?.done === true && !req.loop;
   stopStream(s);
-  if (wasDone) return;
+  if (wasDone || from >= req.frames) return;
+  if (req.transport === 'http') {
+    startHttpStream(s, req, from);
+    return;
+  }
   try {
     s.window = new RequestWindow({ frames: req.frames, loop: req.loop, window: req.window, fps: req.fps }, from);
   } catch (e) {
@@ -302,7 +314,37 @@ function startStream(req: StreamRequest): void {
   pump(s);
 }
 
+/** Wire-speed frames from one streamed fetch (frame-stream-fetch.ts), decoded like socket frames. */
+function startHttpStream(s: Session, req: StreamRequest, from: number): void {
+  const stream: HttpFrameStream = new HttpFrameStream(
+    { open: s.open, from, frames: req.frames, loop: req.loop, fps: req.fps, window: req.window },
+    {
+      json: (text) => {
+        if (s.http !== stream) return;
+        // opened / frame / end / error: the socket's replies, same handling (errors stop the stream)
+        const m = JSON.parse(text) as { op?: string; message?: string; index?: number; time?: number };
+        if (m.op === 'frame') s.announced = { index: Number(m.index), time: typeof m.time === 'number' ? m.time : NaN };
+        else if (m.op === 'error') fail(s, `Trajectory server (frame stream): ${String(m.message ?? 'unknown error')}`);
+      },
+      frame: async (data, index, waitedMs) => {
+        if (s.http !== stream || s.closed) return;
+        s.totals.bytesReceived += data.byteLength;
+        s.totals.framesReceived++;
+        await decodeFrameMessage(s, data, { index, stream: true, at: performance.now() - waitedMs }, s.httpDecoder);
+      },
+      done: (error) => {
+        if (s.http !== stream) return;
+        s.http = null;
+        if (error !== null) fail(s, `Could not stream frames: ${error}`);
+      },
+    },
+  );
+  s.http = stream;
+}
+
 function stopStream(s: Session): void {
+  s.http?.stop();
+  s.http = null;
   s.window = null;
   if (s.pumpTimer !== null) clearTimeout(s.pumpTimer);
   s.pumpTimer = null;
@@ -327,6 +369,10 @@ function pump(s: Session): void {
 function uploaded(session: number): void {
   const s = current;
   if (!s || s.id !== session || s.closed) return;
+  if (s.http) {
+    s.http.uploaded();
+    return;
+  }
   s.streamInFlight = Math.max(0, s.streamInFlight - 1);
   pump(s);
 }

@@ -13,6 +13,7 @@ import type { SurfaceInfo, SurfaceMode } from './surface-mode.ts';
 import type { OpenTrajectoryOptions, TrajectoryMode } from './trajectory-mode.ts';
 import { isPlaybackMode, PLAYBACK_MODES, type PlaybackMode, type TrajectoryStats } from './trajectory-stats.ts';
 import { MAX_WINDOW } from './trajectory-window.ts';
+import { STREAM_TRANSPORTS, type StreamTransportChoice } from './trajectory-protocol.ts';
 import type { OpenVolumeOptions, RenderingChange, VolumeMode } from './volume-mode.ts';
 import type { VolumeStats } from './volume-stats.ts';
 
@@ -80,7 +81,7 @@ export interface VizstreamApi {
   /** Upper bound on the playback rate in fps (0 = none); keeps the real-time setting. */
   setRate(fps: number): void;
   /** 'every-frame' (frame k+1 asked for once k is drawn) or 'wire-speed' (a window of requests in flight, 1..8, default 3; newest frame drawn); playing goes on in the new mode. */
-  setMode(mode: PlaybackMode, opts?: { window?: number }): void;
+  setMode(mode: PlaybackMode, opts?: { window?: number; transport?: StreamTransportChoice }): void;
   /** The open trajectory: frame on screen, frame count, counters (received / decoded by the worker, drawn), bytes, mode, longest main-thread task... */
   trajectory(): TrajectoryStats;
   /**
@@ -258,11 +259,13 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       if (!(r >= 0) || !Number.isFinite(r)) throw new Error(`setRate(fps): fps must be a number >= 0 (0 = no bound), got ${String(fps)}`);
       player.setRate(r, player.view().realtime);
     },
-    setMode(mode: PlaybackMode, opts?: { window?: number }) {
+    setMode(mode: PlaybackMode, opts?: { window?: number; transport?: StreamTransportChoice }) {
       if (!isPlaybackMode(mode)) throw new Error(`setMode(mode): mode must be ${PLAYBACK_MODES.join(' or ')}, got ${String(mode)}`);
       const w = opts?.window;
       if (w !== undefined && (!Number.isInteger(w) || w < 1 || w > MAX_WINDOW)) throw new Error(`setMode(mode, { window }): window must be an integer in [1, ${MAX_WINDOW}], got ${String(w)}`);
-      player.setMode(mode, w);
+      const t = opts?.transport;
+      if (t !== undefined && !STREAM_TRANSPORTS.includes(t)) throw new Error(`setMode(mode, { transport }): transport must be ${STREAM_TRANSPORTS.join(', ')}, got ${String(t)}`);
+      player.setMode(mode, w, t);
     },
     trajectory: () => player.stats(),
     async decodeInWorker(messages: ArrayBuffer[], passes: number, opts?: { reuse?: boolean }) {

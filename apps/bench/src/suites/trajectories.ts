@@ -22,7 +22,8 @@ import type { BenchContext, BenchSuite, Section } from '../suite.ts';
 import { ensureLadderSize, ladderSizes, ladderSource, trajectoryCache, WIRE_SPEED_KEY, type LadderSize } from '../trajectory-ladder.ts';
 import { coveredShare, everyFrame, hasWireSpeed, httpCheck, NETWORKS, openTrajectoryPage, probe, setNetwork, wireSpeed, wsUrl, type TrajectoryPage } from '../trajectory-measure.ts';
 import { buildSection } from '../trajectory-report.ts';
-import { CONFIGS, DELTA_CONFIGS, isPlayback, median, summarizeProbe, type ConfigId, type ProbeSummary, type RealResult, type SizeResult } from '../trajectory-results.ts';
+import { socketRate } from '../trajectory-socket-rate.ts';
+import { CONFIGS, DELTA_CONFIGS, isPlayback, median, summarizeProbe, type ConfigId, type ProbeSummary, type RealResult, type SizeResult, WIRE_SMALL_CANVAS } from '../trajectory-results.ts';
 
 interface Listed { id: string; topology: string; trajectory: string; atoms: number; frames: number; format: string }
 
@@ -38,7 +39,7 @@ function budgets(ctx: BenchContext) {
     loopFrames: quick ? 20 : 40, loopCapMs: quick ? 5_000 : 20_000,
     netFrames: quick ? 6 : 10, netMinFrames: 3, netCapMs: quick ? 3_000 : 20_000,
     play: { warmMs: 500, minMs: quick ? 2_000 : 5_000, minFrames: 5, capMs: quick ? 6_000 : 30_000 },
-    wire: { warmMs: 1_000, minMs: quick ? 3_000 : 5_000, capMs: quick ? 10_000 : 20_000 },
+    wire: { warmMs: quick ? 1_000 : 3_000, minMs: quick ? 3_000 : 10_000, capMs: quick ? 10_000 : 30_000 },
     openCapMs: quick ? 60_000 : 120_000,
   };
 }
@@ -66,7 +67,7 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
     const entry = (await listing(base)).find((e) => e.trajectory.endsWith(`synthetic-${size.atoms}.dcd`));
     if (!entry) throw new Error(`${tag}: the server does not list synthetic-${size.atoms}.dcd`);
     if (entry.atoms !== size.atoms || entry.frames !== size.frames) ctx.fail(`${tag}: listed ${entry.atoms} atoms × ${entry.frames} frames, expected ${size.atoms} × ${size.frames}`);
-    const res: SizeResult = { key: size.key, atoms: size.atoms, frames: size.frames, dcdBytes: gen.dcdBytes, trajectoryId: entry.id, bytes: {}, best: null, transfer: {}, playback: {}, coverage: null, wireSpeed: null, http: null };
+    const res: SizeResult = { key: size.key, atoms: size.atoms, frames: size.frames, dcdBytes: gen.dcdBytes, trajectoryId: entry.id, bytes: {}, best: null, transfer: {}, playback: {}, coverage: null, wireSpeed: null, wireSpeedSmall: null, wireSpeedSocket: null, wireSocket: null, http: null };
     const openCapMs = b.openCapMs + Math.round(size.atoms / 1e6 * 180_000);
     const p = await openTrajectoryPage(pages.context, base, { trajectory: entry.id, tformat: '2' }, ctx.config.width, ctx.config.height, openCapMs);
     try {
@@ -115,7 +116,21 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
     } finally {
       await p.page.close();
     }
-    if (size.key === wireKey) res.wireSpeed = await measureWireSpeed(ctx, pages.context, base, entry, tag, openCapMs);
+    if (size.key === wireKey) {
+      res.wireSpeed = await measureWireSpeed(ctx, pages.context, base, entry, tag, openCapMs, ctx.config.width, ctx.config.height);
+      res.wireSpeedSocket = await measureWireSpeed(ctx, pages.context, base, entry, tag, openCapMs, ctx.config.width, ctx.config.height, 'websocket');
+      res.wireSpeedSmall = await measureWireSpeed(ctx, pages.context, base, entry, tag, openCapMs, WIRE_SMALL_CANVAS.width, WIRE_SMALL_CANVAS.height);
+      const w = res.wireSpeed;
+      const window = w && 'window' in w && w.window !== null ? w.window : 3;
+      try {
+        const r = await socketRate(base, { trajectory: entry.id, window, openCapMs, ...b.wire });
+        ctx.log(`${tag} server + socket alone (Node client, window ${window}): ${r.fps.toFixed(1)} frames/s, ${r.mbs.toFixed(0)} MB/s`);
+        res.wireSocket = r;
+      } catch (e) {
+        res.wireSocket = { error: (e as Error).message };
+        ctx.fail(`${tag} server + socket rate: ${(e as Error).message}`);
+      }
+    }
     return res;
   } finally {
     await pages.context.close();
@@ -123,19 +138,20 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
   }
 }
 
-async function measureWireSpeed(ctx: BenchContext, context: Parameters<typeof openTrajectoryPage>[0], base: string, entry: Listed, tag: string, openCapMs: number): Promise<SizeResult['wireSpeed']> {
+async function measureWireSpeed(ctx: BenchContext, context: Parameters<typeof openTrajectoryPage>[0], base: string, entry: Listed, tag: string, openCapMs: number, width: number, height: number, transport?: 'websocket'): Promise<SizeResult['wireSpeed']> {
   const b = budgets(ctx);
-  const p = await openTrajectoryPage(context, base, { trajectory: entry.id, top: entry.topology, mode: 'wire-speed', tformat: '2' }, ctx.config.width, ctx.config.height, openCapMs);
+  tag = `${tag} ${width}×${height}${transport ? ` (${transport} transport)` : ''}`;
+  const p = await openTrajectoryPage(context, base, { trajectory: entry.id, top: entry.topology, mode: 'wire-speed', tformat: '2' }, width, height, openCapMs);
   try {
     if (!(await hasWireSpeed(p))) {
       const why = 'the page has no window.vizstream.setMode()/trajectory() (the mode=wire-speed contract is on another branch): not measured';
       ctx.log(`${tag} wire speed: skipped, ${why}`);
       return { skipped: why };
     }
-    const r = await wireSpeed(p, b.wire);
+    const r = await wireSpeed(p, { ...b.wire, ...(transport ? { transport } : {}) });
     if ('skipped' in r) return r;
     if (!Number.isFinite(r.receivedFps) || r.received === 0 || r.decoded === 0) ctx.fail(`${tag} wire speed: no frames received/decoded`);
-    ctx.log(`${tag} wire speed: ${r.receivedFps.toFixed(1)} received, ${r.decodedFps.toFixed(1)} decoded, ${r.drawnFps.toFixed(1)} drawn frames/s; longest task ${r.longestTaskMs.toFixed(0)} ms`);
+    ctx.log(`${tag} wire speed (${r.transport ?? '?'}): ${r.receivedFps.toFixed(1)} received, ${r.decodedFps.toFixed(1)} decoded, ${r.drawnFps.toFixed(1)} drawn frames/s; longest task ${r.longestTaskMs.toFixed(0)} ms`);
     return r;
   } finally {
     await p.page.close();

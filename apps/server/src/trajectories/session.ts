@@ -14,7 +14,6 @@
  *   get;
  * * after each frame the next `prefetch` frames are read ahead into the shared cache.
  */
-import type { WebSocket } from 'ws';
 import { FrameEncoder, encodeAtomTable, encodeFrame1, ensureSnappy, float32ErrorBound, quantizationStep } from '@vizstream/codec';
 import { colorAtoms } from '@vizstream/structure';
 import { gatherAttributes } from '../atom-attributes.ts';
@@ -23,6 +22,24 @@ import { ProtocolError, type OpenRequest } from './protocol.ts';
 import type { SessionLike, SessionStats, TrajectoryOptions } from './service.ts';
 
 export type FrameRequest = { op: 'frame'; index: number } | { op: 'next' } | { op: 'seek'; index: number };
+
+/**
+ * Where a session's messages go: the `ws` WebSocket of `/ws/trajectory`, or the chunked HTTP
+ * response of `/api/trajectory-frames` (frame-stream.ts), which frames each message the same way.
+ */
+export interface FrameSink {
+  /** 1 while messages can be sent (WebSocket.OPEN). */
+  readonly readyState: number;
+  /** Bytes queued and not yet handed to the network. */
+  readonly bufferedAmount: number;
+  send(data: string): void;
+  send(data: Uint8Array, opts: { binary: boolean }): void;
+}
+
+export interface SessionOptions {
+  /** Send the atom table after `opened` (default true; a frame stream beside a socket session already has it). */
+  atomTable?: boolean;
+}
 
 export interface SessionHost {
   options: TrajectoryOptions;
@@ -58,10 +75,11 @@ export class Session implements SessionLike {
   bytesSent = 0;
 
   constructor(
-    private readonly ws: WebSocket,
+    private readonly ws: FrameSink,
     readonly handle: TrajectoryHandle,
     readonly request: OpenRequest,
     private readonly host: SessionHost,
+    private readonly sessionOptions: SessionOptions = {},
   ) {
     const attrs = gatherAttributes(handle.topology);
     this.attrs = attrs;
@@ -69,13 +87,12 @@ export class Session implements SessionLike {
     host.sessions.add(this);
   }
 
-  /** Sends the `opened` reply and the atom table. */
+  /** Sends the `opened` reply and (unless SessionOptions.atomTable is false) the atom table. */
   async start(): Promise<void> {
     const h = this.handle;
     const r = this.request;
     if (r.codec.snappy) await ensureSnappy();
     this.errorBound = this.effectiveErrorBound();
-    const attrs = this.attrs;
     const format2 = r.format === 2;
     const keyInterval = format2 && r.codec.delta ? r.codec.keyInterval : 0;
     this.sendJson({
@@ -93,6 +110,13 @@ export class Session implements SessionLike {
       bboxMin: h.quantMin,
       bboxMax: h.quantMax,
     });
+    if (this.sessionOptions.atomTable !== false) this.sendAtomTable(keyInterval);
+    h.prefetch(this.ahead(0));
+  }
+
+  private sendAtomTable(keyInterval: number): void {
+    const h = this.handle;
+    const attrs = this.attrs;
     this.sendBinary(
       encodeAtomTable({
         name: h.entry.id,
@@ -108,7 +132,6 @@ export class Session implements SessionLike {
         chainIds: h.topology.authChainIds,
       }),
     );
-    h.prefetch(this.ahead(0));
   }
 
   get isClosed(): boolean {
