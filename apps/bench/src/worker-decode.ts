@@ -19,6 +19,8 @@ export interface WorkerDecodeRow {
   data: string;
   chain: string;
   reuse: boolean;
+  /** chain [1,5,6] decoder forced in the worker ('js' or 'wasm'; the player uses 'wasm' where available) */
+  backend: 'js' | 'wasm';
   atoms: number;
   frames: number;
   bytesPerAtomPerFrame: number;
@@ -58,12 +60,16 @@ export async function measureWorkerDecode(ctx: BenchContext): Promise<WorkerDeco
             continue;
           }
           const bytes = r.bytes.reduce((s, b) => s + b, 0);
-          for (const reuse of [true, false]) {
+          // [1,5,6]: JS and WebAssembly side by side, reused buffers (the player's way) first
+          const variants: Array<{ reuse: boolean; backend: 'js' | 'wasm' }> = c.pack === 'bitpack'
+            ? [{ reuse: true, backend: 'wasm' }, { reuse: true, backend: 'js' }, { reuse: false, backend: 'wasm' }, { reuse: false, backend: 'js' }]
+            : [{ reuse: true, backend: 'wasm' }, { reuse: false, backend: 'wasm' }];
+          for (const { reuse, backend } of variants) {
             const target = quick ? 600 : 1500;
             const m = await within(180_000, `worker decode ${name}`, p.page.evaluate(async (o) => {
               const v = window.vizstream;
               const kept = window.__vzTrajBench.kept;
-              const one = await v.decodeInWorker(kept, 3, { reuse: o.reuse });
+              const one = await v.decodeInWorker(kept, 3, { reuse: o.reuse, backend: o.backend });
               const per = Math.max(0.05, Math.min(...one.passMs));
               const inner = Math.max(1, Math.ceil(40 / per));
               const outer = Math.max(5, Math.ceil(o.target / (inner * per)));
@@ -71,22 +77,23 @@ export async function measureWorkerDecode(ctx: BenchContext): Promise<WorkerDeco
               const samples: number[] = [];
               let chains: string[] = [];
               for (let i = 0; i < outer; i++) {
-                const t = await v.decodeInWorker(kept, inner, { reuse: o.reuse });
+                const t = await v.decodeInWorker(kept, inner, { reuse: o.reuse, backend: o.backend });
                 samples.push(t.passMs.reduce((s, x) => s + x, 0) / inner);
                 chains = t.chains;
               }
-              return { samples, outBytesPerPass: one.outBytesPerPass, frames: one.frames, chains, passes: inner * outer };
-            }, { reuse, target }));
+              return { samples, outBytesPerPass: one.outBytesPerPass, frames: one.frames, chains, passes: inner * outer, backend: one.backend };
+            }, { reuse, target, backend }));
+            if (m.backend !== backend) ctx.fail(`worker decode ${name} ${c.chain}: asked for the ${backend} decoder, ${m.backend} ran`);
             const mbs = m.samples.map((ms) => m.outBytesPerPass / 1e6 / (ms / 1e3)).sort((a, b) => a - b);
             const row: WorkerDecodeRow = {
-              data: name, chain: c.chain, reuse, atoms: e.atoms, frames: m.frames,
+              data: name, chain: c.chain, reuse, backend, atoms: e.atoms, frames: m.frames,
               bytesPerAtomPerFrame: bytes / e.frames / e.atoms,
               outMBs: mbs[Math.floor(mbs.length / 2)]!, outMBsMin: mbs[0]!, outMBsMax: mbs[mbs.length - 1]!,
               passes: m.passes, chains: m.chains.join(', '),
             };
             if (!Number.isFinite(row.outMBs) || row.outMBs <= 0) ctx.fail(`worker decode ${name} ${c.chain}: non-finite figure`);
             if (m.outBytesPerPass !== 6 * e.atoms * e.frames) ctx.fail(`worker decode ${name} ${c.chain}: ${m.outBytesPerPass} bytes decoded per pass, expected ${6 * e.atoms * e.frames}`);
-            ctx.log(`worker decode ${name} ${c.chain}${reuse ? ' (reused buffers)' : ''}: ${row.outMBs.toFixed(0)} MB/s of output (${row.outMBsMin.toFixed(0)}–${row.outMBsMax.toFixed(0)}), ${row.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame`);
+            ctx.log(`worker decode ${name} ${c.chain} ${backend}${reuse ? ' (reused buffers)' : ''}: ${row.outMBs.toFixed(0)} MB/s of output (${row.outMBsMin.toFixed(0)}–${row.outMBsMax.toFixed(0)}), ${row.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame`);
             rows.push(row);
           }
         }

@@ -100,11 +100,11 @@ export class TrajectoryClient {
   }
 
   /** Benchmarks: decode `messages` in the trajectory worker `passes` times (DecodeBenchRequest). */
-  decodeBench(messages: ArrayBuffer[], passes: number, reuse: boolean): Promise<DecodeBenchReply> {
+  decodeBench(messages: ArrayBuffer[], passes: number, reuse: boolean, backend: 'auto' | 'wasm' | 'js' = 'auto'): Promise<DecodeBenchReply> {
     const id = ++this.benchId;
     return new Promise((resolve) => {
       this.benches.set(id, resolve);
-      this.send({ type: 'decode-bench', session: this.session, id, messages, passes, reuse });
+      this.send({ type: 'decode-bench', session: this.session, id, messages, passes, reuse, backend });
     });
   }
 

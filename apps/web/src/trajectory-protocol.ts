@@ -94,6 +94,8 @@ export interface DecodeBenchRequest {
   passes: number;
   /** FrameDecoder({ reuse }) (the player's worker decodes with reuse: true) */
   reuse: boolean;
+  /** FrameDecoder({ backend }): chain [1,5,6] decoder, 'auto' (the player's: WebAssembly where available), 'wasm' or 'js' */
+  backend: 'auto' | 'wasm' | 'js';
 }
 
 export type TrajectoryWorkerRequest = OpenRequest | FrameRequest | StreamRequest | StopStreamRequest | UploadedRequest | RateRequest | CloseRequest | DecodeBenchRequest;
@@ -182,6 +184,8 @@ export interface DecodeBenchReply {
   outBytesPerPass: number;
   frames: number;
   chains: string[];
+  /** the chain [1,5,6] decoder that ran ('wasm' or 'js') */
+  backend: string;
   error: string | null;
 }
 

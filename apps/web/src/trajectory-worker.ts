@@ -16,7 +16,7 @@
  * flight (trajectory-window.ts), each one leaving the window when the main thread reports its
  * frame uploaded, so network, server and decode never wait on the rasterizer and never flood it.
  */
-import { CodecError, FrameDecoder, MessageKind, decodeAtomTable, ensureSnappy, peekHeader } from '@vizstream/codec';
+import { CodecError, FrameDecoder, MessageKind, decodeAtomTable, ensureSnappy, peekHeader, resolveDecodeBackend } from '@vizstream/codec';
 import type {
   DecodeBenchRequest,
   FrameRequest,
@@ -218,8 +218,9 @@ function open(req: OpenRequest): void {
     id: req.session,
     ws,
     open: req,
-    // reuse: chain [1,5,6] frames decode into two alternating buffers; every frame is posted as a copy (below)
-    decoder: new FrameDecoder({ reuse: true }),
+    // reuse: chain [1,5,6] frames decode into two alternating buffers; every frame is posted as a copy (below).
+    // backend 'auto': chain [1,5,6] decodes with WebAssembly (packages/codec/src/frame2-wasm.ts), JavaScript where unavailable
+    decoder: new FrameDecoder({ reuse: true, backend: 'auto' }),
     expected: [],
     window: null,
     streamInFlight: 0,
@@ -350,10 +351,12 @@ function decodeBench(req: DecodeBenchRequest): void {
   const passMs: number[] = [];
   let outBytes = 0;
   const chains = new Set<string>();
+  let backend = '';
   try {
+    backend = resolveDecodeBackend(req.backend);
     const passes = Math.max(1, Math.min(10_000, Math.floor(req.passes)));
     for (let k = 0; k < passes; k++) {
-      const d = new FrameDecoder({ reuse: req.reuse });
+      const d = new FrameDecoder({ reuse: req.reuse, backend: req.backend });
       let bytes = 0;
       const t0 = performance.now();
       for (const m of req.messages) {
@@ -364,9 +367,9 @@ function decodeBench(req: DecodeBenchRequest): void {
       passMs.push(performance.now() - t0);
       outBytes = bytes;
     }
-    post({ type: 'decode-bench', session: req.session, id: req.id, passMs, outBytesPerPass: outBytes, frames: req.messages.length, chains: [...chains], error: null });
+    post({ type: 'decode-bench', session: req.session, id: req.id, passMs, outBytesPerPass: outBytes, frames: req.messages.length, chains: [...chains], backend, error: null });
   } catch (e) {
-    post({ type: 'decode-bench', session: req.session, id: req.id, passMs, outBytesPerPass: outBytes, frames: req.messages.length, chains: [...chains], error: (e as Error).message });
+    post({ type: 'decode-bench', session: req.session, id: req.id, passMs, outBytesPerPass: outBytes, frames: req.messages.length, chains: [...chains], backend, error: (e as Error).message });
   }
 }
 

@@ -86,9 +86,10 @@ export interface VizstreamApi {
   /**
    * Benchmarks: decode these format 2 frame messages (in stream order) `passes` times in the
    * page's trajectory worker with its own FrameDecoder (copies are posted; `reuse` as the player
-   * decodes: true); resolves with the ms of each pass and the decoded bytes per pass.
+   * decodes: true; `backend` the chain [1,5,6] decoder, 'auto' as the player: WebAssembly where
+   * available); resolves with the ms of each pass, the decoded bytes per pass and the decoder that ran.
    */
-  decodeInWorker(messages: ArrayBuffer[], passes: number, opts?: { reuse?: boolean }): Promise<{ passMs: number[]; outBytesPerPass: number; frames: number; chains: string[] }>;
+  decodeInWorker(messages: ArrayBuffer[], passes: number, opts?: { reuse?: boolean; backend?: 'auto' | 'wasm' | 'js' }): Promise<{ passMs: number[]; outBytesPerPass: number; frames: number; chains: string[]; backend: string }>;
   /** Tests: the trajectory frame last uploaded to the GPU (positions dequantized as the shader does, Å; `step` the u16 step per axis) and the atom radii. */
   trajectoryFrame(): TrajectoryFrameReadback;
   /** The volume on screen (`/?volume=ID`): bricks, bytes, first-image ms, share at full resolution, mode… */
@@ -265,12 +266,14 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       player.setMode(mode, w);
     },
     trajectory: () => player.stats(),
-    async decodeInWorker(messages: ArrayBuffer[], passes: number, opts?: { reuse?: boolean }) {
+    async decodeInWorker(messages: ArrayBuffer[], passes: number, opts?: { reuse?: boolean; backend?: 'auto' | 'wasm' | 'js' }) {
       if (!Array.isArray(messages) || !messages.every((m) => m instanceof ArrayBuffer)) throw new Error('decodeInWorker(messages): messages must be an array of ArrayBuffer');
       if (!(Number.isInteger(passes) && passes >= 1)) throw new Error(`decodeInWorker(messages, passes): passes must be an integer >= 1, got ${String(passes)}`);
-      const r = await trajectories.client.decodeBench(messages, passes, opts?.reuse ?? true);
+      const backend = opts?.backend ?? 'auto';
+      if (!['auto', 'wasm', 'js'].includes(backend)) throw new Error(`decodeInWorker: backend must be 'auto', 'wasm' or 'js', got ${String(backend)}`);
+      const r = await trajectories.client.decodeBench(messages, passes, opts?.reuse ?? true, backend);
       if (r.error !== null) throw new Error(`decodeInWorker: ${r.error}`);
-      return { passMs: r.passMs, outBytesPerPass: r.outBytesPerPass, frames: r.frames, chains: r.chains };
+      return { passMs: r.passMs, outBytesPerPass: r.outBytesPerPass, frames: r.frames, chains: r.chains, backend: r.backend };
     },
     trajectoryFrame() {
       const scene = host.scene;

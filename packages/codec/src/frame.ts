@@ -69,6 +69,7 @@ import { ByteReader, ByteWriter, MessageKind, align4, encodeUtf8, readHeader } f
 import { CodecId, boxForErrorBound, decodeDeltaVarint, temporalDelta, zigzagVarint } from './codecs.ts';
 import { CodecError } from './errors.ts';
 import { decodePackedPayload, encodePackedPayload, nearSteps, type PackOptions } from './frame2-pack.ts';
+import type { DecodeBackend } from './frame2-wasm.ts';
 import type { PredictorName } from './predict.ts';
 import { boundingBox, quantizeInterleaved, quantizationStep, type Vec3 } from './quantize.ts';
 import { ensureSnappy, snappyCompress, snappyUncompress } from './snappy.ts';
@@ -259,7 +260,7 @@ export function encodeFrame2(positions: Uint16Array, o: EncodeFrameOptions): Uin
   return w.finish();
 }
 
-function decodeFrame2(r: ByteReader, reference: Uint16Array | undefined, out: Uint16Array | undefined): Frame2 {
+function decodeFrame2(r: ByteReader, reference: Uint16Array | undefined, out: Uint16Array | undefined, backend: DecodeBackend | undefined): Frame2 {
   const frameIndex = r.u32('frameIndex');
   const n = r.u32('atomCount');
   const ref = r.u32('referenceFrame');
@@ -299,7 +300,7 @@ function decodeFrame2(r: ByteReader, reference: Uint16Array | undefined, out: Ui
   let positions: Uint16Array;
   let predictor: PredictorName | undefined;
   if (packed) {
-    const d = decodePackedPayload(payload, n, ref === KEY, reference, storedAt, frameIndex, ref, out && out.length === values ? { out } : {});
+    const d = decodePackedPayload(payload, n, ref === KEY, reference, storedAt, frameIndex, ref, out && out.length === values ? { out, backend } : { backend });
     positions = d.positions;
     predictor = d.predictor;
   } else if (delta) {
@@ -549,7 +550,7 @@ export function decodeFrame(bytes: ArrayBuffer | Uint8Array, reference?: Uint16A
   const h = readHeader(r, MessageKind.frame, { 1: FRAME_VERSION, 2: FRAME_VERSION });
   if (h.format === 1) return decodeFrame1(r, h.flags);
   if (h.flags !== 0) throw new CodecError('unknown-codec', 8, `unknown frame flags 0x${h.flags.toString(16)}`);
-  return decodeFrame2(r, reference, opts.out);
+  return decodeFrame2(r, reference, opts.out, opts.backend);
 }
 
 export interface DecodeFrameOptions {
@@ -558,6 +559,11 @@ export interface DecodeFrameOptions {
    * `reference`) instead of a fresh one; ignored by the other chains and when its length differs.
    */
   out?: Uint16Array;
+  /**
+   * Chain [1,5,6]: 'auto' (default, see setDecodeBackend) decodes with WebAssembly where it is
+   * available (frame2-wasm.ts), else in JavaScript; 'wasm' / 'js' force one (same output, same errors).
+   */
+  backend?: DecodeBackend;
 }
 
 /** decodeFrame after loading Snappy when the message needs it. */
@@ -594,8 +600,9 @@ export class FrameDecoder {
    * `reuse`: chain [1,5,6] frames are decoded into two buffers owned by the decoder, used in
    * turn (no allocation per frame): a frame's positions stay valid until the decode after the
    * next one, so copy them (or upload them) before that. Default false: a fresh array per frame.
+   * `backend`: chain [1,5,6] decoder (DecodeFrameOptions.backend; default 'auto').
    */
-  constructor(private readonly opts: { reuse?: boolean } = {}) {}
+  constructor(private readonly opts: { reuse?: boolean; backend?: DecodeBackend } = {}) {}
   decode(bytes: ArrayBuffer | Uint8Array): FrameMessage {
     const ref = this.last;
     let out: Uint16Array | undefined;
@@ -610,7 +617,7 @@ export class FrameDecoder {
         }
       }
     }
-    const f = decodeFrame(bytes, ref?.positions, out ? { out } : {});
+    const f = decodeFrame(bytes, ref?.positions, out ? { out, backend: this.opts.backend } : { backend: this.opts.backend });
     if (f.format === 2) {
       if (f.referenceFrame >= 0 && f.referenceFrame !== ref?.frameIndex) {
         throw new CodecError('missing-reference', 24, `frame ${f.frameIndex} is coded against frame ${f.referenceFrame}, last decoded was ${ref?.frameIndex ?? 'none'}`);

@@ -25,6 +25,7 @@ import { bestBlockSize, bitpackCost, bitpackEncode } from './bitpack.ts';
 import { BitStream, bitpackCheck } from './bitpack-stream.ts';
 import { LITTLE_ENDIAN_HOST } from './bytes.ts';
 import { CodecError } from './errors.ts';
+import { WasmStatus, wasmKernel, type DecodeBackend, type WasmStream } from './frame2-wasm.ts';
 import { PREDICTOR_NAMES, Predictor, nearClasses, predictResiduals, type PredictorName, type Residuals } from './predict.ts';
 
 export interface PackOptions {
@@ -149,6 +150,25 @@ const streamB = new BitStream();
 export interface DecodePackedOptions {
   /** write the positions here (3n u16; must not be `ref`) instead of a fresh array */
   out?: Uint16Array;
+  /** 'auto' (default): the WebAssembly kernel (frame2-wasm.ts) where available, else JavaScript; 'wasm' / 'js' force one */
+  backend?: DecodeBackend;
+}
+
+let defaultBackend: DecodeBackend = 'auto';
+
+/** Sets the backend of chain [1,5,6] decodes that do not name one (tests, benchmarks); returns the previous one. */
+export function setDecodeBackend(b: DecodeBackend): DecodeBackend {
+  const prev = defaultBackend;
+  defaultBackend = b;
+  return prev;
+}
+
+/** The backend a decode with option `b` uses now: 'wasm' or 'js' ('wasm' forced where unavailable: a codec-unavailable error). */
+export function resolveDecodeBackend(b: DecodeBackend = defaultBackend): 'wasm' | 'js' {
+  if (b === 'js') return 'js';
+  if (wasmKernel()) return 'wasm';
+  if (b === 'wasm') throw new CodecError('codec-unavailable', -1, 'the WebAssembly decoder is not available here (no WebAssembly with SIMD)');
+  return 'js';
 }
 
 /**
@@ -217,6 +237,10 @@ export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref:
   // hybrid: the classes are computed from the reference while reconstructing (which checks the
   // stream sizes against them); the two streams together hold 3n values
   const counts = [3 * farAtoms, 3 * (n - farAtoms)];
+  const wasm = resolveDecodeBackend(o.backend) === 'wasm';
+  const streams: Array<WasmStream | undefined> = [undefined, undefined];
+  let wordsA: Uint32Array | undefined;
+  const offA = off + 12;
   for (let s = 0; s < 2; s++) {
     need(off, 12, `stream ${'AB'[s]} header`);
     const L = b[off]!;
@@ -230,13 +254,29 @@ export function decodePackedPayload(b: Uint8Array, n: number, key: boolean, ref:
     off += 12;
     if (w > (b.length - off) / 4) throw new CodecError('truncated', base + off - 4, `stream ${'AB'[s]}: ${w} words, ${Math.floor((b.length - off) / 4)} left in the payload`);
     const words = wordsAt(b, off, w);
-    // temporal: stream A is checked block by block while it is decoded (BitStream.temporal)
+    // temporal: stream A is checked block by block while it is decoded (BitStream.temporal; the
+    // WebAssembly path checks it after the trailing bytes, below, which is the same order)
     if (!(s === 0 && p === Predictor.temporal)) bitpackCheck(words, m, L, base + off);
-    (s === 0 ? streamA : streamB).reset(words, m, L, base + off);
+    if (wasm) {
+      streams[s] = { bytes: b.subarray(off, off + 4 * w), count: m, L };
+      if (s === 0) wordsA = words;
+    } else (s === 0 ? streamA : streamB).reset(words, m, L, base + off);
     off += 4 * w;
   }
   if (off !== b.length) throw new CodecError('invalid', base + off, `${b.length - off} trailing bytes in the payload`);
   const positions = o.out ?? new Uint16Array(3 * n);
+  if (wasm) {
+    const [A, B] = streams as [WasmStream, WasmStream];
+    if (p === Predictor.temporal) bitpackCheck(wordsA!, A.count, A.L, base + offA);
+    const mapBytes = map ? b.subarray(4, 4 + 4 * map.length) : null;
+    const status = wasmKernel()!.decode({ predictor: p, n, near, a: A, b: B, map: mapBytes, ref, out: positions });
+    // a corrupt temporal stream the kernel cannot decode as BitStream.temporal does: decode it so
+    if (status === WasmStatus.useJs) return decodePackedPayload(b, n, key, ref, base, frameIndex, refIndex, { ...o, out: positions, backend: 'js' });
+    if (status === WasmStatus.outside) throw outside(base);
+    if (status === WasmStatus.hybridAEnds) throw new CodecError('invalid', base, `hybrid: stream A has ${A.count} values, the classes need more`);
+    if (status === WasmStatus.hybridBEnds) throw new CodecError('invalid', base, `hybrid: stream B has ${B.count} values, the classes need more`);
+    return { positions, predictor: PREDICTOR_NAMES[p]! };
+  }
   if (hybrid) reconstructHybridStreams(streamA, counts[0]!, streamB, 3 * n - counts[0]!, ref!, near, n, positions, base);
   else if (p === Predictor.temporal) reconstructTemporalStream(streamA, ref!, n, positions, base);
   else reconstructSpatialStreams(streamA, streamB, map!, n, positions, base);

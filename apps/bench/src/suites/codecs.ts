@@ -80,9 +80,9 @@ const suite: BenchSuite = {
         rows: md.rows.map((r) => ({ ...r })),
       }] : []), {
         id: 'codecs-worker', title: 'Decode in the browser: the page\'s trajectory worker (Chromium), real MD frames from the server at 0.02 Å',
-        note: typeof worker === 'string' ? `Not measured: ${worker}` : 'Frames encoded by `vizstream serve` (key frame every 10) and received over /ws/trajectory in the page, then decoded in stream order by the trajectory worker\'s own FrameDecoder (`window.vizstream.decodeInWorker`), pass after pass. out MB/s = decoded u16 positions (6 bytes/atom) per second, median (min–max) over samples of ≥ 40 ms. "reused" = FrameDecoder({ reuse: true }), as the player decodes (two alternating buffers); otherwise a fresh array per frame.',
-        columns: [{ key: 'data', label: 'data' }, { key: 'chain', label: 'chain' }, { key: 'buffers', label: 'output buffers' }, { key: 'bytesPerAtomPerFrame', label: 'B/atom/frame', digits: 3 }, { key: 'outMBs', label: 'out MB/s', digits: 0 }, { key: 'range', label: 'min–max' }, { key: 'passes', label: 'passes' }],
-        rows: workerRows.map((r) => ({ data: r.data, chain: r.chain, buffers: r.reuse ? 'reused' : 'fresh', bytesPerAtomPerFrame: r.bytesPerAtomPerFrame, outMBs: r.outMBs, range: `${r.outMBsMin.toFixed(0)}–${r.outMBsMax.toFixed(0)}`, passes: r.passes })),
+        note: typeof worker === 'string' ? `Not measured: ${worker}` : 'Frames encoded by `vizstream serve` (key frame every 10) and received over /ws/trajectory in the page, then decoded in stream order by the trajectory worker\'s own FrameDecoder (`window.vizstream.decodeInWorker`), pass after pass. out MB/s = decoded u16 positions (6 bytes/atom) per second, median (min–max) over samples of ≥ 40 ms. "reused" = FrameDecoder({ reuse: true }), as the player decodes (two alternating buffers); otherwise a fresh array per frame. decoder: chain [1,5,6] in WebAssembly (packages/codec/src/frame2-wasm.ts, what the player uses where available) or the JavaScript decoder, same frames, same run; the other chains are JavaScript only.',
+        columns: [{ key: 'data', label: 'data' }, { key: 'chain', label: 'chain' }, { key: 'decoder', label: 'decoder' }, { key: 'buffers', label: 'output buffers' }, { key: 'bytesPerAtomPerFrame', label: 'B/atom/frame', digits: 3 }, { key: 'outMBs', label: 'out MB/s', digits: 0 }, { key: 'range', label: 'min–max' }, { key: 'passes', label: 'passes' }],
+        rows: workerRows.map((r) => ({ data: r.data, chain: r.chain, decoder: r.chain.includes('[1,5,6]') ? (r.backend === 'wasm' ? 'WebAssembly' : 'JavaScript') : 'JavaScript', buffers: r.reuse ? 'reused' : 'fresh', bytesPerAtomPerFrame: r.bytesPerAtomPerFrame, outMBs: r.outMBs, range: `${r.outMBsMin.toFixed(0)}–${r.outMBsMax.toFixed(0)}`, passes: r.passes })),
       }],
       targets: [...(md ? mdTargets(md.rows) : []), ...workerTargets(workerRows)],
       plots: [
@@ -103,7 +103,7 @@ const suite: BenchSuite = {
 
 /** Issue #3: decoding format 2 in a worker at >= 1 GB/s of output, for a chain within 3 B/atom/frame (reported, not gated). */
 function workerTargets(rows: WorkerDecodeRow[]): { name: string; value: string; met: boolean | null }[] {
-  return rows.filter((r) => r.reuse && r.chain.includes('[1,5,6]')).map((r) => ({ name: `${r.data} ${r.chain} decoded in the page's trajectory worker >= 1000 MB/s of output`, value: `${r.outMBs.toFixed(0)} MB/s (${r.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame)`, met: r.outMBs >= 1000 && r.bytesPerAtomPerFrame <= 3 }));
+  return rows.filter((r) => r.reuse && r.chain.includes('[1,5,6]')).map((r) => ({ name: `${r.data} ${r.chain} decoded in the page's trajectory worker (${r.backend === 'wasm' ? 'WebAssembly' : 'JavaScript'}) >= 1000 MB/s of output`, value: `${r.outMBs.toFixed(0)} MB/s (${r.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame)`, met: r.outMBs >= 1000 && r.bytesPerAtomPerFrame <= 3 }));
 }
 
 /** Issue #3: at most 3 bytes per atom per frame at 0.02 Å with the [1,5,6] chain (reported, not gated). */
