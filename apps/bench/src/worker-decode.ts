@@ -63,7 +63,7 @@ export async function measureWorkerDecode(ctx: BenchContext): Promise<WorkerDeco
           // [1,5,6]: JS and WebAssembly side by side, reused buffers (the player's way) first
           const variants: Array<{ reuse: boolean; backend: 'js' | 'wasm' }> = c.pack === 'bitpack'
             ? [{ reuse: true, backend: 'wasm' }, { reuse: true, backend: 'js' }, { reuse: false, backend: 'wasm' }, { reuse: false, backend: 'js' }]
-            : [{ reuse: true, backend: 'wasm' }, { reuse: false, backend: 'wasm' }];
+            : [{ reuse: true, backend: 'js' }, { reuse: false, backend: 'js' }]; // varint: JavaScript only
           for (const { reuse, backend } of variants) {
             const target = quick ? 600 : 1500;
             const m = await within(180_000, `worker decode ${name}`, p.page.evaluate(async (o) => {
@@ -93,7 +93,7 @@ export async function measureWorkerDecode(ctx: BenchContext): Promise<WorkerDeco
             };
             if (!Number.isFinite(row.outMBs) || row.outMBs <= 0) ctx.fail(`worker decode ${name} ${c.chain}: non-finite figure`);
             if (m.outBytesPerPass !== 6 * e.atoms * e.frames) ctx.fail(`worker decode ${name} ${c.chain}: ${m.outBytesPerPass} bytes decoded per pass, expected ${6 * e.atoms * e.frames}`);
-            ctx.log(`worker decode ${name} ${c.chain} ${backend}${reuse ? ' (reused buffers)' : ''}: ${row.outMBs.toFixed(0)} MB/s of output (${row.outMBsMin.toFixed(0)}–${row.outMBsMax.toFixed(0)}), ${row.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame`);
+            ctx.log(`worker decode ${name} ${c.chain}${c.pack === 'bitpack' ? ` ${backend}` : ''}${reuse ? ' (reused buffers)' : ''}: ${row.outMBs.toFixed(0)} MB/s of output (${row.outMBsMin.toFixed(0)}–${row.outMBsMax.toFixed(0)}), ${row.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame`);
             rows.push(row);
           }
         }

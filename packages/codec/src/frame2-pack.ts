@@ -20,6 +20,8 @@
  * Decoding (decodePackedPayload) checks both streams, then makes one pass over the atoms: classes
  * (from the map, from the reference for hybrid, none for temporal) and residuals pulled block by
  * block from the two streams (bitpack-stream.ts) straight into the Uint16 positions.
+ * Where WebAssembly is available (backend 'auto', the default) the same checks run here and the
+ * values are decoded by the SIMD kernel of frame2-wasm.ts instead: same positions, same errors.
  */
 import { bestBlockSize, bitpackCost, bitpackEncode } from './bitpack.ts';
 import { BitStream, bitpackCheck } from './bitpack-stream.ts';
