@@ -11,7 +11,9 @@
  * errors and offsets as the JavaScript decoder (bitpackCheck, class map, stream headers); the
  * kernel only decodes, and reports the two things the values decide (a coordinate outside
  * 0..65535; a hybrid stream that ends before its classes), which the caller turns into the same
- * CodecErrors as the JavaScript path.
+ * CodecErrors as the JavaScript path. One corrupt case that no check catches, two exceptions at
+ * one index of a temporal stream, BitStream.temporal resolves its own way: the kernel reports
+ * it (useJs) and the caller decodes that frame in JavaScript.
  *
  * Memory: one WebAssembly.Memory, grown when a frame needs more. Bytes 0..9215: the unpack
  * tables (written here at instantiation, layout in the .wat file); from 16384, per call: stream
