@@ -241,7 +241,11 @@ test.describe('volumes', () => {
     expect(imageDifference(await canvasImage(page), good).mean, 'previous image kept').toBeLessThan(0.5);
 
     // Every full-resolution brick answered with garbage: the coarse image stays, the banner says why.
-    await page.route('**/bricks/0/**', (route) => route.fulfill({ status: 200, contentType: 'application/octet-stream', body: Buffer.from('definitely not a brick message') }));
+    // The worker asks for them in batches (bricks?list=…); a single brick URL would be caught too.
+    const hits = { batch: 0, single: 0 };
+    const garbage = { status: 200, contentType: 'application/octet-stream', body: Buffer.from('definitely not a brick message') };
+    await page.route('**/bricks/0/**', (route) => { hits.single++; return route.fulfill(garbage); });
+    await page.route(/\/bricks\?list=0\//, (route) => { hits.batch++; return route.fulfill(garbage); });
     expect(await reopen(page, { volume: id, variant: '32-u8', holdAfter: 1 })).toBeNull();
     const coarse = await canvasImage(page);
     await page.evaluate(() => window.vizstream.releaseVolume());
@@ -249,6 +253,8 @@ test.describe('volumes', () => {
     const st = await stats(page);
     expect(st.error).toMatch(/does not decode/);
     expect(st.bricksLoaded).toBe(1);
+    expect(hits.batch, 'the full-resolution bricks were asked for in a batch').toBeGreaterThan(0);
+    expect(hits.single).toBe(0);
     const after = await canvasImage(page);
     expect(fraction(foreground(after))).toBeGreaterThan(0.05);
     expect(imageDifference(after, coarse).mean).toBeLessThan(0.5);

@@ -1,6 +1,7 @@
 /**
  * Per volume: time to first image for each residency scheme (emulated Wi-Fi, empty browser cache,
- * warm server), then the fully refined volume unthrottled: a still (blank-canvas check, report
+ * warm server: one unmeasured load per scheme first, then FIRST_IMAGE_REPS measured ones, each
+ * stopping at the first image; median, min and max reported), then the fully refined volume unthrottled: a still (blank-canvas check, report
  * thumbnail) and frame rates while spinning — MIP and transfer function, or for the molecule
  * density the transfer function with and without empty-space skipping + early termination.
  * Frames follow the report's rule (ours.ts ourSpin: 1-pixel read-back after each frame, ≥ minMs
@@ -18,7 +19,11 @@ import { warmVariant } from './volume-server.ts';
 
 export const FRAME_VARIANT = '64-thesis';
 
-export interface FirstImage { scheme: 'thesis' | 'mip'; firstImageMs: number | null; firstBrickMs: number | null; error?: string }
+/** Measured loads per size and scheme for the time to first image (after one warm-up load). */
+export const FIRST_IMAGE_REPS = 3;
+
+/** `firstImageMs` / `firstBrickMs` are medians over `samples` (request to first drawn image, ms). */
+export interface FirstImage { scheme: 'thesis' | 'mip'; firstImageMs: number | null; firstBrickMs: number | null; samples: number[]; minMs: number | null; maxMs: number | null; error?: string }
 export interface FrameRate { label: string; mode: 'mip' | 'tf'; accel: boolean; fps: number; frames: number; ms: number; frameMsMedian: number }
 export interface VolumeFrames { first: FirstImage[]; refineMs: number | null; coverage: number; rates: FrameRate[]; /** Scheme of the refined load the frame rates were measured on. */ refinedScheme: 'thesis' | 'mip' }
 
@@ -45,20 +50,32 @@ export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOption
   await warmVariant(o.server, o.id, FRAME_VARIANT, false);
   const first: FirstImage[] = [];
   for (const scheme of ['thesis', 'mip'] as const) {
-    await clearCache(cdp);
-    await emulate(cdp, o.wifi);
     try {
-      const r = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme, mode: 'mip' }, capMs);
-      first.push({ scheme, firstImageMs: r.stats.firstImageMs, firstBrickMs: r.stats.firstBrickMs });
-      o.log(`${o.label} ${scheme}: first image ${r.stats.firstImageMs?.toFixed(0)} ms on ${o.wifi.id} (first brick ${r.stats.firstBrickMs?.toFixed(0)} ms)`);
+      // One unmeasured load (the server encodes the head brick, the page compiles and allocates),
+      // then FIRST_IMAGE_REPS measured ones; each stops at the first image (no refinement on Wi-Fi).
+      const samples: number[] = [];
+      const bricks: number[] = [];
+      for (let rep = -1; rep < FIRST_IMAGE_REPS; rep++) {
+        await clearCache(cdp);
+        await emulate(cdp, o.wifi);
+        try {
+          const r = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme, mode: 'mip', refine: false }, capMs);
+          if (rep < 0) continue;
+          if (r.stats.firstImageMs === null) throw new Error('no first image time');
+          samples.push(r.stats.firstImageMs);
+          if (r.stats.firstBrickMs !== null) bricks.push(r.stats.firstBrickMs);
+        } finally {
+          await emulate(cdp, null);
+        }
+      }
+      first.push({ scheme, firstImageMs: median(samples), firstBrickMs: bricks.length ? median(bricks) : null, samples, minMs: Math.min(...samples), maxMs: Math.max(...samples) });
+      o.log(`${o.label} ${scheme}: first image median ${median(samples).toFixed(0)} ms (${samples.map((x) => x.toFixed(0)).join(', ')}) on ${o.wifi.id}, after a warm-up load`);
     } catch (e) {
       // One scheme's limit (the thesis scheme's single 1 GiB texture at 1024³) must not hide the other's figure.
       if (o.voxels < 1024 ** 3) throw e;
       const msg = (e as Error).message.split('\n')[0]!;
-      first.push({ scheme, firstImageMs: null, firstBrickMs: null, error: msg });
+      first.push({ scheme, firstImageMs: null, firstBrickMs: null, samples: [], minMs: null, maxMs: null, error: msg });
       o.log(`${o.label} ${scheme}: not measured (${msg})`);
-    } finally {
-      await emulate(cdp, null);
     }
   }
   let refinedScheme: 'thesis' | 'mip' = 'thesis';

@@ -12,7 +12,7 @@ export interface VolumeOpenRequest {
   base: string;
   scheme: ResidencyScheme;
   measure: ImportanceMeasure;
-  /** Bricks in flight at most (default 6). */
+  /** Requests in flight at most (default 6): single bricks, or batches (at most BATCHES_IN_FLIGHT of them, brick-batch.ts). */
   maxInFlight: number;
   /** Stop starting fetches after this many bricks (test hook; null = all). */
   holdAfter: number | null;

@@ -3,7 +3,10 @@
  * brick in one response; without one, meta.json and then that brick — it is always first in
  * importance order, so it needs no importance list) and
  * posts it as a `preview` before any residency work, then reads importance.json and
- * fetches the remaining bricks in importance order with a bounded number in flight,
+ * fetches the remaining bricks in importance order in batches (one request for several bricks,
+ * `bricks?list=…`, brick-batch.ts; each brick is decoded as soon as its bytes are in) with a
+ * bounded number of requests in flight — one request per brick where the server has no batches
+ * (a static pack: 404 on the batch URL),
  * decodes them (`decodeBrickAsync`: Snappy when flagged), converts them to u8, runs the level map
  * (coarse never overwrites fine) and — for the thesis scheme — the upsampling, and posts each
  * UploadPlan with its buffers as transferables. Any failure (HTTP status, a brick that does not
@@ -12,6 +15,7 @@
 /// <reference lib="webworker" />
 import { decodeBrickAsync, decodeVolumeHead, type VolumeHead } from '@vizstream/codec';
 import { BrickResidency, brickBox, occupancyCellSize, totalBricks, type UploadPlan, type VolumeLayout } from '@vizstream/render/volume-core';
+import { BATCHES_IN_FLIGHT, MessageSplitter, batchSize, batchUrl, takeBatch } from './brick-batch.ts';
 import { brickToU16, brickToU8 } from './volume-convert.ts';
 import { brickOrder, brickUrl, parseMeta, type BrickRef, type VolumeMetaDoc } from './volume-meta.ts';
 import type { VolumeOpenRequest, VolumeWorkerReply, VolumeWorkerRequest } from './volume-protocol.ts';
@@ -29,7 +33,10 @@ interface Session {
   queue: BrickRef[];
   /** importance.json has been read and the queue filled. */
   ordered: boolean;
+  /** Requests in flight (a batch or a single brick). */
   inFlight: number;
+  /** The server answers brick batches (false after a 404 on one: fetch brick by brick). */
+  batches: boolean;
   started: number;
   delivered: number;
   t0: number;
@@ -156,7 +163,69 @@ async function ingestBrick(s: Session, ref: BrickRef, bytes: Uint8Array, fetchMs
   post({ type: 'brick', seq: s.req.seq, plan, bytes: bytes.byteLength, fetchMs, decodeMs: performance.now() - t1, delivered: s.delivered }, transferables(plan));
 }
 
-/** One brick in flight settled: free its slot, report the end of the stream or the failure, go on. */
+/** Largest brick message of the layout (f32 voxels, Snappy's worst case, headers): the splitter's bound. */
+function maxBrickBytes(layout: VolumeLayout): number {
+  return Math.ceil(layout.brickSize ** 3 * 4 * 1.2) + 1024;
+}
+
+/**
+ * One batch: the listed bricks' messages in one response, each decoded and posted as soon as its
+ * bytes are in (in list order). A server without batches (404, 405, 501, or not a binary body)
+ * puts the bricks back at the front of the queue and switches the session to single fetches.
+ */
+async function fetchBatch(s: Session, refs: BrickRef[]): Promise<'handed back' | void> {
+  const t0 = performance.now();
+  const res = await fetch(batchUrl(s.meta.brickUrl, s.req.base, refs), { signal: s.abort.signal });
+  const type = res.headers.get('content-type') ?? '';
+  if (res.status === 404 || res.status === 405 || res.status === 501 || (res.ok && !type.startsWith('application/octet-stream'))) {
+    let msg = '';
+    try {
+      msg = ((await res.json()) as { error?: string }).error ?? '';
+    } catch {
+      /* not JSON */
+    }
+    // A vizstream server that has batches but says this volume changed: that is the error.
+    if (res.status === 404 && /has changed/.test(msg)) throw new Error(`brick batch: ${msg} (HTTP 404)`);
+    s.batches = false;
+    s.queue.unshift(...refs);
+    return 'handed back';
+  }
+  if (!res.ok || !res.body) {
+    let msg = '';
+    try {
+      msg = ((await res.json()) as { error?: string }).error ?? '';
+    } catch {
+      /* not JSON */
+    }
+    throw new Error(`brick batch of ${refs.length} from ${refs[0]!.level}/${refs[0]!.brick.join('_')}: ${msg || res.statusText} (HTTP ${res.status})`);
+  }
+  const split = new MessageSplitter(maxBrickBytes(s.layout));
+  const reader = res.body.getReader();
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    let msgs: Uint8Array[];
+    try {
+      msgs = split.push(value);
+    } catch (e) {
+      const ref = refs[split.count];
+      throw new Error(`brick ${ref ? `${ref.level}/${ref.brick.join('_')}` : `batch (beyond its ${refs.length} bricks)`} does not decode: ${(e as Error).message}`);
+    }
+    for (let i = 0; i < msgs.length; i++) {
+      const m = msgs[i]!;
+      const ref = refs[split.count - msgs.length + i];
+      if (!ref) throw new Error(`brick batch: more than the ${refs.length} bricks asked for`);
+      await ingestBrick(s, ref, m, performance.now() - t0, false);
+      if (currentSeq !== s.req.seq || s.failed) {
+        await reader.cancel();
+        return;
+      }
+    }
+  }
+  if (split.count < refs.length) throw new Error(`brick batch: the response ended after ${split.count} of ${refs.length} bricks${split.pending ? ` (${split.pending} bytes of the next)` : ''}`);
+}
+
+/** One request in flight settled: free its slot, report the end of the stream or the failure, go on. */
 function settleBrick(s: Session, brick: Promise<unknown>): void {
   brick.then(
     () => {
@@ -174,11 +243,17 @@ function settleBrick(s: Session, brick: Promise<unknown>): void {
 
 function pump(s: Session): void {
   if (s.failed || currentSeq !== s.req.seq) return;
-  while (s.ordered && s.queue.length > 0 && s.inFlight < s.req.maxInFlight && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
-    const ref = s.queue.shift()!;
+  while (s.ordered && s.queue.length > 0 && s.inFlight < (s.batches ? Math.min(BATCHES_IN_FLIGHT, s.req.maxInFlight) : s.req.maxInFlight) && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
+    const allowed = s.req.holdAfter === null ? null : s.req.holdAfter - s.started;
+    const refs = takeBatch(s.queue, s.batches ? batchSize(s.layout.brickSize) : 1, allowed);
     s.inFlight++;
-    s.started++;
-    settleBrick(s, fetchBrick(s, ref));
+    s.started += refs.length;
+    if (s.batches) {
+      // Bricks a server without batches handed back are started again (as singles).
+      settleBrick(s, fetchBatch(s, refs).then((r) => {
+        if (r === 'handed back') s.started -= refs.length;
+      }));
+    } else settleBrick(s, fetchBrick(s, refs[0]!));
   }
 }
 
@@ -199,7 +274,7 @@ async function open(req: VolumeOpenRequest): Promise<void> {
     const cell = occupancyCellSize(layout);
     const top = layout.levels.length - 1;
     const first: BrickRef = { level: top, brick: [0, 0, 0], importance: Infinity };
-    const s: Session = { req, abort, meta, layout, residency: new BrickResidency(layout, req.scheme, cell), importance: null, queue: [], ordered: false, inFlight: 0, started: 0, delivered: 0, t0, failed: false };
+    const s: Session = { req, abort, meta, layout, residency: new BrickResidency(layout, req.scheme, cell), importance: null, queue: [], ordered: false, inFlight: 0, batches: true, started: 0, delivered: 0, t0, failed: false };
     current = s;
     post({ type: 'meta', seq: req.seq, meta, bricksTotal: totalBricks(layout), occupancyCell: cell, order: [first] });
     // The coarsest brick now (no round trip for the importance list on the way to the first

@@ -14,7 +14,7 @@ import { NETWORKS, cdpSession } from '../network.ts';
 import { bytesText, fmt } from '../stats.ts';
 import type { BenchContext, BenchSuite, Cell, LinePlot, Section, SectionImage, Table } from '../suite.ts';
 import { dimsText, ensureVolumes, volumeDatasets, VOLUME_CACHE, type VolumeDataset } from '../volume-datasets.ts';
-import { FRAME_VARIANT, measureFrames, type VolumeFrames } from '../volume-frames.ts';
+import { FIRST_IMAGE_REPS, FRAME_VARIANT, measureFrames, type FirstImage, type VolumeFrames } from '../volume-frames.ts';
 import { loadVolume, openVolumePage } from '../volume-page.ts';
 import { warmVariant } from '../volume-server.ts';
 import { measureTransfer, type TransferRun } from '../volume-transfer.ts';
@@ -25,6 +25,11 @@ function brickSizes(dims: readonly number[]): number[] {
   const out: number[] = [];
   for (const s of BRICK_SIZES) if (s >= 32) { out.push(s); if (s >= max) break; }
   return out.sort((a, b) => b - a);
+}
+
+/** "min–max" of a first-image measurement, or null. */
+function spread(f: FirstImage | undefined): string | null {
+  return f && f.minMs !== null && f.maxMs !== null ? `${fmt(f.minMs, 0)}–${fmt(f.maxMs, 0)}` : null;
 }
 
 interface FramesResult { dataset: VolumeDataset; frames?: VolumeFrames; error?: string }
@@ -53,7 +58,7 @@ function transferSection(transfer: VolumeDataset, runs: TransferRun[]): { tables
   return {
     tables: [{
       id: 'volume-transfer', title: `Figures 6.6 / 6.7: transfer + decompression of ${transfer.label} (${bytesText(voxels(transfer))} u8) by brick size`,
-      note: `Total = request (openVolume) to the last brick decoded in the worker and uploaded (VolumeStats.refinementMs), every level of the pyramid included, per-level scheme (no upsampling), browser cache emptied before each load, every brick encoded on the server beforehand; per brick = total ÷ bricks. Links emulated with CDP Network.emulateNetworkConditions on the page, which here throttles the page's and its brick worker's fetches (checked: total ≥ bytes ÷ rate on the slow links); latency is added per request, 6 bricks in flight. Ideal = received bytes ÷ link rate.`,
+      note: `Total = request (openVolume) to the last brick decoded in the worker and uploaded (VolumeStats.refinementMs), every level of the pyramid included, per-level scheme (no upsampling), browser cache emptied before each load, every brick encoded on the server beforehand; per brick = total ÷ bricks. Links emulated with CDP Network.emulateNetworkConditions on the page, which here throttles the page's and its brick worker's fetches (checked: total ≥ bytes ÷ rate on the slow links); latency is added per request; the worker asks for bricks in batches (one request for about 2 M voxels: 8 bricks of 64³, 64 of 32³, one of 128³), 3 requests in flight. Ideal = received bytes ÷ link rate.`,
       columns: [col('network', 'link'), col('brick', 'brick'), col('snappy', 'Snappy'), col('bricks', 'bricks', 0), col('bytes', 'received'), col('totalMs', 'total ms', 0), col('perBrickMs', 'ms / brick', 2), col('idealMs', 'bytes ÷ rate ms', 0), col('ratio', 'total ÷ ideal', 2), col('firstImageMs', 'first image ms', 0)],
       rows,
     }],
@@ -153,14 +158,16 @@ function summarize(ctx: BenchContext, r: Results): Section {
       second: m ? 'TF, plain marching' : 'TF', secondFps: b?.fps ?? null, secondFrames: b?.frames ?? null,
       covered: f.frames ? f.frames.coverage * 100 : null, refineMs: f.frames?.refineMs ?? null,
       thesisFirst: f.frames?.first.find((x) => x.scheme === 'thesis')?.firstImageMs ?? null,
+      thesisRange: spread(f.frames?.first.find((x) => x.scheme === 'thesis')),
       mipFirst: f.frames?.first.find((x) => x.scheme === 'mip')?.firstImageMs ?? null,
+      mipRange: spread(f.frames?.first.find((x) => x.scheme === 'mip')),
       status: f.error ? `not measured: ${f.error}` : [f.frames?.refinedScheme === 'mip' ? 'ok (fps on the mip scheme)' : 'ok', ...(f.frames?.first.filter((x) => x.error).map((x) => `${x.scheme}: ${x.error}`) ?? [])].join('; '),
     };
   });
   const fpsTable: Table = {
     id: 'volume-fps', title: `Frame rates and time to first image (${r.width}×${r.height}, variant ${FRAME_VARIANT})`,
-    note: `fps: finished frames per second while spinning at ${ctx.config.spinDps}°/s, a 1-pixel read-back after each frame, over ≥ ${ctx.config.minMs / 1000} s and ≥ ${ctx.config.minFrames} frames (at most ${ctx.config.capMs / 1000} s), fully refined, thesis scheme (upsampled into one full-resolution texture), step 0.5 voxel; MIP and TF with empty-space skipping and early termination on, unless "plain marching". First image: request to the first drawn image on emulated Wi-Fi (72 Mbit/s, 20 ms) with an empty browser cache and a warm server, per residency scheme (thesis = upsampling; mip = per-level textures + indirection, no upsampling). Refined: unthrottled load until every brick is uploaded. On SwiftShader cost follows shaded pixels: read fps next to covered %.`,
-    columns: [col('dataset', 'volume'), col('dims', 'dims'), col('bytes', 'u8 size'), col('first', 'render'), col('firstFps', 'fps', 2), col('firstFrames', 'frames', 0), col('second', 'render'), col('secondFps', 'fps', 2), col('secondFrames', 'frames', 0), col('covered', 'covered %', 1), col('refineMs', 'refined ms', 0), col('thesisFirst', 'first image ms (thesis)', 0), col('mipFirst', 'first image ms (mip)', 0), col('status', 'status')],
+    note: `fps: finished frames per second while spinning at ${ctx.config.spinDps}°/s, a 1-pixel read-back after each frame, over ≥ ${ctx.config.minMs / 1000} s and ≥ ${ctx.config.minFrames} frames (at most ${ctx.config.capMs / 1000} s), fully refined, thesis scheme (upsampled into one full-resolution texture), step 0.5 voxel; MIP and TF with empty-space skipping and early termination on, unless "plain marching". First image: request to the first drawn image on emulated Wi-Fi (72 Mbit/s, 20 ms) with an empty browser cache and a warm server, median (min–max) of ${FIRST_IMAGE_REPS} loads after one unmeasured warm-up load per volume and scheme, per residency scheme (thesis = upsampling; mip = per-level textures + indirection, no upsampling). Refined: unthrottled load until every brick is uploaded. On SwiftShader cost follows shaded pixels: read fps next to covered %.`,
+    columns: [col('dataset', 'volume'), col('dims', 'dims'), col('bytes', 'u8 size'), col('first', 'render'), col('firstFps', 'fps', 2), col('firstFrames', 'frames', 0), col('second', 'render'), col('secondFps', 'fps', 2), col('secondFrames', 'frames', 0), col('covered', 'covered %', 1), col('refineMs', 'refined ms', 0), col('thesisFirst', 'first image ms (thesis)', 0), col('thesisRange', 'min–max'), col('mipFirst', 'first image ms (mip)', 0), col('mipRange', 'min–max'), col('status', 'status')],
     rows: fpsRows,
   };
   const sized = ok.filter((f) => f.dataset.role === 'frames');
@@ -190,7 +197,7 @@ function summarize(ctx: BenchContext, r: Results): Section {
   // Full run: 256³ to 1024³ (256×256×128 is below the range); quick: every size measured.
   const mipFirst = sized.filter((f) => quick || Math.min(...f.dataset.dims!) >= 256).map((f) => ({ f, ms: f.frames!.first.find((x) => x.scheme === 'mip')?.firstImageMs ?? NaN })).filter((x) => Number.isFinite(x.ms));
   const flat = mipFirst.length >= 2 ? Math.max(...mipFirst.map((x) => x.ms)) / Math.min(...mipFirst.map((x) => x.ms)) : null;
-  targets.push({ name: `no-upsampling (mip) scheme: time to first image flat from ${quick ? 'the smallest to the largest size measured (quick; full: 256³ to 1024³)' : '256³ to 1024³'} (max ÷ min ≤ 1.25)`, value: flat !== null ? `${fmt(flat, 2)}× (${mipFirst.map((x) => `${dimsText(x.f.dataset.dims!)} ${fmt(x.ms, 0)} ms`).join(', ')})` : 'fewer than two sizes measured', met: flat !== null ? flat <= 1.25 : null });
+  targets.push({ name: `no-upsampling (mip) scheme: time to first image flat from ${quick ? 'the smallest to the largest size measured (quick; full: 256³ to 1024³)' : '256³ to 1024³'} (max ÷ min of the per-size medians of ${FIRST_IMAGE_REPS} ≤ 1.25)`, value: flat !== null ? `${fmt(flat, 2)}× (${mipFirst.map((x) => `${dimsText(x.f.dataset.dims!)} ${fmt(x.ms, 0)} ms`).join(', ')})` : 'fewer than two sizes measured', met: flat !== null ? flat <= 1.25 : null });
 
   const summaryRows: string[][] = [];
   for (const v of [...new Set(r.runs.map((x) => x.variant))]) {

@@ -8,6 +8,7 @@
  *   <id>/<variant>/importance.json            → importance.json
  *   <id>/<variant>/head.bin                   → meta.json + the coarsest brick (volume head message)
  *   <id>/<variant>/bricks/<level>/<x>_<y>_<z>.bin → one brick
+ *   <id>/<variant>/bricks?list=…              → a batch of bricks (brick-list.ts, brick-batch.ts)
  *
  * A variant segment that is not `<32|64|128|256|512>-<thesis|u8|u16|native>[-snappy]` is a 400.
  */
@@ -20,6 +21,7 @@ export type VolumeTarget =
   | { kind: 'meta'; id: string; variant: Variant }
   | { kind: 'importance'; id: string; variant: Variant }
   | { kind: 'head'; id: string; variant: Variant }
+  | { kind: 'batch'; id: string; variant: Variant }
   | { kind: 'brick'; id: string; variant: Variant; level: number; brick: [number, number, number] };
 
 export const VARIANT_HELP = `<${BRICK_SIZES.join('|')}>-<thesis|u8|u16|native>[-snappy]`;
@@ -51,6 +53,7 @@ export function parseVolumePath(rawPath: string): VolumeTarget {
     if (Number.isNaN(level) || m === null) throw new HttpError(400, `bad brick path "${parts.slice(n - 3).join('/')}" (expected bricks/<level>/<x>_<y>_<z>.bin)`);
     return { kind: 'brick', id: idOf(parts.slice(0, n - 4)), variant: variantOf(parts[n - 4]!), level, brick: [Number(m[1]), Number(m[2]), Number(m[3])] };
   }
+  if (n >= 3 && last === 'bricks') return { kind: 'batch', id: idOf(parts.slice(0, n - 2)), variant: variantOf(parts[n - 2]!) };
   if (n >= 3 && (last === 'meta.json' || last === 'importance.json' || last === 'head.bin')) {
     const id = idOf(parts.slice(0, n - 2));
     const variant = variantOf(parts[n - 2]!);

@@ -7,19 +7,25 @@
  *   bricks/…/x_y_z.bin           application/octet-stream, ETag; with ?v=<version> equal to the
  *                                content version: Cache-Control: public, max-age=31536000, immutable;
  *                                without v: no-cache; with another v: 404 (the file has changed)
+ *   bricks?list=L/X_Y_Z,…        a batch: the listed bricks' messages concatenated (brick-batch.ts,
+ *                                list syntax and limits: brick-list.ts), streamed; ETag and
+ *                                Cache-Control as a single brick (v likewise)
  *
  * If-None-Match is answered 304 before any loading when the file identity has been seen before.
  */
 import { Router, type Request, type Response } from 'express';
 import { encodeVolumeHead } from '@vizstream/codec';
 import { BRICK_ENCODINGS, BRICK_SIZES, DEFAULT_VARIANT, variantName } from '@vizstream/volume';
+import { createHash } from 'node:crypto';
 import { HttpError } from '../http-error.ts';
+import { writeBrickBatch } from './brick-batch.ts';
+import { parseBrickList } from './brick-list.ts';
 import type { BuiltVolume } from './built-volume.ts';
 import type { VolumeLibrary } from './volume-library.ts';
 import { parseVolumePath } from './volume-paths.ts';
 
 export const IMMUTABLE = 'public, max-age=31536000, immutable';
-const EXPOSE = 'ETag, X-Vizstream-Cache, X-Vizstream-Read-Ms, X-Vizstream-Build-Ms, X-Vizstream-Version';
+const EXPOSE = 'ETag, X-Vizstream-Cache, X-Vizstream-Read-Ms, X-Vizstream-Build-Ms, X-Vizstream-Version, X-Vizstream-Bricks';
 
 function matchesEtag(header: string | undefined, etag: string): boolean {
   if (header === undefined) return false;
@@ -100,14 +106,20 @@ async function serve(library: VolumeLibrary, req: Request, res: Response): Promi
     }
     const known = library.knownVersion(h);
     const v = t.variant;
+    // A batch's list is checked before anything is loaded (a malformed one costs nothing).
+    const list = t.kind === 'batch' ? parseBrickList(req.query.list) : null;
+    const listTag = list ? createHash('sha1').update(String(req.query.list)).digest('hex').slice(0, 16) : '';
     const tag = (version: string) => {
+      if (t.kind === 'batch') return `"${version}-${variantName(v)}-batch-${listTag}"`;
       if (t.kind === 'meta') return `"${version}-${variantName(v)}-meta"`;
       if (t.kind === 'importance') return `"${version}-${v.brickSize}-importance"`;
       if (t.kind === 'head') return `"${version}-${variantName(v)}-head"`;
       return `"${version}-${variantName(v)}-${t.level}-${t.brick.join('_')}"`;
     };
-    const asked = t.kind === 'brick' && typeof req.query.v === 'string' ? req.query.v : undefined;
-    const control = (version: string) => (t.kind === 'brick' && asked === version ? IMMUTABLE : 'no-cache');
+    const versioned = t.kind === 'brick' || t.kind === 'batch';
+    if (versioned && req.query.v !== undefined && typeof req.query.v !== 'string') throw new HttpError(400, 'v must be given once');
+    const asked = versioned && typeof req.query.v === 'string' ? req.query.v : undefined;
+    const control = (version: string) => (versioned && asked === version ? IMMUTABLE : 'no-cache');
     if (known !== undefined) {
       if (asked !== undefined && asked !== known) throw new HttpError(404, `volume "${h.id}" has changed: version ${asked} is gone (now ${known}); reload meta.json`);
       if (notModified(req, res, tag(known), control(known))) return;
@@ -126,6 +138,21 @@ async function serve(library: VolumeLibrary, req: Request, res: Response): Promi
       if (brick === 'gone') return;
       if (brick === null) throw new HttpError(500, `volume "${h.id}": no coarsest brick`);
       return send(req, res, encodeVolumeHead(b.metaJson(v), brick), 'application/octet-stream');
+    }
+    if (t.kind === 'batch') {
+      const layout = b.layout(v.brickSize);
+      for (const item of list!) {
+        const lv = layout.levels[item.level];
+        if (lv === undefined) throw new HttpError(404, `no level ${item.level}: variant ${variantName(v)} has levels 0..${layout.levels.length - 1}`);
+        if (item.brick.some((c, a) => c >= lv.bricks[a]!)) throw new HttpError(404, `no brick ${item.brick.join('_')} at level ${item.level}: it has ${lv.bricks.join('x')} bricks`);
+      }
+      res.set('Access-Control-Expose-Headers', EXPOSE);
+      if (req.method === 'HEAD') {
+        res.set({ 'Content-Type': 'application/octet-stream', 'X-Vizstream-Bricks': String(list!.length) });
+        res.status(200).end();
+        return;
+      }
+      return writeBrickBatch(library, h, b, v, list!, res, () => gone);
     }
     const bytes = await library.brick(h, b, v, t.level, t.brick, () => gone);
     if (bytes === 'gone') return;

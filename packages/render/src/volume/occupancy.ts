@@ -51,34 +51,85 @@ export class OccupancyGrid {
     const [bx, by] = brick.size;
     const c0 = region.min.map((v) => Math.floor(v / C)) as Vec3i;
     const c1 = region.min.map((v, a) => Math.ceil((v + region.size[a]!) / C)) as Vec3i;
-    for (let cz = c0[2]; cz < c1[2]; cz++)
-      for (let cy = c0[1]; cy < c1[1]; cy++)
-        for (let cx = c0[0]; cx < c1[0]; cx++) {
-          // Level-l voxels a sample in this cell can touch (1-voxel margin), clipped to the brick.
-          const lo: number[] = [];
-          const hi: number[] = [];
-          const cell = [cx, cy, cz];
-          for (let a = 0; a < 3; a++) {
-            const v0 = (cell[a]! * C) >> level;
-            const v1 = (Math.min(cell[a]! * C + C, this.layout.dims[a]!) - 1) >> level;
-            lo[a] = Math.max(v0 - 1, brick.min[a]!) - brick.min[a]!;
-            hi[a] = Math.min(v1 + 1, brick.min[a]! + brick.size[a]! - 1) - brick.min[a]!;
-          }
+    // Per axis, the level-l voxels (brick-relative, inclusive) a sample in each cell can touch:
+    // a 1-voxel margin, clipped to the brick. The reach of a cell is a product of the three
+    // intervals, so the min / max over it is taken one axis at a time (x, then y, then z): about
+    // one read per voxel instead of (C + 2)³ per cell.
+    const reach = (a: number): Int32Array => {
+      const n = c1[a]! - c0[a]!;
+      const out = new Int32Array(2 * n);
+      for (let k = 0; k < n; k++) {
+        const c = c0[a]! + k;
+        const v0 = (c * C) >> level;
+        const v1 = (Math.min(c * C + C, this.layout.dims[a]!) - 1) >> level;
+        out[2 * k] = Math.max(v0 - 1, brick.min[a]!) - brick.min[a]!;
+        out[2 * k + 1] = Math.min(v1 + 1, brick.min[a]! + brick.size[a]! - 1) - brick.min[a]!;
+      }
+      return out;
+    };
+    const rx = reach(0), ry = reach(1), rz = reach(2);
+    const nx = rx.length / 2, ny = ry.length / 2, nz = rz.length / 2;
+    // Rows of the brick that some cell reaches (y, z), then cells along x: min/max per (cell x, y, z).
+    const yLo = ny > 0 ? ry[0]! : 0, yHi = ny > 0 ? ry[2 * ny - 1]! : -1;
+    const zLo = nz > 0 ? rz[0]! : 0, zHi = nz > 0 ? rz[2 * nz - 1]! : -1;
+    const rows = (yHi - yLo + 1) * (zHi - zLo + 1);
+    if (nx === 0 || rows <= 0) return this.changed(c0, c1);
+    const ax = new Uint16Array(2 * nx * rows); // [cell x][row]: min, max
+    const ry1 = yHi - yLo + 1;
+    for (let z = zLo; z <= zHi; z++)
+      for (let y = yLo; y <= yHi; y++) {
+        const row = bx * (y + by * z);
+        const r = 2 * (y - yLo + ry1 * (z - zLo));
+        for (let k = 0; k < nx; k++) {
           let mn = 65535;
           let mx = 0;
-          for (let z = lo[2]!; z <= hi[2]!; z++)
-            for (let y = lo[1]!; y <= hi[1]!; y++) {
-              const row = bx * (y + by * z);
-              for (let x = lo[0]!; x <= hi[0]!; x++) {
-                const v = data[row + x]!;
-                if (v < mn) mn = v;
-                if (v > mx) mx = v;
-              }
-            }
-          const i = 2 * (cx + gx * (cy + gy * cz));
+          const end = row + rx[2 * k + 1]!;
+          for (let i = row + rx[2 * k]!; i <= end; i++) {
+            const v = data[i]!;
+            mn = v < mn ? v : mn;
+            mx = v > mx ? v : mx;
+          }
+          const i = r + 2 * rows * k;
+          ax[i] = mn;
+          ax[i + 1] = mx;
+        }
+      }
+    // Then along y (per cell x, cell y, z) and along z (per cell).
+    const rz1 = zHi - zLo + 1;
+    const axy = new Uint16Array(2 * nx * ny * rz1);
+    for (let k = 0; k < nx; k++)
+      for (let j = 0; j < ny; j++)
+        for (let z = 0; z < rz1; z++) {
+          let mn = 65535;
+          let mx = 0;
+          for (let y = ry[2 * j]! - yLo; y <= ry[2 * j + 1]! - yLo; y++) {
+            const i = 2 * (y + ry1 * z + rows * k);
+            if (ax[i]! < mn) mn = ax[i]!;
+            if (ax[i + 1]! > mx) mx = ax[i + 1]!;
+          }
+          const o = 2 * (z + rz1 * (j + ny * k));
+          axy[o] = mn;
+          axy[o + 1] = mx;
+        }
+    for (let k = 0; k < nx; k++)
+      for (let j = 0; j < ny; j++)
+        for (let l = 0; l < nz; l++) {
+          let mn = 65535;
+          let mx = 0;
+          for (let z = rz[2 * l]! - zLo; z <= rz[2 * l + 1]! - zLo; z++) {
+            const i = 2 * (z + rz1 * (j + ny * k));
+            if (axy[i]! < mn) mn = axy[i]!;
+            if (axy[i + 1]! > mx) mx = axy[i + 1]!;
+          }
+          const i = 2 * (c0[0] + k + gx * (c0[1] + j + gy * (c0[2] + l)));
           this.raw[i] = wide ? Math.floor(mn / 257) : Math.min(mn, 255);
           this.raw[i + 1] = wide ? Math.ceil(mx / 257) : mx;
         }
+    return this.changed(c0, c1);
+  }
+
+  /** The box of cells whose texture value may change when the raw ranges of [c0, c1) do. */
+  private changed(c0: Vec3i, c1: Vec3i): Box {
     // Texture values of the neighbours change too.
     const min = c0.map((v) => Math.max(0, v - 1)) as Vec3i;
     const max = c1.map((v, a) => Math.min(this.cells[a]!, v + 1)) as Vec3i;
@@ -91,34 +142,64 @@ export class OccupancyGrid {
     return [this.raw[i]!, this.raw[i + 1]!];
   }
 
-  /** Texture values (RG8, x fastest) of a box of cells: the union over each cell's 3×3×3 neighbourhood. */
+  /**
+   * Texture values (RG8, x fastest) of a box of cells: the union over each cell's 3×3×3
+   * neighbourhood. An empty cell's raw (255, 0) is neutral for min and max, so the union is three
+   * 3-tap passes (x, then y, then z) over the box grown by one cell; a cell with nothing resident
+   * stays empty even if a neighbour has data (it is never sampled).
+   */
   texels(box: Box): Uint8Array {
+    const [gx, gy] = this.cells;
+    // The box grown by one cell per side, clipped to the grid.
+    const lo = box.min.map((v) => Math.max(0, v - 1)) as Vec3i;
+    const hi = box.min.map((v, a) => Math.min(this.cells[a]!, v + box.size[a]! + 1)) as Vec3i;
+    const [ex, ey, ez] = [hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]];
+    const n = ex * ey * ez;
+    const a = new Uint8Array(2 * n);
+    const b = new Uint8Array(2 * n);
+    // Copy the grown box's raw ranges.
+    for (let z = 0; z < ez; z++)
+      for (let y = 0; y < ey; y++) {
+        const src = 2 * (lo[0] + gx * (lo[1] + y + gy * (lo[2] + z)));
+        a.set(this.raw.subarray(src, src + 2 * ex), 2 * ex * (y + ey * z));
+      }
+    // One 3-tap min/max pass along axis `axis` from `src` into `dst` (strides in cells).
+    const pass = (src: Uint8Array, dst: Uint8Array, len: number, stride: number) => {
+      for (let i = 0; i < n; i++) {
+        const c = Math.floor(i / stride) % len;
+        let mn = src[2 * i]!;
+        let mx = src[2 * i + 1]!;
+        if (c > 0) {
+          const j = 2 * (i - stride);
+          if (src[j]! < mn) mn = src[j]!;
+          if (src[j + 1]! > mx) mx = src[j + 1]!;
+        }
+        if (c < len - 1) {
+          const j = 2 * (i + stride);
+          if (src[j]! < mn) mn = src[j]!;
+          if (src[j + 1]! > mx) mx = src[j + 1]!;
+        }
+        dst[2 * i] = mn;
+        dst[2 * i + 1] = mx;
+      }
+    };
+    pass(a, b, ex, 1);
+    pass(b, a, ey, ex);
+    pass(a, b, ez, ex * ey);
     const out = new Uint8Array(2 * box.size[0] * box.size[1] * box.size[2]);
-    const [gx, gy, gz] = this.cells;
     let k = 0;
     for (let z = box.min[2]; z < box.min[2] + box.size[2]; z++)
       for (let y = box.min[1]; y < box.min[1] + box.size[1]; y++)
         for (let x = box.min[0]; x < box.min[0] + box.size[0]; x++) {
-          let mn = 255;
-          let mx = 0;
-          for (let dz = Math.max(0, z - 1); dz <= Math.min(gz - 1, z + 1); dz++)
-            for (let dy = Math.max(0, y - 1); dy <= Math.min(gy - 1, y + 1); dy++)
-              for (let dx = Math.max(0, x - 1); dx <= Math.min(gx - 1, x + 1); dx++) {
-                const i = 2 * (dx + gx * (dy + gy * dz));
-                const a = this.raw[i]!;
-                const b = this.raw[i + 1]!;
-                if (a > b) continue; // nothing resident there
-                if (a < mn) mn = a;
-                if (b > mx) mx = b;
-              }
-          // A cell with nothing resident stays empty even if a neighbour has data: it is never sampled.
           const own = 2 * (x + gx * (y + gy * z));
           if (this.raw[own]! > this.raw[own + 1]!) {
-            mn = 255;
-            mx = 0;
+            out[k++] = 255;
+            out[k++] = 0;
+            continue;
           }
-          out[k++] = mn;
-          out[k++] = mx;
+          const i = 2 * (x - lo[0] + ex * (y - lo[1] + ey * (z - lo[2])));
+          out[k++] = b[i]!;
+          out[k++] = b[i + 1]!;
         }
     return out;
   }
