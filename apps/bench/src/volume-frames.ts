@@ -1,7 +1,8 @@
 /**
  * Per volume: time to first image for each residency scheme (emulated Wi-Fi, empty browser cache,
  * warm server: one unmeasured load per scheme first, then FIRST_IMAGE_REPS measured ones, each
- * stopping at the first image; median, min and max reported), then the fully refined volume unthrottled: a still (blank-canvas check, report
+ * stopping at the first image and each starting on a quiet page — see quiesceVolume; median, min
+ * and max reported), then the fully refined volume unthrottled: a still (blank-canvas check, report
  * thumbnail) and frame rates while spinning — MIP and transfer function, or for the molecule
  * density the transfer function with and without empty-space skipping + early termination.
  * Frames follow the report's rule (ours.ts ourSpin: 1-pixel read-back after each frame, ≥ minMs
@@ -14,7 +15,7 @@ import { coverage } from './browser.ts';
 import { clearCache, emulate, type NetworkProfile } from './network.ts';
 import { ourSpin } from './ours.ts';
 import { thumbnail } from './thumbnail.ts';
-import { loadVolume } from './volume-page.ts';
+import { loadVolume, quiesceVolume } from './volume-page.ts';
 import { warmVariant } from './volume-server.ts';
 
 export const FRAME_VARIANT = '64-thesis';
@@ -56,6 +57,8 @@ export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOption
       const samples: number[] = [];
       const bricks: number[] = [];
       for (let rep = -1; rep < FIRST_IMAGE_REPS; rep++) {
+        // Nothing left streaming or drawing from the load before (quiesceVolume).
+        await quiesceVolume(page, o.id, FRAME_VARIANT, capMs);
         await clearCache(cdp);
         await emulate(cdp, o.wifi);
         try {

@@ -34,7 +34,8 @@ export interface VolumeLoad {
   wallMs: number;
 }
 
-export interface LoadOptions { volume: string; variant: string; scheme: 'thesis' | 'mip'; mode: 'mip' | 'tf'; pollMs?: number; refine?: boolean }
+/** `holdAfter`: fetch only that many bricks (openVolume's test hook; 1 = the coarsest brick only, nothing streams after the first image). */
+export interface LoadOptions { volume: string; variant: string; scheme: 'thesis' | 'mip'; mode: 'mip' | 'tf'; pollMs?: number; refine?: boolean; holdAfter?: number }
 
 /**
  * Opens a volume and waits for its first image and (with refine, the default) for the worker's
@@ -42,13 +43,13 @@ export interface LoadOptions { volume: string; variant: string; scheme: 'thesis'
  * which on a software rasterizer can take seconds. The page samples `volume()` meanwhile.
  */
 export async function loadVolume(page: Page, o: LoadOptions, capMs: number): Promise<VolumeLoad> {
-  const r = await within(capMs + 10_000, `volume ${o.volume} ${o.variant} ${o.scheme}`, page.evaluate(async ({ volume, variant, scheme, mode, pollMs, refine, capMs }) => {
+  const r = await within(capMs + 10_000, `volume ${o.volume} ${o.variant} ${o.scheme}`, page.evaluate(async ({ volume, variant, scheme, mode, pollMs, refine, capMs, holdAfter }) => {
     const v = window.vizstream;
     const curve: { ms: number; fraction: number; bricks: number; bytes: number }[] = [];
     const t0 = performance.now();
     // No named inner functions in page callbacks: tsx would wrap them in a helper the page lacks.
     let first: string | null | undefined;
-    v.openVolume({ volume, variant, scheme, mode }).then(() => { first = null; }, (e: Error) => { first = String(e.message ?? e); });
+    v.openVolume({ volume, variant, scheme, mode, ...(holdAfter !== null ? { holdAfter } : {}) }).then(() => { first = null; }, (e: Error) => { first = String(e.message ?? e); });
     for (;;) {
       await new Promise((ok) => setTimeout(ok, pollMs));
       const s = v.volume();
@@ -59,8 +60,20 @@ export async function loadVolume(page: Page, o: LoadOptions, capMs: number): Pro
       if (first === null && (!refine || !s.loading)) return { ok: true as const, stats: s, curve, wallMs: ms };
       if (ms > capMs) return { ok: false as const, error: `${refine ? 'not refined' : 'no first image'} within ${capMs} ms (${s.bricksLoaded}/${s.bricksTotal} bricks)` };
     }
-  }, { ...o, pollMs: o.pollMs ?? 20, refine: o.refine ?? true, capMs }));
+  }, { ...o, pollMs: o.pollMs ?? 20, refine: o.refine ?? true, capMs, holdAfter: o.holdAfter ?? null }));
   // The bench builds apps/web/dist only when it is missing: an older build may not know a variant.
   if (!r.ok) throw new Error(`volume ${o.volume} ${o.variant}: ${r.error}${/unknown variant/.test(r.error) ? ' (apps/web/dist predates this variant: run pnpm run build)' : ''}`);
   return { stats: r.stats, curve: r.curve, wallMs: r.wallMs };
+}
+
+/**
+ * Leaves the page quiet before a measured load: the previous load (stopped at its first image)
+ * would otherwise go on streaming and drawing behind the next one — on a software rasterizer a
+ * refining frame at a large canvas takes seconds, and the next first image would wait for it.
+ * Opens `volume` holding all but the coarsest brick (unthrottled: call it with no link emulation),
+ * then waits for a finished frame.
+ */
+export async function quiesceVolume(page: Page, volume: string, variant: string, capMs: number): Promise<void> {
+  await loadVolume(page, { volume, variant, scheme: 'mip', mode: 'mip', refine: false, holdAfter: 1 }, capMs);
+  await within(capMs, `quiet frame after ${volume}`, page.evaluate(() => window.vizstream.frame()));
 }
