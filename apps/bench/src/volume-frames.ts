@@ -10,6 +10,7 @@
  */
 import type { CDPSession, Page } from '@playwright/test';
 import type { BenchConfig, SectionImage } from './suite.ts';
+import type { VolumeStats } from '../../web/src/volume-stats.ts';
 import { decodePng } from '../../../e2e/png.ts';
 import { coverage } from './browser.ts';
 import { clearCache, emulate, type NetworkProfile } from './network.ts';
@@ -24,7 +25,8 @@ export const FRAME_VARIANT = '64-thesis';
 export const FIRST_IMAGE_REPS = 3;
 
 /** `firstImageMs` / `firstBrickMs` are medians over `samples` (request to first drawn image, ms). */
-export interface FirstImage { scheme: 'thesis' | 'mip'; firstImageMs: number | null; firstBrickMs: number | null; samples: number[]; minMs: number | null; maxMs: number | null; error?: string }
+/** `breakdown`: each sample's VolumeStats.firstImage (where its time went: meta, fetch, decode, upload, draw). */
+export interface FirstImage { scheme: 'thesis' | 'mip'; firstImageMs: number | null; firstBrickMs: number | null; samples: number[]; minMs: number | null; maxMs: number | null; breakdown: VolumeStats['firstImage'][]; error?: string }
 export interface FrameRate { label: string; mode: 'mip' | 'tf'; accel: boolean; fps: number; frames: number; ms: number; frameMsMedian: number }
 export interface VolumeFrames { first: FirstImage[]; refineMs: number | null; coverage: number; rates: FrameRate[]; /** Scheme of the refined load the frame rates were measured on. */ refinedScheme: 'thesis' | 'mip' }
 
@@ -56,6 +58,7 @@ export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOption
       // then FIRST_IMAGE_REPS measured ones; each stops at the first image (no refinement on Wi-Fi).
       const samples: number[] = [];
       const bricks: number[] = [];
+      const breakdown: VolumeStats['firstImage'][] = [];
       for (let rep = -1; rep < FIRST_IMAGE_REPS; rep++) {
         // Nothing left streaming or drawing from the load before (quiesceVolume).
         await quiesceVolume(page, o.id, FRAME_VARIANT, capMs);
@@ -66,18 +69,19 @@ export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOption
           if (rep < 0) continue;
           if (r.stats.firstImageMs === null) throw new Error('no first image time');
           samples.push(r.stats.firstImageMs);
+          breakdown.push(r.stats.firstImage);
           if (r.stats.firstBrickMs !== null) bricks.push(r.stats.firstBrickMs);
         } finally {
           await emulate(cdp, null);
         }
       }
-      first.push({ scheme, firstImageMs: median(samples), firstBrickMs: bricks.length ? median(bricks) : null, samples, minMs: Math.min(...samples), maxMs: Math.max(...samples) });
+      first.push({ scheme, firstImageMs: median(samples), firstBrickMs: bricks.length ? median(bricks) : null, samples, minMs: Math.min(...samples), maxMs: Math.max(...samples), breakdown });
       o.log(`${o.label} ${scheme}: first image median ${median(samples).toFixed(0)} ms (${samples.map((x) => x.toFixed(0)).join(', ')}) on ${o.wifi.id}, after a warm-up load`);
     } catch (e) {
       // One scheme's limit (the thesis scheme's single 1 GiB texture at 1024³) must not hide the other's figure.
       if (o.voxels < 1024 ** 3) throw e;
       const msg = (e as Error).message.split('\n')[0]!;
-      first.push({ scheme, firstImageMs: null, firstBrickMs: null, samples: [], minMs: null, maxMs: null, error: msg });
+      first.push({ scheme, firstImageMs: null, firstBrickMs: null, samples: [], minMs: null, maxMs: null, breakdown: [], error: msg });
       o.log(`${o.label} ${scheme}: not measured (${msg})`);
     }
   }

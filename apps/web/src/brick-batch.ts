@@ -11,8 +11,17 @@ export const MAX_BATCH = 128;
 /** Voxels one batch aims at (before compression): 8 bricks of 64³, 64 of 32³, 1 of 128³ or larger. */
 export const BATCH_VOXELS = 2 ** 21;
 
-/** Batch requests in flight at most (each already carries several bricks; fewer keep the order sharper). */
+/** Batch requests in flight at most while each carries several bricks (fewer keep the order sharper). */
 export const BATCHES_IN_FLIGHT = 3;
+
+/**
+ * Requests in flight for batches of `size` bricks: BATCHES_IN_FLIGHT, or the single-brick limit
+ * when a batch is one brick (128³ and up: a long decode in the worker must not leave the link
+ * idle for want of responses being buffered).
+ */
+export function requestsInFlight(size: number, maxInFlight: number): number {
+  return size > 1 ? Math.min(BATCHES_IN_FLIGHT, maxInFlight) : maxInFlight;
+}
 
 /** Bricks per batch for a brick size: BATCH_VOXELS worth, at least 1, at most MAX_BATCH. */
 export function batchSize(brickSize: number): number {

@@ -15,7 +15,7 @@
 /// <reference lib="webworker" />
 import { decodeBrickAsync, decodeVolumeHead, type VolumeHead } from '@vizstream/codec';
 import { BrickResidency, brickBox, occupancyCellSize, totalBricks, type UploadPlan, type VolumeLayout } from '@vizstream/render/volume-core';
-import { BATCHES_IN_FLIGHT, MessageSplitter, batchSize, batchUrl, takeBatch } from './brick-batch.ts';
+import { MessageSplitter, batchSize, batchUrl, requestsInFlight, takeBatch } from './brick-batch.ts';
 import { brickToU16, brickToU8 } from './volume-convert.ts';
 import { brickOrder, brickUrl, parseMeta, type BrickRef, type VolumeMetaDoc } from './volume-meta.ts';
 import type { VolumeOpenRequest, VolumeWorkerReply, VolumeWorkerRequest } from './volume-protocol.ts';
@@ -243,7 +243,7 @@ function settleBrick(s: Session, brick: Promise<unknown>): void {
 
 function pump(s: Session): void {
   if (s.failed || currentSeq !== s.req.seq) return;
-  while (s.ordered && s.queue.length > 0 && s.inFlight < (s.batches ? Math.min(BATCHES_IN_FLIGHT, s.req.maxInFlight) : s.req.maxInFlight) && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
+  while (s.ordered && s.queue.length > 0 && s.inFlight < (s.batches ? requestsInFlight(batchSize(s.layout.brickSize), s.req.maxInFlight) : s.req.maxInFlight) && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
     const allowed = s.req.holdAfter === null ? null : s.req.holdAfter - s.started;
     const refs = takeBatch(s.queue, s.batches ? batchSize(s.layout.brickSize) : 1, allowed);
     s.inFlight++;

@@ -1,6 +1,6 @@
 /** The worker's batching (brick-batch.ts): batch sizes, priority order and holds, the URL, and cutting a streamed batch into messages. */
 import { describe, expect, it } from 'vitest';
-import { MAX_BATCH, MessageSplitter, batchSize, batchUrl, takeBatch } from '../src/brick-batch.ts';
+import { BATCHES_IN_FLIGHT, MAX_BATCH, MessageSplitter, batchSize, batchUrl, requestsInFlight, takeBatch } from '../src/brick-batch.ts';
 import type { BrickRef } from '../src/volume-meta.ts';
 
 const ref = (level: number, x: number, y = 0, z = 0): BrickRef => ({ level, brick: [x, y, z], importance: 0 });
@@ -20,6 +20,12 @@ describe('batch size and order', () => {
     expect(batchSize(128)).toBe(1);
     expect(batchSize(512)).toBe(1);
     expect(batchSize(8)).toBe(MAX_BATCH);
+  });
+
+  it('requests in flight: BATCHES_IN_FLIGHT for multi-brick batches, the single-brick limit for one-brick batches', () => {
+    expect(requestsInFlight(8, 6)).toBe(BATCHES_IN_FLIGHT);
+    expect(requestsInFlight(8, 2)).toBe(2);
+    expect(requestsInFlight(1, 6)).toBe(6);
   });
 
   it('takes the front of the queue in priority order, at most the size, at most what the hold allows', () => {
