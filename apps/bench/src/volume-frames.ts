@@ -21,8 +21,13 @@ import { warmVariant } from './volume-server.ts';
 
 export const FRAME_VARIANT = '64-thesis';
 
-/** Measured loads per size and scheme for the time to first image (after one warm-up load). */
-export const FIRST_IMAGE_REPS = 3;
+/**
+ * Measured loads per size and scheme for the time to first image (after one warm-up load). Five,
+ * not three: on SwiftShader under load, one or two first draws in five took 5–11 s instead of
+ * ~0.3 s (drawMs in `breakdown`; the preview alone was drawn, cause not found), which a median
+ * of three does not always absorb.
+ */
+export const FIRST_IMAGE_REPS = 5;
 
 /** `firstImageMs` / `firstBrickMs` are medians over `samples` (request to first drawn image, ms). */
 /** `breakdown`: each sample's VolumeStats.firstImage (where its time went: meta, fetch, decode, upload, draw). */
