@@ -1,6 +1,8 @@
 /**
  * Per volume: time to first image for each residency scheme (emulated Wi-Fi, empty browser cache,
- * warm server), then the fully refined volume unthrottled: a still (blank-canvas check, report
+ * warm server: one unmeasured load per scheme first, then FIRST_IMAGE_REPS measured ones, each
+ * stopping at the first image and each starting on a quiet page — see quiesceVolume; median, min
+ * and max reported), then the fully refined volume unthrottled: a still (blank-canvas check, report
  * thumbnail) and frame rates while spinning — MIP and transfer function, or for the molecule
  * density the transfer function with and without empty-space skipping + early termination.
  * Frames follow the report's rule (ours.ts ourSpin: 1-pixel read-back after each frame, ≥ minMs
@@ -8,17 +10,28 @@
  */
 import type { CDPSession, Page } from '@playwright/test';
 import type { BenchConfig, SectionImage } from './suite.ts';
+import type { VolumeStats } from '../../web/src/volume-stats.ts';
 import { decodePng } from '../../../e2e/png.ts';
 import { coverage } from './browser.ts';
 import { clearCache, emulate, type NetworkProfile } from './network.ts';
 import { ourSpin } from './ours.ts';
 import { thumbnail } from './thumbnail.ts';
-import { loadVolume } from './volume-page.ts';
+import { loadVolume, quiesceVolume } from './volume-page.ts';
 import { warmVariant } from './volume-server.ts';
 
 export const FRAME_VARIANT = '64-thesis';
 
-export interface FirstImage { scheme: 'thesis' | 'mip'; firstImageMs: number | null; firstBrickMs: number | null; error?: string }
+/**
+ * Measured loads per size and scheme for the time to first image (after one warm-up load). Five,
+ * not three: on SwiftShader under load, one or two first draws in five took 5–11 s instead of
+ * ~0.3 s (drawMs in `breakdown`; the preview alone was drawn, cause not found), which a median
+ * of three does not always absorb.
+ */
+export const FIRST_IMAGE_REPS = 5;
+
+/** `firstImageMs` / `firstBrickMs` are medians over `samples` (request to first drawn image, ms). */
+/** `breakdown`: each sample's VolumeStats.firstImage (where its time went: meta, fetch, decode, upload, draw). */
+export interface FirstImage { scheme: 'thesis' | 'mip'; firstImageMs: number | null; firstBrickMs: number | null; samples: number[]; minMs: number | null; maxMs: number | null; breakdown: VolumeStats['firstImage'][]; error?: string }
 export interface FrameRate { label: string; mode: 'mip' | 'tf'; accel: boolean; fps: number; frames: number; ms: number; frameMsMedian: number }
 export interface VolumeFrames { first: FirstImage[]; refineMs: number | null; coverage: number; rates: FrameRate[]; /** Scheme of the refined load the frame rates were measured on. */ refinedScheme: 'thesis' | 'mip' }
 
@@ -45,20 +58,36 @@ export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOption
   await warmVariant(o.server, o.id, FRAME_VARIANT, false);
   const first: FirstImage[] = [];
   for (const scheme of ['thesis', 'mip'] as const) {
-    await clearCache(cdp);
-    await emulate(cdp, o.wifi);
     try {
-      const r = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme, mode: 'mip' }, capMs);
-      first.push({ scheme, firstImageMs: r.stats.firstImageMs, firstBrickMs: r.stats.firstBrickMs });
-      o.log(`${o.label} ${scheme}: first image ${r.stats.firstImageMs?.toFixed(0)} ms on ${o.wifi.id} (first brick ${r.stats.firstBrickMs?.toFixed(0)} ms)`);
+      // One unmeasured load (the server encodes the head brick, the page compiles and allocates),
+      // then FIRST_IMAGE_REPS measured ones; each stops at the first image (no refinement on Wi-Fi).
+      const samples: number[] = [];
+      const bricks: number[] = [];
+      const breakdown: VolumeStats['firstImage'][] = [];
+      for (let rep = -1; rep < FIRST_IMAGE_REPS; rep++) {
+        // Nothing left streaming or drawing from the load before (quiesceVolume).
+        await quiesceVolume(page, o.id, FRAME_VARIANT, capMs);
+        await clearCache(cdp);
+        await emulate(cdp, o.wifi);
+        try {
+          const r = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme, mode: 'mip', refine: false }, capMs);
+          if (rep < 0) continue;
+          if (r.stats.firstImageMs === null) throw new Error('no first image time');
+          samples.push(r.stats.firstImageMs);
+          breakdown.push(r.stats.firstImage);
+          if (r.stats.firstBrickMs !== null) bricks.push(r.stats.firstBrickMs);
+        } finally {
+          await emulate(cdp, null);
+        }
+      }
+      first.push({ scheme, firstImageMs: median(samples), firstBrickMs: bricks.length ? median(bricks) : null, samples, minMs: Math.min(...samples), maxMs: Math.max(...samples), breakdown });
+      o.log(`${o.label} ${scheme}: first image median ${median(samples).toFixed(0)} ms (${samples.map((x) => x.toFixed(0)).join(', ')}) on ${o.wifi.id}, after a warm-up load`);
     } catch (e) {
       // One scheme's limit (the thesis scheme's single 1 GiB texture at 1024³) must not hide the other's figure.
       if (o.voxels < 1024 ** 3) throw e;
       const msg = (e as Error).message.split('\n')[0]!;
-      first.push({ scheme, firstImageMs: null, firstBrickMs: null, error: msg });
+      first.push({ scheme, firstImageMs: null, firstBrickMs: null, samples: [], minMs: null, maxMs: null, breakdown: [], error: msg });
       o.log(`${o.label} ${scheme}: not measured (${msg})`);
-    } finally {
-      await emulate(cdp, null);
     }
   }
   let refinedScheme: 'thesis' | 'mip' = 'thesis';
