@@ -41,7 +41,9 @@ export async function openTrajectoryPage(context: BrowserContext, base: string, 
   add();
   document.addEventListener('readystatechange', add);
 })();` });
-  await page.goto(`${base}/?${new URLSearchParams(params).toString()}`);
+  // Plain Phong shading, as the static suite draws (and the thesis measured): the page's SSAO default
+  // costs ~4× per frame at 1280×720 here and is measured apart (suites/deferred.ts).
+  await page.goto(`${base}/?${new URLSearchParams({ lighting: 'phong', ...params }).toString()}`);
   await within(capMs, `trajectory page ${params.trajectory}`, page.waitForFunction(
     () => typeof window.vizstream !== 'undefined' && (window.vizstream.trajectoryStats().frame >= 0 || window.vizstream.lastError() !== null),
     undefined, { timeout: capMs, polling: 100 },

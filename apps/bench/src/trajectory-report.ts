@@ -177,7 +177,7 @@ export function buildSection(o: { ctx: BenchContext; quick: boolean; source: str
   return {
     id: 'trajectories',
     title: 'Trajectories (Tables 5.2–5.4)',
-    description: `Synthetic trajectories from ${o.source}, truncated or tiled to each size, rigid motion per chain + 3 low-frequency modes + a per-atom oscillation (fixtures/generate-trajectory.ts; 0.1–0.5 Å between frames), written as CHARMM DCD + PDB and served by a fresh \`vizstream serve\` per size. ${o.quick ? 'Quick run: the small sizes only.' : 'Full ladder.'} Frame formats: ${Object.values(CONFIGS).map((c) => c.label).join('; ')}.${typeof real === 'string' ? ` Real MD: ${real}.` : ''}`,
+    description: `Synthetic trajectories from ${o.source}, truncated or tiled to each size, rigid motion per chain + 3 low-frequency modes + a per-atom oscillation (fixtures/generate-trajectory.ts; 0.1–0.5 Å between frames), written as CHARMM DCD + PDB and served by a fresh \`vizstream serve\` per size; pages draw with Phong shading (\`lighting=phong\`, as in the static suite; SSAO is the deferred suite's). ${o.quick ? 'Quick run: the small sizes only.' : 'Full ladder.'} Frame formats: ${Object.values(CONFIGS).map((c) => c.label).join('; ')}.${typeof real === 'string' ? ` Real MD: ${real}.` : ''}`,
     tables,
     plots,
     images: [],

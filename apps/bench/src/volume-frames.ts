@@ -90,6 +90,27 @@ export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOption
       o.log(`${o.label} ${scheme}: not measured (${msg})`);
     }
   }
+  try {
+    return await refinedFrames(page, o, capMs, first, images);
+  } catch (e) {
+    // the first images were measured: keep them beside the failure (the flat-first-image target needs every size)
+    throw new FramesError((e as Error).message, first);
+  }
+}
+
+/** A failure after the first images were measured; they travel with it. */
+export class FramesError extends Error {
+  constructor(
+    message: string,
+    readonly first: FirstImage[],
+  ) {
+    super(message);
+    this.name = 'FramesError';
+  }
+}
+
+async function refinedFrames(page: Page, o: FramesOptions, capMs: number, first: FirstImage[], images: SectionImage[]): Promise<VolumeFrames> {
+  const c = o.config;
   let refinedScheme: 'thesis' | 'mip' = 'thesis';
   let full;
   try {

@@ -14,7 +14,7 @@ import { NETWORKS, cdpSession } from '../network.ts';
 import { bytesText, fmt } from '../stats.ts';
 import type { BenchContext, BenchSuite, Cell, LinePlot, Section, SectionImage, Table } from '../suite.ts';
 import { dimsText, ensureVolumes, volumeDatasets, VOLUME_CACHE, type VolumeDataset } from '../volume-datasets.ts';
-import { FIRST_IMAGE_REPS, FRAME_VARIANT, measureFrames, type FirstImage, type VolumeFrames } from '../volume-frames.ts';
+import { FIRST_IMAGE_REPS, FRAME_VARIANT, FramesError, measureFrames, type FirstImage, type VolumeFrames } from '../volume-frames.ts';
 import { loadVolume, openVolumePage } from '../volume-page.ts';
 import { warmVariant } from '../volume-server.ts';
 import { measureTransfer, type TransferRun } from '../volume-transfer.ts';
@@ -32,7 +32,7 @@ function spread(f: FirstImage | undefined): string | null {
   return f && f.minMs !== null && f.maxMs !== null ? `${fmt(f.minMs, 0)}–${fmt(f.maxMs, 0)}` : null;
 }
 
-interface FramesResult { dataset: VolumeDataset; frames?: VolumeFrames; error?: string }
+interface FramesResult { dataset: VolumeDataset; frames?: VolumeFrames; error?: string; /** First images measured before a later failure (FramesError). */ first?: FirstImage[] }
 
 const voxels = (d: VolumeDataset) => d.dims![0] * d.dims![1] * d.dims![2];
 const col = (key: string, label: string, digits?: number) => (digits === undefined ? { key, label } : { key, label, digits });
@@ -126,7 +126,8 @@ async function run(ctx: BenchContext): Promise<Section> {
         } catch (e) {
           const msg = (e as Error).message.split('\n')[0]!;
           // The 1 GiB volume may exceed what the browser or the GPU holds: a limit, reported.
-          if (voxels(d) >= 1024 ** 3) { framesResults.push({ dataset: d, error: msg }); ctx.log(`${d.label}: not measured (${msg})`); break; }
+          const first = e instanceof FramesError ? e.first : undefined;
+          if (voxels(d) >= 1024 ** 3) { framesResults.push({ dataset: d, error: msg, ...(first ? { first } : {}) }); ctx.log(`${d.label}: frame rates not measured (${msg})`); break; }
           else ctx.fail(`volumes: ${d.label}: ${msg}`);
         }
       }
@@ -157,11 +158,11 @@ function summarize(ctx: BenchContext, r: Results): Section {
       first: m ? 'TF + skipping + ET' : 'MIP', firstFps: a?.fps ?? null, firstFrames: a?.frames ?? null,
       second: m ? 'TF, plain marching' : 'TF', secondFps: b?.fps ?? null, secondFrames: b?.frames ?? null,
       covered: f.frames ? f.frames.coverage * 100 : null, refineMs: f.frames?.refineMs ?? null,
-      thesisFirst: f.frames?.first.find((x) => x.scheme === 'thesis')?.firstImageMs ?? null,
-      thesisRange: spread(f.frames?.first.find((x) => x.scheme === 'thesis')),
-      mipFirst: f.frames?.first.find((x) => x.scheme === 'mip')?.firstImageMs ?? null,
-      mipRange: spread(f.frames?.first.find((x) => x.scheme === 'mip')),
-      status: f.error ? `not measured: ${f.error}` : [f.frames?.refinedScheme === 'mip' ? 'ok (fps on the mip scheme)' : 'ok', ...(f.frames?.first.filter((x) => x.error).map((x) => `${x.scheme}: ${x.error}`) ?? [])].join('; '),
+      thesisFirst: (f.frames?.first ?? f.first)?.find((x) => x.scheme === 'thesis')?.firstImageMs ?? null,
+      thesisRange: spread((f.frames?.first ?? f.first)?.find((x) => x.scheme === 'thesis')),
+      mipFirst: (f.frames?.first ?? f.first)?.find((x) => x.scheme === 'mip')?.firstImageMs ?? null,
+      mipRange: spread((f.frames?.first ?? f.first)?.find((x) => x.scheme === 'mip')),
+      status: f.error ? `${f.first ? 'first images measured; frame rates ' : ''}not measured: ${f.error}` : [f.frames?.refinedScheme === 'mip' ? 'ok (fps on the mip scheme)' : 'ok', ...(f.frames?.first.filter((x) => x.error).map((x) => `${x.scheme}: ${x.error}`) ?? [])].join('; '),
     };
   });
   const fpsTable: Table = {
@@ -195,7 +196,9 @@ function summarize(ctx: BenchContext, r: Results): Section {
   const acc = mol ? rate(mol, 'TF, skipping + early termination') : null, plain = mol ? rate(mol, 'TF, plain marching') : null;
   targets.push({ name: 'empty-space skipping + early termination ≥ 2× plain marching on the 3J6R density', value: acc && plain ? `${fmt(acc.fps / plain.fps, 2)}× (${fmt(acc.fps, 2)} vs ${fmt(plain.fps, 2)} fps, ${mol!.dataset.label})` : (r.skipped.find((s) => s.label.startsWith('3J6R'))?.reason ?? 'not measured'), met: acc && plain ? acc.fps / plain.fps >= 2 : null });
   // Full run: 256³ to 1024³ (256×256×128 is below the range); quick: every size measured.
-  const mipFirst = sized.filter((f) => quick || Math.min(...f.dataset.dims!) >= 256).map((f) => ({ f, ms: f.frames!.first.find((x) => x.scheme === 'mip')?.firstImageMs ?? NaN })).filter((x) => Number.isFinite(x.ms));
+  // every size whose first images were measured, also one whose refinement failed afterwards (1024³)
+  const withFirst = r.framesResults.filter((f) => f.dataset.role === 'frames' && (f.frames?.first ?? f.first) !== undefined);
+  const mipFirst = withFirst.filter((f) => quick || Math.min(...f.dataset.dims!) >= 256).map((f) => ({ f, ms: (f.frames?.first ?? f.first)!.find((x) => x.scheme === 'mip')?.firstImageMs ?? NaN })).filter((x) => Number.isFinite(x.ms));
   const flat = mipFirst.length >= 2 ? Math.max(...mipFirst.map((x) => x.ms)) / Math.min(...mipFirst.map((x) => x.ms)) : null;
   targets.push({ name: `no-upsampling (mip) scheme: time to first image flat from ${quick ? 'the smallest to the largest size measured (quick; full: 256³ to 1024³)' : '256³ to 1024³'} (max ÷ min of the per-size medians of ${FIRST_IMAGE_REPS} ≤ 1.25)`, value: flat !== null ? `${fmt(flat, 2)}× (${mipFirst.map((x) => `${dimsText(x.f.dataset.dims!)} ${fmt(x.ms, 0)} ms`).join(', ')})` : 'fewer than two sizes measured', met: flat !== null ? flat <= 1.25 : null });
 
