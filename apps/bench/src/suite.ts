@@ -54,6 +54,8 @@ export interface Section {
   /** Targets reported, never gated. */
   targets?: { name: string; value: string; met: boolean | null }[];
   skipped?: string;
+  /** Figures typed in from elsewhere (the thesis), not measured: labelled so in the report. */
+  reference?: boolean;
   data: unknown;
 }
 

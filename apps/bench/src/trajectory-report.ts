@@ -3,20 +3,28 @@ import { bytesText, fmt } from './stats.ts';
 import type { BenchContext, Cell, LinePlot, Section, Table } from './suite.ts';
 import { WIRE_SPEED_KEY } from './trajectory-ladder.ts';
 import { NETWORKS, type WireSpeedResult } from './trajectory-measure.ts';
-import { CONFIGS, isPlayback, isWireMeasured, type RealResult, type SizeResult, WIRE_SMALL_CANVAS } from './trajectory-results.ts';
+import { thesisTrajectoryRow } from './thesis-reference.ts';
+import { CONFIGS, isPlayback, isWireMeasured, type ProbeSummary, type RealResult, type SizeResult, WIRE_SMALL_CANVAS } from './trajectory-results.ts';
 
 const n = (x: number | undefined | null): Cell => (x === undefined || x === null || !Number.isFinite(x) ? null : x);
+
+/** Per-frame transfer times as median (min–max) over the frames measured. */
+function msCell(p: ProbeSummary | undefined): Cell {
+  if (!p || !Number.isFinite(p.msMedian)) return null;
+  return { median: p.msMedian, min: p.msMin, max: p.msMax, n: p.frames, values: [], unit: 'ms' };
+}
 
 function bytesTable(results: SizeResult[]): Table {
   return {
     id: 'trajectory-bytes', title: 'Bytes per frame (Table 5.2)',
-    note: 'Mean size of the binary frame message over frames 0… of the trajectory (a key frame every 10 in format 2; format 1 frames are all self-contained and also carry radius and colour per atom). "best delta" = the smaller of delta + zigzag-varint with and without Snappy. DCD = the source file\'s own bytes/atom/frame.',
+    note: 'Mean size of the binary frame message over frames 0… of the trajectory (a key frame every 10 in format 2; format 1 frames are all self-contained and also carry radius and colour per atom). "best delta" = the smaller of delta + zigzag-varint with and without Snappy. DCD = the source file\'s own bytes/atom/frame. thesis = Table 5.2\'s memory per frame for its system of the same size in its optimized layout (as printed), which our format 1 reproduces.',
     columns: [
       { key: 'atoms', label: 'atoms', digits: 0 }, { key: 'frames', label: 'frames measured', digits: 0 },
       { key: 'f1', label: 'format 1 B/frame', digits: 0 }, { key: 'f1a', label: 'f1 B/atom', digits: 2 },
       { key: 'raw', label: 'f2 raw B/frame', digits: 0 }, { key: 'rawa', label: 'raw B/atom', digits: 2 },
       { key: 'chain', label: 'best delta chain' }, { key: 'best', label: 'best B/frame', digits: 0 }, { key: 'besta', label: 'best B/atom', digits: 3 },
       { key: 'dcd', label: 'DCD B/atom', digits: 2 },
+      { key: 'thesis', label: 'thesis optimized (f1 layout) B/frame' },
     ],
     rows: results.map((r) => {
       const best = r.best ? r.bytes[r.best] : undefined;
@@ -25,6 +33,7 @@ function bytesTable(results: SizeResult[]): Table {
         f1: n(r.bytes.f1?.bytesMean), f1a: n(r.bytes.f1?.bytesPerAtom), raw: n(r.bytes.f2raw?.bytesMean), rawa: n(r.bytes.f2raw?.bytesPerAtom),
         chain: best?.chains.find((c) => c.includes('delta')) ?? best?.chains[0] ?? null, best: n(best?.bytesMean), besta: n(best?.bytesPerAtom),
         dcd: r.dcdBytes / (r.atoms * r.frames),
+        thesis: thesisTrajectoryRow(r.atoms)?.bytesOptimized ?? null,
       };
     }),
   };
@@ -37,15 +46,18 @@ function transferTable(results: SizeResult[]): Table {
     if (!t) continue;
     // What the emulated link alone would give (RTT + bytes / throughput): a yardstick for the emulation, not a measurement.
     const model = net.bytesPerSecond > 0 && t.f2best ? net.latencyMs + (1000 * t.f2best.bytesMean) / net.bytesPerSecond : null;
-    rows.push({ atoms: r.atoms, network: net.label, f1: n(t.f1?.msMedian), raw: n(t.f2raw?.msMedian), best: n(t.f2best?.msMedian), model: n(model), rate: n(t.f2raw?.mbps) });
+    const th = thesisTrajectoryRow(r.atoms);
+    const thesis = th === null ? null : net.id === 'lan' ? th.lanMsOptimized : net.id === 'wifi' ? th.wifiMsOptimized : null;
+    rows.push({ atoms: r.atoms, network: net.label, f1: msCell(t.f1), raw: msCell(t.f2raw), best: msCell(t.f2best), model: n(model), rate: n(t.f2raw?.mbps), thesis });
   }
   return {
     id: 'trajectory-transfer', title: 'Transfer ms per frame (Table 5.3)',
-    note: 'Median over the frames of request (`next`) → binary frame message received, from a raw WebSocket client in the page (server read + encode + transfer; no decode, no draw). LAN and Wi-Fi are Chromium\'s CDP `Network.emulateNetworkConditions` (latency per round trip, throughput both ways), which in this Chromium also throttles WebSocket traffic; loopback is unthrottled. "link model" = RTT + bytes / throughput of the emulated link for the f2 best frame, computed, not measured: where the measured time is far above it, Chromium\'s WebSocket throttling (which paces the socket\'s reads) is the bottleneck, not the link it emulates. MB/s = raw-format bytes over request→receipt time.',
+    note: 'Median (min–max) over the frames of request (`next`) → binary frame message received, from a raw WebSocket client in the page (server read + encode + transfer; no decode, no draw). LAN and Wi-Fi are Chromium\'s CDP `Network.emulateNetworkConditions` (latency per round trip, throughput both ways), which in this Chromium also throttles WebSocket traffic; loopback is unthrottled. "link model" = RTT + bytes / throughput of the emulated link for the f2 best frame, computed, not measured: where the measured time is far above it, Chromium\'s WebSocket throttling (which paces the socket\'s reads) is the bottleneck, not the link it emulates. MB/s = raw-format bytes over request→receipt time. thesis = Table 5.2\'s laptop transfer of the optimized layout (format 1\'s) for its system of the same size, mean of 100 transfers over its real gigabit LAN or 65 Mbit/s Wi-Fi.',
     columns: [
       { key: 'atoms', label: 'atoms', digits: 0 }, { key: 'network', label: 'network' },
       { key: 'f1', label: 'format 1 ms', digits: 1 }, { key: 'raw', label: 'f2 raw ms', digits: 1 }, { key: 'best', label: 'f2 best delta ms', digits: 1 },
       { key: 'model', label: 'link model ms (f2 best)', digits: 1 }, { key: 'rate', label: 'f2 raw MB/s', digits: 1 },
+      { key: 'thesis', label: 'thesis ms (optimized layout, laptop)', digits: 1 },
     ],
     rows,
   };
@@ -68,13 +80,14 @@ function httpTable(results: SizeResult[]): Table | null {
 function playbackTable(results: SizeResult[]): Table {
   return {
     id: 'trajectory-playback', title: 'Playback in every-frame mode (Table 5.4)',
-    note: 'Loopback. Thesis mode: the player requests frame k+1 once frame k\'s draw call is issued; no rate limit, no frame skipped; looping. fps = frames received per second over the window; ms = the player\'s mean request → draw call; longest = longest main-thread task (PerformanceObserver) in the window.',
+    note: 'Loopback. Thesis mode: the player requests frame k+1 once frame k\'s draw call is issued; no rate limit, no frame skipped; looping. fps = frames received per second over the window; ms = the player\'s mean request → draw call; longest = longest main-thread task (PerformanceObserver) in the window. thesis = Table 5.4 (optimized layout, GTX 660 Ti PC over LAN; GT 640M laptop over Wi-Fi), same-size system, at 60 Hz vsync.',
     columns: [
       { key: 'atoms', label: 'atoms', digits: 0 },
       { key: 'f1', label: 'format 1 fps', digits: 1 }, { key: 'f1ms', label: 'f1 ms', digits: 1 },
       { key: 'raw', label: 'f2 raw fps', digits: 1 }, { key: 'rawms', label: 'raw ms', digits: 1 },
       { key: 'best', label: 'f2 best delta fps', digits: 1 }, { key: 'bestms', label: 'best ms', digits: 1 },
       { key: 'long', label: 'longest task ms', digits: 0 }, { key: 'cov', label: 'screen covered %', digits: 1 },
+      { key: 'thPc', label: 'thesis 5.4 PC LAN fps', digits: 1 }, { key: 'thLaptop', label: 'thesis 5.4 laptop Wi-Fi fps', digits: 1 },
     ],
     rows: results.map((r) => {
       const p = r.playback;
@@ -84,6 +97,7 @@ function playbackTable(results: SizeResult[]): Table {
         best: n(ok('f2best')?.fps), bestms: n(ok('f2best')?.msPerFrame),
         long: n(Math.max(...(['f1', 'f2raw', 'f2best'] as const).map((k) => ok(k)?.longestTaskMs ?? NaN).filter(Number.isFinite))),
         cov: r.coverage === null ? null : r.coverage * 100,
+        thPc: thesisTrajectoryRow(r.atoms)?.fpsOptimizedPcLan ?? null, thLaptop: thesisTrajectoryRow(r.atoms)?.fpsOptimizedLaptopWifi ?? null,
       };
     }),
   };

@@ -43,12 +43,13 @@ export function markdown(r: Report): string {
   return lines.join('\n') + '\n';
 }
 
-function runLine(r: Report): string {
+function runLine(r: Report, s: Section): string {
+  if (s.reference) return `_Published figures, nothing measured (written ${r.date}${r.environment.gitCommit ? `, commit ${r.environment.gitCommit.slice(0, 10)}` : ''})._`;
   return `_Measured ${r.date} (${r.mode} run, default canvas ${r.config.width}×${r.config.height}${r.environment.gitCommit ? `, commit ${r.environment.gitCommit.slice(0, 10)}` : ''})._`;
 }
 
 function sectionMarkdown(r: Report, s: Section): string[] {
-  const lines = [`## ${s.title}`, '', runLine(r), '', s.description];
+  const lines = [`## ${s.title}`, '', runLine(r, s), '', s.description];
   if (s.skipped) lines.push('', `_Skipped: ${s.skipped}_`);
   if (s.targets?.length) {
     lines.push('', '| target (reported, not gated) | measured | met |', '|---|---|---|');
@@ -82,7 +83,8 @@ export function mergeMarkdown(previous: string, r: Report): string {
   });
   out.push(...fresh.values());
   const broken = r.failures.length ? ` Broken measurements in that run: ${r.failures.map((f) => md(f)).join('; ')}.` : '';
-  const note = `Sections re-measured on ${r.date} (${r.environment.browser}, ${r.environment.cores} cores): ${r.sections.map((s) => s.title).join(', ')}.${broken}`;
-  const header = head.replace(/\n*$/, '\n\n') + `${note}\n\n`;
+  const measured = r.sections.filter((s) => !s.reference);
+  const note = measured.length || broken ? `Sections re-measured on ${r.date} (${r.environment.browser}, ${r.environment.cores} cores): ${measured.map((s) => s.title).join(', ')}.${broken}` : '';
+  const header = head.replace(/\n*$/, '\n\n') + (note ? `${note}\n\n` : '');
   return (header + out.join('')).replace(/\n{3,}/g, '\n\n').trimEnd() + '\n';
 }
