@@ -115,6 +115,8 @@ export interface PlaybackResult {
   longestTaskMs: number;
   /** ms from openTrajectory to frame 0 drawn */
   openMs: number;
+  /** Every repeated window (mergePlaybackRuns), when there were several. */
+  runs?: { fps: number; msPerFrame: number; frames: number }[];
 }
 
 /**

@@ -2,11 +2,19 @@
 import { bytesText, fmt } from './stats.ts';
 import type { BenchContext, Cell, LinePlot, Section, Table } from './suite.ts';
 import { WIRE_SPEED_KEY } from './trajectory-ladder.ts';
-import { NETWORKS, type WireSpeedResult } from './trajectory-measure.ts';
+import { NETWORKS, type PlaybackResult, type WireSpeedResult } from './trajectory-measure.ts';
 import { thesisTrajectoryRow } from './thesis-reference.ts';
-import { CONFIGS, isPlayback, isWireMeasured, type ProbeSummary, type RealResult, type SizeResult, WIRE_SMALL_CANVAS } from './trajectory-results.ts';
+import { CONFIGS, isPlayback, isWireMeasured, median, type ProbeSummary, type RealResult, type SizeResult, WIRE_SMALL_CANVAS } from './trajectory-results.ts';
 
 const n = (x: number | undefined | null): Cell => (x === undefined || x === null || !Number.isFinite(x) ? null : x);
+
+/** A playback figure as median (min–max) over its repeated windows (one window: the value). */
+function runsCell(p: PlaybackResult | null, key: 'fps' | 'msPerFrame'): Cell {
+  if (!p || !Number.isFinite(p[key])) return null;
+  const values = (p.runs ?? [{ fps: p.fps, msPerFrame: p.msPerFrame }]).map((r) => r[key]).filter(Number.isFinite);
+  if (values.length === 0) return null;
+  return { median: median(values), min: Math.min(...values), max: Math.max(...values), n: values.length, values, unit: key === 'fps' ? 'fps' : 'ms' };
+}
 
 /** Per-frame transfer times as median (min–max) over the frames measured. */
 function msCell(p: ProbeSummary | undefined): Cell {
@@ -77,10 +85,10 @@ function httpTable(results: SizeResult[]): Table | null {
   };
 }
 
-function playbackTable(results: SizeResult[]): Table {
+function playbackTable(results: SizeResult[], reps: { reps: number; repsLarge: number }): Table {
   return {
     id: 'trajectory-playback', title: 'Playback in every-frame mode (Table 5.4)',
-    note: 'Loopback. Thesis mode: the player requests frame k+1 once frame k\'s draw call is issued; no rate limit, no frame skipped; looping. fps = frames received per second over the window; ms = the player\'s mean request → draw call; longest = longest main-thread task (PerformanceObserver) in the window. thesis = Table 5.4 (optimized layout, GTX 660 Ti PC over LAN; GT 640M laptop over Wi-Fi), same-size system, at 60 Hz vsync.',
+    note: `Loopback. Thesis mode: the player requests frame k+1 once frame k's draw call is issued; no rate limit, no frame skipped; looping. fps = frames received per second over the window, median (min–max) over ${reps.reps} window(s) below 500 k atoms and ${reps.repsLarge} from 500 k; ms = the player's mean request → draw call (same windows); longest = longest main-thread task (PerformanceObserver) in any window. thesis = Table 5.4 (optimized layout; GTX 660 Ti PC over LAN, GT 640M laptop over Wi-Fi) for the system of the same size; its small systems sit at the 60 Hz display rate.`,
     columns: [
       { key: 'atoms', label: 'atoms', digits: 0 },
       { key: 'f1', label: 'format 1 fps', digits: 1 }, { key: 'f1ms', label: 'f1 ms', digits: 1 },
@@ -93,8 +101,8 @@ function playbackTable(results: SizeResult[]): Table {
       const p = r.playback;
       const ok = (k: 'f1' | 'f2raw' | 'f2best') => (isPlayback(p[k]) ? p[k] : null);
       return {
-        atoms: r.atoms, f1: n(ok('f1')?.fps), f1ms: n(ok('f1')?.msPerFrame), raw: n(ok('f2raw')?.fps), rawms: n(ok('f2raw')?.msPerFrame),
-        best: n(ok('f2best')?.fps), bestms: n(ok('f2best')?.msPerFrame),
+        atoms: r.atoms, f1: runsCell(ok('f1'), 'fps'), f1ms: runsCell(ok('f1'), 'msPerFrame'), raw: runsCell(ok('f2raw'), 'fps'), rawms: runsCell(ok('f2raw'), 'msPerFrame'),
+        best: runsCell(ok('f2best'), 'fps'), bestms: runsCell(ok('f2best'), 'msPerFrame'),
         long: n(Math.max(...(['f1', 'f2raw', 'f2best'] as const).map((k) => ok(k)?.longestTaskMs ?? NaN).filter(Number.isFinite))),
         cov: r.coverage === null ? null : r.coverage * 100,
         thPc: thesisTrajectoryRow(r.atoms)?.fpsOptimizedPcLan ?? null, thLaptop: thesisTrajectoryRow(r.atoms)?.fpsOptimizedLaptopWifi ?? null,
@@ -163,7 +171,7 @@ export function buildSection(o: { ctx: BenchContext; quick: boolean; source: str
     ]),
   ];
   const http = httpTable(results);
-  const tables = [bytesTable(results), transferTable(results), ...(http ? [http] : []), playbackTable(results), wireTable(results, o.wireKey, o.ctx.config)];
+  const tables = [bytesTable(results), transferTable(results), ...(http ? [http] : []), playbackTable(results, o.ctx.config), wireTable(results, o.wireKey, o.ctx.config)];
   if (typeof real !== 'string') tables.push(realTable(real));
   const wr = results.find((r) => r.key === o.wireKey);
   const w = wr?.wireSpeed ?? null;

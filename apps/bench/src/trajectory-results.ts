@@ -81,6 +81,23 @@ export function summarizeProbe(r: ProbeResult, atoms: number): ProbeSummary {
   };
 }
 
+/**
+ * Repeated every-frame windows as one result: the run with the median fps (its figures), plus
+ * every run's fps and request → draw ms and the longest task of all, so the table can show
+ * median (min–max).
+ */
+export function mergePlaybackRuns(runs: PlaybackResult[]): PlaybackResult {
+  if (runs.length === 0) throw new RangeError('mergePlaybackRuns: no runs');
+  const order = [...runs].sort((a, b) => (Number.isFinite(a.fps) ? a.fps : -1) - (Number.isFinite(b.fps) ? b.fps : -1));
+  const mid = order[(order.length - 1) >> 1]!;
+  return {
+    ...mid,
+    longestTaskMs: Math.max(...runs.map((r) => r.longestTaskMs).filter(Number.isFinite), mid.longestTaskMs),
+    framesSkipped: runs.reduce((a, r) => a + r.framesSkipped, 0),
+    runs: runs.map((r) => ({ fps: r.fps, msPerFrame: r.msPerFrame, frames: r.frames })),
+  };
+}
+
 export function isPlayback(p: PlaybackResult | { error: string } | undefined): p is PlaybackResult {
   return !!p && 'fps' in p;
 }

@@ -1,7 +1,7 @@
 // The trajectory suite's pure parts: probe reduction and the size selection.
 import { afterEach, describe, expect, it } from 'vitest';
 import { ladderSizes, LADDER, QUICK_LADDER, WIRE_SPEED_KEY } from '../src/trajectory-ladder.ts';
-import { summarizeProbe } from '../src/trajectory-results.ts';
+import { mergePlaybackRuns, summarizeProbe } from '../src/trajectory-results.ts';
 
 describe('summarizeProbe', () => {
   it('means bytes, takes the median time and orders chains by frequency', () => {
@@ -37,5 +37,26 @@ describe('ladderSizes', () => {
     expect(ladderSizes(true).map((s) => s.atoms)).toEqual([214_000, 959_000]);
     process.env.VIZSTREAM_BENCH_TRAJECTORY_SIZES = '2M';
     expect(() => ladderSizes(false)).toThrow(/unknown size 2M/);
+  });
+});
+
+describe('mergePlaybackRuns', () => {
+  const run = (fps: number, longestTaskMs = 0, framesSkipped = 0) => ({ fps, frames: 10, ms: 1000, msPerFrame: 1000 / fps, bytesPerFrame: 1, decodeMs: 0, chain: 'c', framesSkipped, distinctFrames: 10, longestTaskMs, openMs: 5 });
+
+  it('keeps the median run, every run\'s fps, the longest task and all skipped frames', () => {
+    const m = mergePlaybackRuns([run(3, 10), run(1, 40, 1), run(2, 5)]);
+    expect(m.fps).toBe(2);
+    expect(m.runs!.map((r) => r.fps)).toEqual([3, 1, 2]);
+    expect(m.longestTaskMs).toBe(40);
+    expect(m.framesSkipped).toBe(1);
+  });
+
+  it('takes one run as it is and refuses none', () => {
+    expect(mergePlaybackRuns([run(4)]).fps).toBe(4);
+    expect(() => mergePlaybackRuns([])).toThrow(RangeError);
+  });
+
+  it('ranks a NaN frame rate lowest', () => {
+    expect(mergePlaybackRuns([run(NaN), run(5), run(6)]).fps).toBe(5);
   });
 });

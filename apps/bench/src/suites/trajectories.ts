@@ -20,10 +20,10 @@ import { startServer, type Running } from '../../../../e2e/server-process.ts';
 import { guardedContext, within } from '../browser.ts';
 import type { BenchContext, BenchSuite, Section } from '../suite.ts';
 import { ensureLadderSize, ladderSizes, ladderSource, trajectoryCache, WIRE_SPEED_KEY, type LadderSize } from '../trajectory-ladder.ts';
-import { coveredShare, everyFrame, hasWireSpeed, httpCheck, NETWORKS, openTrajectoryPage, probe, setNetwork, wireSpeed, wsUrl, type TrajectoryPage } from '../trajectory-measure.ts';
+import { coveredShare, everyFrame, type PlaybackResult, hasWireSpeed, httpCheck, NETWORKS, openTrajectoryPage, probe, setNetwork, wireSpeed, wsUrl, type TrajectoryPage } from '../trajectory-measure.ts';
 import { buildSection } from '../trajectory-report.ts';
 import { socketRate } from '../trajectory-socket-rate.ts';
-import { CONFIGS, DELTA_CONFIGS, isPlayback, median, summarizeProbe, type ConfigId, type ProbeSummary, type RealResult, type SizeResult, WIRE_SMALL_CANVAS } from '../trajectory-results.ts';
+import { CONFIGS, DELTA_CONFIGS, isPlayback, median, mergePlaybackRuns, summarizeProbe, type ConfigId, type ProbeSummary, type RealResult, type SizeResult, WIRE_SMALL_CANVAS } from '../trajectory-results.ts';
 
 interface Listed { id: string; topology: string; trajectory: string; atoms: number; frames: number; format: string }
 
@@ -95,14 +95,20 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
         }
       }
       ctx.log(`${tag}: B/frame f1 ${res.bytes.f1!.bytesMean.toFixed(0)}, f2 raw ${res.bytes.f2raw!.bytesMean.toFixed(0)}, ${res.best} ${res.bytes[res.best]!.bytesMean.toFixed(0)}; wifi f2best ${res.transfer.wifi?.f2best?.msMedian.toFixed(1)} ms/frame`);
+      // Repeated windows (config.reps; repsLarge from 500 k atoms, where one open takes long): the table gives median (min–max).
+      const reps = size.atoms >= 500_000 ? ctx.config.repsLarge : ctx.config.reps;
       for (const [k, c] of [['f1', 'f1'], ['f2raw', 'f2raw'], ['f2best', res.best]] as const) {
         const cfg = CONFIGS[c];
         try {
-          const r = await everyFrame(p, { trajectory: entry.id, format: cfg.format, delta: cfg.delta, snappy: cfg.snappy, ...b.play, openCapMs });
-          if (!Number.isFinite(r.fps) || r.frames === 0) ctx.fail(`${tag} playback ${c}: no frames drawn`);
-          if (r.framesSkipped !== 0) ctx.fail(`${tag} playback ${c}: ${r.framesSkipped} frames skipped in every-frame mode`);
-          res.playback[k] = r;
-          ctx.log(`${tag} playback ${c}: ${r.fps.toFixed(1)} fps over ${r.frames} frames (${r.msPerFrame.toFixed(1)} ms request→draw, longest task ${r.longestTaskMs.toFixed(0)} ms; open ${(r.openMs / 1000).toFixed(1)} s)`);
+          const runs: PlaybackResult[] = [];
+          for (let rep = 0; rep < reps; rep++) {
+            const r = await everyFrame(p, { trajectory: entry.id, format: cfg.format, delta: cfg.delta, snappy: cfg.snappy, ...b.play, openCapMs });
+            if (!Number.isFinite(r.fps) || r.frames === 0) ctx.fail(`${tag} playback ${c}: no frames drawn`);
+            if (r.framesSkipped !== 0) ctx.fail(`${tag} playback ${c}: ${r.framesSkipped} frames skipped in every-frame mode`);
+            runs.push(r);
+            ctx.log(`${tag} playback ${c} (${rep + 1}/${reps}): ${r.fps.toFixed(1)} fps over ${r.frames} frames (${r.msPerFrame.toFixed(1)} ms request→draw, longest task ${r.longestTaskMs.toFixed(0)} ms; open ${(r.openMs / 1000).toFixed(1)} s)`);
+          }
+          res.playback[k] = mergePlaybackRuns(runs);
         } catch (e) {
           res.playback[k] = { error: (e as Error).message };
           ctx.fail(`${tag} playback ${c}: ${(e as Error).message}`);
