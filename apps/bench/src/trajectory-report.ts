@@ -4,6 +4,7 @@ import type { BenchContext, Cell, LinePlot, Section, Table } from './suite.ts';
 import { WIRE_SPEED_KEY } from './trajectory-ladder.ts';
 import { NETWORKS, type PlaybackResult, type WireSpeedResult } from './trajectory-measure.ts';
 import { thesisTrajectoryRow } from './thesis-reference.ts';
+import type { OffscreenRun } from './offscreen-check.ts';
 import { CONFIGS, isPlayback, isWireMeasured, median, type ProbeSummary, type RealResult, type SizeResult, WIRE_SMALL_CANVAS } from './trajectory-results.ts';
 
 const n = (x: number | undefined | null): Cell => (x === undefined || x === null || !Number.isFinite(x) ? null : x);
@@ -154,7 +155,27 @@ function line(id: string, title: string, yLabel: string, series: { name: string;
   return { kind: 'line', id, title, xLabel: 'atoms', yLabel, xLog: true, yLog: true, series: series.map((s) => ({ name: s.name, points: s.pts.filter(([x, y]) => Number.isFinite(x) && Number.isFinite(y) && y > 0).map(([x, y]) => ({ x, y })) })) };
 }
 
-export function buildSection(o: { ctx: BenchContext; quick: boolean; source: string; results: SizeResult[]; real: RealResult[] | string; wireKey: string }): Section {
+function offscreenTable(o: { atoms: number; runs: OffscreenRun[] | string }): Table {
+  const rows = typeof o.runs === 'string' ? [] : (['main', 'worker'] as const).map((where) => {
+    const runs = (o.runs as OffscreenRun[]).filter((r) => r.where === where);
+    const fps = runs.map((r) => r.fps).filter(Number.isFinite);
+    return {
+      where: where === 'main' ? 'main thread (the player\'s design)' : 'OffscreenCanvas in a dedicated worker',
+      fps: fps.length ? { median: median(fps), min: Math.min(...fps), max: Math.max(...fps), n: fps.length, values: fps, unit: 'fps' } : null,
+      long: runs.length ? Math.max(...runs.map((r) => r.longestTaskMs)) : null,
+      runs: runs.length,
+    };
+  });
+  const ratio = rows.length === 2 && rows[0]!.fps && rows[1]!.fps ? rows[1]!.fps.median / rows[0]!.fps.median : null;
+  return {
+    id: 'trajectory-offscreen', title: 'Main thread or OffscreenCanvas worker (the issue\'s "do it if it measures better")',
+    note: `${typeof o.runs === 'string' ? `Not measured: ${o.runs}. ` : ''}The same loop both ways, alternated in one browser: upload a new frame of ${o.atoms.toLocaleString('en-US')} u16 positions (bufferSubData), draw them as 2-pixel points, fence, and poll the fence without blocking, as the player's wire-speed mode does; frames/s median (min–max) over the runs, and the main thread's longest task in any run (PerformanceObserver 'longtask'). Worker ÷ main: ${ratio === null ? '–' : ratio.toFixed(2)}. The player keeps rendering on the main thread unless the worker row is clearly faster: its main thread already stays free of long tasks (wire-speed table), and on SwiftShader the draws run in the GPU process either way.`,
+    columns: [{ key: 'where', label: 'renderer runs on' }, { key: 'fps', label: 'frames/s', digits: 2 }, { key: 'long', label: 'longest main-thread task ms', digits: 0 }, { key: 'runs', label: 'runs', digits: 0 }],
+    rows,
+  };
+}
+
+export function buildSection(o: { ctx: BenchContext; quick: boolean; source: string; results: SizeResult[]; real: RealResult[] | string; wireKey: string; offscreen?: { atoms: number; runs: OffscreenRun[] | string } }): Section {
   const { results, real } = o;
   const fps = (r: SizeResult, k: 'f1' | 'f2raw' | 'f2best') => { const p = r.playback[k]; return isPlayback(p) ? p.fps : NaN; };
   const plots: LinePlot[] = [
@@ -173,6 +194,7 @@ export function buildSection(o: { ctx: BenchContext; quick: boolean; source: str
   const http = httpTable(results);
   const tables = [bytesTable(results), transferTable(results), ...(http ? [http] : []), playbackTable(results, o.ctx.config), wireTable(results, o.wireKey, o.ctx.config)];
   if (typeof real !== 'string') tables.push(realTable(real));
+  if (o.offscreen) tables.push(offscreenTable(o.offscreen));
   const wr = results.find((r) => r.key === o.wireKey);
   const w = wr?.wireSpeed ?? null;
   const onTarget = o.wireKey === WIRE_SPEED_KEY;
@@ -205,6 +227,6 @@ export function buildSection(o: { ctx: BenchContext; quick: boolean; source: str
     images: [],
     summary: { columns: ['atoms', 'f1 B/frame', 'f2 raw B/frame', 'best B/atom', 'loop ms', 'wifi ms', 'f1 fps', 'raw fps', 'best fps'], rows: summaryRows },
     targets,
-    data: { results, real, wireKey: o.wireKey, networks: NETWORKS, quick: o.quick, configs: CONFIGS, mode: o.ctx.config.mode },
+    data: { results, real, offscreen: o.offscreen ?? null, wireKey: o.wireKey, networks: NETWORKS, quick: o.quick, configs: CONFIGS, mode: o.ctx.config.mode },
   };
 }

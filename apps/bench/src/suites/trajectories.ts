@@ -22,6 +22,7 @@ import type { BenchContext, BenchSuite, Section } from '../suite.ts';
 import { ensureLadderSize, ladderSizes, ladderSource, trajectoryCache, WIRE_SPEED_KEY, type LadderSize } from '../trajectory-ladder.ts';
 import { coveredShare, everyFrame, type PlaybackResult, hasWireSpeed, httpCheck, NETWORKS, openTrajectoryPage, probe, setNetwork, wireSpeed, wsUrl, type TrajectoryPage } from '../trajectory-measure.ts';
 import { buildSection } from '../trajectory-report.ts';
+import { offscreenCheck, type OffscreenRun } from '../offscreen-check.ts';
 import { socketRate } from '../trajectory-socket-rate.ts';
 import { CONFIGS, DELTA_CONFIGS, isPlayback, median, mergePlaybackRuns, summarizeProbe, type ConfigId, type ProbeSummary, type RealResult, type SizeResult, WIRE_SMALL_CANVAS } from '../trajectory-results.ts';
 
@@ -222,7 +223,19 @@ const suite: BenchSuite = {
       ctx.fail(real);
     }
     for (const r of results) for (const k of ['f1', 'f2raw', 'f2best'] as const) if (!isPlayback(r.playback[k])) ctx.log(`trajectory ${r.key}: no ${k} playback figure`);
-    return buildSection({ ctx, quick, source: source.label, results, real, wireKey });
+    const offAtoms = sizes.find((s) => s.key === wireKey)!.atoms;
+    let offscreen: OffscreenRun[] | string;
+    try {
+      offscreen = await offscreenCheck(ctx.browser, { atoms: offAtoms, width: ctx.config.width, height: ctx.config.height, ms: quick ? 3000 : 6000, reps: quick ? 1 : ctx.config.reps });
+      for (const r of offscreen) {
+        if (!(r.frames > 0)) ctx.fail(`offscreen check (${r.where}): no frames`);
+        ctx.log(`offscreen check ${offAtoms} points, ${r.where}: ${r.fps.toFixed(2)} frames/s, longest main-thread task ${r.longestTaskMs.toFixed(0)} ms`);
+      }
+    } catch (e) {
+      offscreen = `failed: ${(e as Error).message}`;
+      ctx.fail(`offscreen check ${offscreen}`);
+    }
+    return buildSection({ ctx, quick, source: source.label, results, real, wireKey, offscreen: { atoms: offAtoms, runs: offscreen } });
   },
 };
 
