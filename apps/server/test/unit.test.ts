@@ -10,6 +10,7 @@ import { parsePdbId } from '../src/pdb-mirror.ts';
 import { parsePayloadQuery, queryKey } from '../src/query.ts';
 import { parseStructurePath } from '../src/routes/structures.ts';
 import { checkUploadName } from '../src/uploads.ts';
+import { positionBounds } from '../src/trajectories/handle.ts';
 
 function status(fn: () => unknown): number | undefined {
   try {
@@ -178,5 +179,17 @@ describe('CLI argument parser', () => {
     expect(() => parseArgs(['--json=1'], flags, 'x')).toThrow(UsageError);
     const a = parseArgs(['--density', 'lots'], flags, 'x');
     expect(() => numberFlag(a, 'density', 5, { min: 0, max: 10 })).toThrow(/must be a number/);
+  });
+});
+
+describe('positionBounds', () => {
+  it('gives per-axis min and max of interleaved xyz', () => {
+    const b = positionBounds(new Float32Array([1, -2, 3, -4, 5, 0.5, 2, 2, 2]));
+    expect(b).toEqual({ min: [-4, -2, 0.5], max: [2, 5, 3] });
+  });
+
+  it('ignores NaN and gives 0..0 to an axis without numbers', () => {
+    expect(positionBounds(new Float32Array([NaN, 1, 7, NaN, -1, 9]))).toEqual({ min: [0, -1, 7], max: [0, 1, 9] });
+    expect(positionBounds(new Float32Array(0))).toEqual({ min: [0, 0, 0], max: [0, 0, 0] });
   });
 });

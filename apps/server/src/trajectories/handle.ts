@@ -212,21 +212,7 @@ export class TrajectoryHandle {
     this.reads++;
     const f = await this.reader.readFrame(index);
     const pos = f.positions;
-    const min: Vec3 = [Infinity, Infinity, Infinity];
-    const max: Vec3 = [-Infinity, -Infinity, -Infinity];
-    for (let i = 0; i < pos.length; i += 3) {
-      for (let a = 0; a < 3; a++) {
-        const v = pos[i + a]!;
-        if (v < min[a]!) min[a] = v;
-        if (v > max[a]!) max[a] = v;
-      }
-    }
-    for (let a = 0; a < 3; a++) {
-      if (!(min[a]! <= max[a]!)) {
-        min[a] = 0;
-        max[a] = 0;
-      }
-    }
+    const { min, max } = positionBounds(pos);
     const time = f.time ?? (this.reader.timestep !== undefined ? index * this.reader.timestep : NaN);
     return { index, positions: pos, box: f.box, time, min, max };
   }
@@ -261,4 +247,27 @@ export class TrajectoryHandle {
     this.reader.close?.();
     await this.source.close().catch(() => undefined);
   }
+}
+
+/**
+ * Per-axis min and max of interleaved xyz, NaN ignored; an axis with no number (none, or only
+ * NaN) gets 0..0. A plain function, not inline in the async read (see the DCD reader's interleaveAxis).
+ */
+export function positionBounds(pos: Float32Array): { min: Vec3; max: Vec3 } {
+  const min: Vec3 = [Infinity, Infinity, Infinity];
+  const max: Vec3 = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < pos.length; i += 3) {
+    for (let a = 0; a < 3; a++) {
+      const v = pos[i + a]!;
+      if (v < min[a]!) min[a] = v;
+      if (v > max[a]!) max[a] = v;
+    }
+  }
+  for (let a = 0; a < 3; a++) {
+    if (!(min[a]! <= max[a]!)) {
+      min[a] = 0;
+      max[a] = 0;
+    }
+  }
+  return { min, max };
 }

@@ -141,6 +141,10 @@ export class DcdReader implements TrajectoryReader {
       marker(4 * count, `${axes[k]} coordinates of ${count} atoms`);
       if (free) {
         for (let j = 0; j < count; j++) positions[3 * free[j]! + k] = dv.getFloat32(pos + 4 * j, le);
+      } else if (le === HOST_LITTLE_ENDIAN && (bytes.byteOffset + pos) % 4 === 0) {
+        // The block is in host byte order and aligned: read it as floats, in a plain (not async)
+        // function. Measured at 959 k atoms: readFrame ~9–13 ms instead of ~14–27 (DataView loop here).
+        interleaveAxis(new Float32Array(bytes.buffer, bytes.byteOffset + pos, count), positions, k);
       } else {
         for (let j = 0; j < count; j++) positions[3 * j + k] = dv.getFloat32(pos + 4 * j, le);
       }
@@ -260,4 +264,12 @@ export async function openDcd(source: ByteSource, file: string): Promise<DcdRead
     headerBytes,
   };
   return new DcdReader(r, info, natoms, free);
+}
+
+const HOST_LITTLE_ENDIAN = new Uint8Array(new Uint16Array([1]).buffer)[0] === 1;
+
+/** positions[3j + axis] = block[j] for every j of the block. */
+function interleaveAxis(block: Float32Array, positions: Float32Array, axis: number): void {
+  const n = block.length;
+  for (let j = 0; j < n; j++) positions[3 * j + axis] = block[j]!;
 }

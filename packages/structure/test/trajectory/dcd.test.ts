@@ -34,6 +34,21 @@ describe('DCD', () => {
     }
   }
 
+  it('reads the same coordinates whether the frame bytes are 4-byte aligned (float view) or not (DataView)', async () => {
+    const frames = randomFrames(9, 3, 3);
+    const file = writeDcd({ frames, littleEndian: true });
+    const shifted = new Uint8Array(file.byteLength + 1);
+    shifted.set(file, 1);
+    const aligned = await open(file);
+    const odd = await open(shifted.subarray(1));
+    for (let i = 0; i < 3; i++) {
+      const a = await aligned.readFrame(i);
+      const b = await odd.readFrame(i);
+      expect(Array.from(a.positions)).toEqual(Array.from(frames[i]!));
+      expect(Array.from(b.positions)).toEqual(Array.from(frames[i]!));
+    }
+  });
+
   it('round-trips random files (property)', async () => {
     await fc.assert(
       fc.asyncProperty(
