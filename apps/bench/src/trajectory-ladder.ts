@@ -43,9 +43,14 @@ export function ladderSource(repoRoot: string): { file: string; assembly: string
   return { file: join(repoRoot, 'fixtures', 'structures', 'helix-bundle.pdb'), assembly: '0', label: 'helix-bundle.pdb (848 atoms, tiled; 3J6R is absent)' };
 }
 
-export function ensureLadderSize(size: LadderSize, source: { file: string; assembly: string }, log: (m: string) => void): GeneratedTrajectory & { dir: string } {
+/** The cache directory of one ladder size made from `source`. */
+export function ladderDir(size: LadderSize, source: { file: string; assembly: string }): string {
   const tag = source.assembly === '1' && source.file === defaultTrajectorySource ? '' : '-helix';
-  const dir = join(trajectoryCache, `synthetic-${size.atoms}-f${size.frames}${tag}`);
+  return join(trajectoryCache, `synthetic-${size.atoms}-f${size.frames}${tag}`);
+}
+
+export function ensureLadderSize(size: LadderSize, source: { file: string; assembly: string }, log: (m: string) => void): GeneratedTrajectory & { dir: string } {
+  const dir = ladderDir(size, source);
   const t0 = performance.now();
   const g = generateTrajectory(dir, { atoms: size.atoms, frames: size.frames, source: source.file, assembly: source.assembly, stem: `synthetic-${size.atoms}`, log });
   log(`${g.generated ? `generated in ${((performance.now() - t0) / 1000).toFixed(1)} s` : 'reusing'} ${g.dcd} (${(g.dcdBytes / 1e6).toFixed(1)} MB)`);

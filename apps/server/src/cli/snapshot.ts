@@ -6,8 +6,9 @@
  * puppeteer-core drives the same Chromium as the tests (CHROMIUM_PATH or /usr/bin/chromium, the
  * e2e flags). The page's control panel and overlays are hidden and its viewport pinned to
  * width × height before the app starts, so a view without a camera is fitted to that canvas.
- * Only 127.0.0.1 is reachable. Waits for the structure (`whenLoaded()`), for a volume in the view
- * at full refinement (`volumeRefined()`), and one finished frame; the page's `timeout` bounds it all.
+ * Only 127.0.0.1 is reachable. Waits for the structure (`whenLoaded()`), for a trajectory view's
+ * frame (`frame=K` of the link, else 0), for a volume in the view at full refinement
+ * (`volumeRefined()`), and one finished frame; the page's `timeout` bounds it all.
  */
 import { writeFileSync } from 'node:fs';
 import puppeteer from 'puppeteer-core';
@@ -17,8 +18,9 @@ import { UsageError, exactlyOnePositional, numberFlag, parseArgs } from './args.
 /** The part of the page's `window.vizstream` this command uses (the server never imports DOM code). */
 interface PageApi {
   vizstream: {
-    whenLoaded(): Promise<unknown>; frame(): Promise<unknown>; stats(): unknown;
+    whenLoaded(): Promise<unknown>; frame(): Promise<unknown>; stats(): unknown; lastError(): string | null;
     volume(): { firstImageMs: number | null; error: string | null }; volumeRefined(): Promise<void>;
+    trajectory(): { frame: number; frames: number };
   };
 }
 
@@ -63,13 +65,28 @@ export async function snapshot(o: SnapshotOptions): Promise<{ bytes: number; sta
     });
     await page.goto(o.url, { timeout });
     await page.waitForFunction(() => typeof (globalThis as unknown as PageApi).vizstream !== 'undefined', { timeout });
-    // A volume in the view (alone or with its structure) is drawn at full refinement.
+    // A volume in the view (alone or with its structure) is drawn at full refinement; a
+    // trajectory view at the frame of its link (`frame=K`, else 0).
     const q = new URL(o.url).searchParams;
-    const view = { volume: q.has('volume'), structure: q.has('structure') || !q.has('volume') };
+    const frameText = q.get('frame')?.trim() ?? '';
+    const trajectory = q.has('trajectory') ? { frame: /^\d+$/.test(frameText) ? Number(frameText) : 0, deadline: Date.now() + timeout } : null;
+    const view = { volume: q.has('volume'), structure: trajectory === null && (q.has('structure') || !q.has('volume')), trajectory };
     const outcome = await page.evaluate(async (w) => {
       const v = (globalThis as unknown as PageApi).vizstream;
       try {
         if (w.structure) await v.whenLoaded();
+        if (w.trajectory) {
+          const want = w.trajectory.frame;
+          for (;;) {
+            const err = v.lastError();
+            if (err !== null) return err;
+            const t = v.trajectory();
+            if (t.frame === want) break;
+            if (t.frames > 0 && want >= t.frames) return `frame ${want} is past the last frame (${t.frames - 1})`;
+            if (Date.now() > w.trajectory.deadline) return `frame ${want} was not drawn in time (frame on screen: ${t.frame})`;
+            await new Promise((r) => setTimeout(r, 50));
+          }
+        }
         if (w.volume) {
           while (v.volume().firstImageMs === null && v.volume().error === null) await new Promise((r) => setTimeout(r, 50));
           if (v.volume().error) return v.volume().error;
