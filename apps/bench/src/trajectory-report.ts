@@ -25,7 +25,7 @@ function msCell(p: ProbeSummary | undefined): Cell {
 
 function bytesTable(results: SizeResult[]): Table {
   return {
-    id: 'trajectory-bytes', title: 'Bytes per frame (Table 5.2)',
+    id: 'trajectory-bytes', title: 'Bytes per frame (Table 5.2, memory column)',
     note: 'Mean size of the binary frame message over frames 0… of the trajectory (a key frame every 10 in format 2; format 1 frames are all self-contained and also carry radius and colour per atom). "best delta" = the smaller of delta + zigzag-varint with and without Snappy. DCD = the source file\'s own bytes/atom/frame. thesis = Table 5.2\'s memory per frame for its system of the same size in its optimized layout (as printed), which our format 1 reproduces.',
     columns: [
       { key: 'atoms', label: 'atoms', digits: 0 }, { key: 'frames', label: 'frames measured', digits: 0 },
@@ -60,7 +60,7 @@ function transferTable(results: SizeResult[]): Table {
     rows.push({ atoms: r.atoms, network: net.label, f1: msCell(t.f1), raw: msCell(t.f2raw), best: msCell(t.f2best), model: n(model), rate: n(t.f2raw?.mbps), thesis });
   }
   return {
-    id: 'trajectory-transfer', title: 'Transfer ms per frame (Table 5.3)',
+    id: 'trajectory-transfer', title: 'Transfer ms per frame (Table 5.2, transfer columns)',
     note: 'Median (min–max) over the frames of request (`next`) → binary frame message received, from a raw WebSocket client in the page (server read + encode + transfer; no decode, no draw). LAN and Wi-Fi are Chromium\'s CDP `Network.emulateNetworkConditions` (latency per round trip, throughput both ways), which in this Chromium also throttles WebSocket traffic; loopback is unthrottled. "link model" = RTT + bytes / throughput of the emulated link for the f2 best frame, computed, not measured: where the measured time is far above it, Chromium\'s WebSocket throttling (which paces the socket\'s reads) is the bottleneck, not the link it emulates. MB/s = raw-format bytes over request→receipt time. thesis = Table 5.2\'s laptop transfer of the optimized layout (format 1\'s) for its system of the same size, mean of 100 transfers over its real gigabit LAN or 65 Mbit/s Wi-Fi.',
     columns: [
       { key: 'atoms', label: 'atoms', digits: 0 }, { key: 'network', label: 'network' },
@@ -88,7 +88,7 @@ function httpTable(results: SizeResult[]): Table | null {
 
 function playbackTable(results: SizeResult[], reps: { reps: number; repsLarge: number }): Table {
   return {
-    id: 'trajectory-playback', title: 'Playback in every-frame mode (Table 5.4)',
+    id: 'trajectory-playback', title: 'Playback in every-frame mode (Tables 5.3–5.4)',
     note: `Loopback. Thesis mode: the player requests frame k+1 once frame k's draw call is issued; no rate limit, no frame skipped; looping. fps = frames received per second over the window, median (min–max) over ${reps.reps} window(s) below 500 k atoms and ${reps.repsLarge} from 500 k; ms = the player's mean request → draw call (same windows); longest = longest main-thread task (PerformanceObserver) in any window. thesis = Table 5.4 (optimized layout; GTX 660 Ti PC over LAN, GT 640M laptop over Wi-Fi) for the system of the same size; its small systems sit at the 60 Hz display rate.`,
     columns: [
       { key: 'atoms', label: 'atoms', digits: 0 },
