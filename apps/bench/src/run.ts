@@ -12,7 +12,7 @@
  */
 import { execFileSync, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
-import { cpus, freemem, release, totalmem, type } from 'node:os';
+import { cpus, freemem, release, totalmem, type, loadavg } from 'node:os';
 import { join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { chromiumPath } from '../../server/src/cli/chromium.ts';
@@ -46,6 +46,7 @@ const mergeDocs = config.mode === 'full' && flag('--merge-docs');
 const writeDocs = config.mode === 'full' && !flag('--no-docs') && !opt('--structures') && (!only || mergeDocs);
 
 const t0 = performance.now();
+const loadStart = loadavg() as [number, number, number];
 const failures: string[] = [];
 const log = (m: string) => console.log(`bench: ${m}`);
 
@@ -94,7 +95,7 @@ async function main(): Promise<number> {
       cpuModel: cpus()[0]?.model.trim() ?? 'unknown', cores: cpus().length, hardwareConcurrency: gl.hardwareConcurrency,
       memoryGiB: totalmem() / 2 ** 30, os: `${type()} ${release()}`, node: process.version,
       browser: `Chromium ${browser.version()}`, userAgent: gl.userAgent, webglRenderer: gl.webgl2, webgl1Renderer: gl.webgl1,
-      chromiumPath, chromiumFlags: benchArgs, gitCommit: gitCommit(),
+      chromiumPath, chromiumFlags: benchArgs, gitCommit: gitCommit(), loadAverage: loadStart,
     };
     log(`${environment.browser}, WebGL2: ${environment.webglRenderer}, ${environment.cores} cores, ${(freemem() / 2 ** 30).toFixed(1)} GiB free; ${config.mode} run at ${config.width}×${config.height}`);
     if (!environment.webglRenderer) failures.push('the browser offers no WebGL2 context');

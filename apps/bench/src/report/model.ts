@@ -14,6 +14,8 @@ export interface Environment {
   chromiumPath: string;
   chromiumFlags: string[];
   gitCommit: string | null;
+  /** os.loadavg() when the run started (1, 5, 15 min): other work on a shared machine shows here. */
+  loadAverage?: [number, number, number];
 }
 
 export interface Report {

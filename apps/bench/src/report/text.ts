@@ -31,7 +31,7 @@ export function markdown(r: Report): string {
     '',
     `Last full run: **${r.date}** (${r.durationS.toFixed(0)} s${e.gitCommit ? `, commit ${e.gitCommit.slice(0, 10)}` : ''}).`,
     '',
-    `- Machine: ${e.cpuModel}, ${e.cores} cores, ${e.memoryGiB.toFixed(0)} GiB, ${e.os}`,
+    `- Machine: ${e.cpuModel}, ${e.cores} cores, ${e.memoryGiB.toFixed(0)} GiB, ${e.os}${loadText(e)}`,
     `- Browser: ${e.browser} (${e.chromiumPath}), WebGL: \`${e.webglRenderer ?? 'none'}\``,
     `- Node ${e.node}; canvas ${r.config.width}×${r.config.height} CSS px at device pixel ratio 1; ${r.config.reps} repetition(s), ${r.config.repsLarge} for the ≥ 500 k-atom rows; frame rate over ≥ ${r.config.minMs / 1000} s and ≥ ${r.config.minFrames} frames (cap ${r.config.capMs / 1000} s), a 1-pixel read-back after every frame`,
     `- Chromium flags: \`${e.chromiumFlags.join(' ')}\``,
@@ -41,6 +41,11 @@ export function markdown(r: Report): string {
   if (r.failures.length) lines.push('', '**Broken measurements in this run:**', ...r.failures.map((f) => `- ${md(f)}`));
   for (const s of r.sections) lines.push('', ...sectionMarkdown(r, s));
   return lines.join('\n') + '\n';
+}
+
+/** ", load average 0.4/0.9/1.1 at the start" when recorded (other work on a shared machine). */
+function loadText(e: Report['environment']): string {
+  return e.loadAverage ? `, load average ${e.loadAverage.map((x) => x.toFixed(1)).join('/')} (1/5/15 min) at the start` : '';
 }
 
 function runLine(r: Report, s: Section): string {
@@ -84,7 +89,7 @@ export function mergeMarkdown(previous: string, r: Report): string {
   out.push(...fresh.values());
   const broken = r.failures.length ? ` Broken measurements in that run: ${r.failures.map((f) => md(f)).join('; ')}.` : '';
   const measured = r.sections.filter((s) => !s.reference);
-  const note = measured.length || broken ? `Sections re-measured on ${r.date} (${r.environment.browser}, ${r.environment.cores} cores): ${measured.map((s) => s.title).join(', ')}.${broken}` : '';
+  const note = measured.length || broken ? `Sections re-measured on ${r.date} (${r.environment.browser}, ${r.environment.cores} cores${loadText(r.environment)}): ${measured.map((s) => s.title).join(', ')}.${broken}` : '';
   const header = head.replace(/\n*$/, '\n\n') + (note ? `${note}\n\n` : '');
   return (header + out.join('')).replace(/\n{3,}/g, '\n\n').trimEnd() + '\n';
 }
