@@ -16,10 +16,13 @@
  * it (useJs) and the caller decodes that frame in JavaScript.
  *
  * Memory: one WebAssembly.Memory, grown when a frame needs more. Bytes 0..9215: the unpack
- * tables (written here at instantiation, layout in the .wat file); from 16384, per call: stream
- * A, stream B (each + 32 readable bytes for the SIMD loads), class map, reference, output,
- * unpacked A and B (i32 per value). Each call copies the streams (and the reference) in and the
- * positions out into the caller's array.
+ * tables (written here at instantiation, layout in the .wat file); from 16384, per call, each
+ * region 16-aligned and followed by slack for the kernel's wide loads and stores: stream A,
+ * stream B (+32 bytes each), class map, reference (+48: the hybrid class pass reads 8 atoms at
+ * a time), output (+32: each atom is stored as 4 u16), hybrid classes (n bytes + 32), unpacked
+ * A and B (i32 per value + 32; hybrid: room for 3n values each, as corrupt classes may run a
+ * stream pointer past its values before the kernel reports it). Each call copies the streams
+ * (and the reference) in and the positions out into the caller's array.
  */
 import { FRAME2_WASM_BASE64 } from './frame2-wasm-bytes.ts';
 
@@ -41,7 +44,7 @@ interface KernelExports {
   unpack(src: number, count: number, L: number, dst: number): number;
   temporal(z: number, ref: number, out: number, count: number): number;
   spatial(za: number, zb: number, map: number, out: number, n: number): number;
-  hybrid(za: number, ma: number, zb: number, mb: number, ref: number, near: number, out: number, n: number): number;
+  hybrid(za: number, ma: number, zb: number, mb: number, ref: number, near: number, out: number, n: number, cls: number): number;
 }
 
 /** One checked bit stream: its bytes (4w), value count and block size 2^L. */
@@ -132,6 +135,10 @@ export class WasmKernel {
   /** Decodes a checked job into job.out; returns a WasmStatus. */
   decode(j: WasmJob): number {
     const n3 = 3 * j.n;
+    const hybrid = j.predictor === 2;
+    // hybrid: corrupt classes may run a stream pointer up to 3n values past its start
+    const roomA = hybrid ? 4 * n3 : 4 * j.a.count;
+    const roomB = hybrid ? 4 * n3 : 4 * j.b.count;
     let at = TABLES_END;
     const aPtr = at;
     at = align16(at + j.a.bytes.length + PAD);
@@ -140,13 +147,15 @@ export class WasmKernel {
     const mapPtr = at;
     at = align16(at + (j.map ? j.map.length : 0));
     const refPtr = at;
-    at = align16(at + (j.ref ? 2 * n3 : 0));
+    at = align16(at + (j.ref ? 2 * n3 + PAD + 16 : 0));
     const outPtr = at;
-    at = align16(at + 2 * n3);
+    at = align16(at + 2 * n3 + PAD);
+    const clsPtr = at;
+    at = align16(at + (hybrid ? j.n + PAD : 0));
     const zaPtr = at;
-    at = align16(at + 4 * j.a.count);
+    at = align16(at + roomA + PAD);
     const zbPtr = at;
-    at = align16(at + 4 * j.b.count);
+    at = align16(at + roomB + PAD);
     this.ensure(at);
     const u8 = this.u8;
     u8.set(j.a.bytes, aPtr);
@@ -161,7 +170,7 @@ export class WasmKernel {
       status = x.spatial(zaPtr, zbPtr, mapPtr, outPtr, j.n);
     } else {
       this.u16.set(j.ref!, refPtr >>> 1);
-      status = j.predictor === 0 ? x.temporal(zaPtr, refPtr, outPtr, n3) : x.hybrid(zaPtr, j.a.count, zbPtr, j.b.count, refPtr, j.near, outPtr, j.n);
+      status = j.predictor === 0 ? x.temporal(zaPtr, refPtr, outPtr, n3) : x.hybrid(zaPtr, j.a.count, zbPtr, j.b.count, refPtr, j.near, outPtr, j.n, clsPtr);
     }
     if (status === 0) j.out.set(this.u16.subarray(outPtr >>> 1, (outPtr >>> 1) + n3));
     return status;

@@ -69,6 +69,43 @@ describe.skipIf(!wasmKernel())('chain [1,5,6]: WebAssembly decode = JavaScript d
     expect(frames).toBe(8 * 18 * 4 * 3);
   });
 
+  it('hybrid with mixed classes: every threshold, atom counts around the 8-atom groups, a reference other than the encoder\'s', () => {
+    // a chain of "molecules": each atom 0..3 steps of noise or a jump away from the previous
+    // one, so that d1 and d2 fall on both sides of the thresholds tried
+    const chain = (n: number, seed: number): Uint16Array => {
+      const r = rng(seed);
+      const q = new Uint16Array(3 * n);
+      for (let i = 0; i < n; i++) {
+        for (let a = 0; a < 3; a++) {
+          const prev = i === 0 ? 30000 : q[3 * (i - 1) + a]!;
+          const step = r() < 0.3 ? Math.floor((r() - 0.5) * 4000) : Math.floor((r() - 0.5) * 8);
+          q[3 * i + a] = Math.max(0, Math.min(65535, prev + step));
+        }
+      }
+      return q;
+    };
+    const classesSeen = new Set<string>();
+    let errors = 0;
+    for (const n of [1, 2, 3, 7, 8, 9, 15, 16, 17, 63, 64, 65, 1000]) {
+      const ref = chain(n, n);
+      const q = Uint16Array.from(ref, (v, i) => Math.max(0, Math.min(65535, v + ((i * 7919) % 9) - 4)));
+      for (const near of [0, 1, 3, 40, 2000, 65535]) {
+        const msg = encodeFrame2(q, { frameIndex: 1, bboxMin: [0, 0, 0], bboxMax: [1, 1, 1], pack: 'bitpack', reference: { frameIndex: 0, positions: ref }, packOptions: { predictor: 'hybrid', near: [near] } });
+        expect(sameBothWays(msg, ref)).toEqual({ positions: Array.from(q) });
+        // stream A's value count: 3 × the class-0 atoms (108 = 104 + predictor header)
+        const mA = new DataView(msg.buffer, msg.byteOffset).getUint32(108 + 4, true);
+        classesSeen.add(mA === 3 * n ? 'all far' : mA === 3 ? 'only atom 0 far' : 'mixed');
+        // decoded against another reference: other classes (a stream runs out) or other values
+        for (const seed of [1, 2]) {
+          const other = chain(n, 1000 + seed * n);
+          if ('code' in sameBothWays(msg, other)) errors++;
+        }
+      }
+    }
+    expect([...classesSeen].sort()).toEqual(['all far', 'mixed', 'only atom 0 far']);
+    expect(errors).toBeGreaterThan(20);
+  });
+
   it('decodes into the caller\'s out array and through FrameDecoder({ reuse: true, backend })', () => {
     const { ref, q } = frameOf(500, 9, 0.02, 7, false);
     const msg = encodeFrame2(q, { frameIndex: 1, bboxMin: [0, 0, 0], bboxMax: [1, 1, 1], pack: 'bitpack', reference: { frameIndex: 0, positions: ref }, packOptions: { predictor: 'temporal' } });

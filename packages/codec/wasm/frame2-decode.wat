@@ -8,8 +8,9 @@
 ;; Memory (one memory, grown by the driver): bytes 0..9215 hold the unpack tables (written by the
 ;; driver at instantiation, see frame2-wasm.ts: per width b = 1..17 and start bit s = 0..7 of a
 ;; group of 8 values, 64 bytes: swizzle + multiplier for values 0..3, then for values 4..7); the
-;; driver places the streams (each followed by >= 32 readable bytes), the class map, the
-;; reference, the output and the scratch arrays above 16384.
+;; driver places the streams, the class map, the reference, the output, the hybrid classes and
+;; the scratch arrays above 16384, each followed by the slack its wide loads/stores need (see
+;; frame2-wasm.ts).
 ;;
 ;; Bit extraction: every field is at most 25 bits wide, so an unaligned i32 load at byte p >> 3
 ;; shifted right by p & 7 holds it whole. A full group of 8 values of width b spans b bytes:
@@ -174,35 +175,21 @@
         (i32.or (i32x4.extract_lane 2 (local.get $bad)) (i32x4.extract_lane 3 (local.get $bad))))))
     (i32.ne (i32.and (local.get $badS) (i32.const 0xffff0000)) (i32.const 0)))
 
+  ;; Spatial and hybrid reconstruct one atom per iteration with its x, y, z in lanes 0..2 of an
+  ;; i32x4 (lane 3 carries junk that never reaches lanes 0..2 and is masked out of the range
+  ;; check): the residuals are one v128 load at the stream pointer (3 values + the next one,
+  ;; hence the driver's slack after each stream), zigzag undone in the vector, the prediction a
+  ;; v128 select among the reference atom and the two previous atoms of this frame (kept in
+  ;; locals), the result stored as 4 u16 (the 4th is overwritten by the next atom; the driver
+  ;; leaves 8 bytes of slack after the output). Both stream pointers advance branch-free.
+
   ;; spatial(za, zb, map, out, n): key frames. Class c of atom i from the 2-bit map (checked by
-  ;; the driver); class 0 predicts atom i - 1 (0 for atom 0) from stream A, class c atom i - c
-  ;; from stream B. Branch-free: both stream pointers advance by select, the two previous atoms
-  ;; stay in locals.
+  ;; the driver: its class-0 count matches stream A); class 0 predicts atom i - 1 (0 for atom 0)
+  ;; from stream A, class c atom i - c from stream B.
   (func (export "spatial") (param $za i32) (param $zb i32) (param $map i32) (param $out i32) (param $n i32) (result i32)
-    (local $bad i32) (local $word i32) (local $i i32) (local $k i32) (local $c i32) (local $far i32)
-    (local $src i32) (local $t i32) (local $v i32) (local $two i32)
-    (local $o1x i32) (local $o1y i32) (local $o1z i32) (local $o2x i32) (local $o2y i32) (local $o2z i32)
-    (if (i32.eqz (local.get $n)) (then (return (i32.const 0))))
-    ;; atom 0: q = unzigzag(A[0..2])
-    (local.set $t (i32.load (local.get $za)))
-    (local.set $v (i32.xor (i32.shr_u (local.get $t) (i32.const 1)) (i32.sub (i32.const 0) (i32.and (local.get $t) (i32.const 1)))))
-    (local.set $bad (local.get $v))
-    (i32.store16 (local.get $out) (local.get $v))
-    (local.set $o1x (i32.and (local.get $v) (i32.const 0xffff)))
-    (local.set $t (i32.load offset=4 (local.get $za)))
-    (local.set $v (i32.xor (i32.shr_u (local.get $t) (i32.const 1)) (i32.sub (i32.const 0) (i32.and (local.get $t) (i32.const 1)))))
-    (local.set $bad (i32.or (local.get $bad) (local.get $v)))
-    (i32.store16 offset=2 (local.get $out) (local.get $v))
-    (local.set $o1y (i32.and (local.get $v) (i32.const 0xffff)))
-    (local.set $t (i32.load offset=8 (local.get $za)))
-    (local.set $v (i32.xor (i32.shr_u (local.get $t) (i32.const 1)) (i32.sub (i32.const 0) (i32.and (local.get $t) (i32.const 1)))))
-    (local.set $bad (i32.or (local.get $bad) (local.get $v)))
-    (i32.store16 offset=4 (local.get $out) (local.get $v))
-    (local.set $o1z (i32.and (local.get $v) (i32.const 0xffff)))
-    (local.set $za (i32.add (local.get $za) (i32.const 12)))
-    (local.set $word (i32.shr_u (i32.load (local.get $map)) (i32.const 2)))
-    (local.set $i (i32.const 1))
-    (local.set $k (i32.add (local.get $out) (i32.const 6)))
+    (local $i i32) (local $word i32) (local $c i32) (local $far i32) (local $src i32)
+    (local $res v128) (local $v v128) (local $o1 v128) (local $o2 v128) (local $bad v128) (local $one v128)
+    (local.set $one (v128.const i32x4 1 1 1 1))
     (block $done
       (loop $atoms
         (br_if $done (i32.ge_u (local.get $i) (local.get $n)))
@@ -212,122 +199,126 @@
         (local.set $word (i32.shr_u (local.get $word) (i32.const 2)))
         (local.set $far (i32.eqz (local.get $c)))
         (local.set $src (select (local.get $za) (local.get $zb) (local.get $far)))
-        ;; prediction: atom i - max(c, 1), kept in locals (o1 = atom i - 1, o2 = atom i - 2)
-        (local.set $two (i32.eq (local.get $c) (i32.const 2)))
         (local.set $za (i32.add (local.get $za) (i32.mul (local.get $far) (i32.const 12))))
         (local.set $zb (i32.add (local.get $zb) (i32.mul (i32.xor (local.get $far) (i32.const 1)) (i32.const 12))))
-        (local.set $t (i32.load (local.get $src)))
-        (local.set $v (i32.add (select (local.get $o2x) (local.get $o1x) (local.get $two))
-          (i32.xor (i32.shr_u (local.get $t) (i32.const 1)) (i32.sub (i32.const 0) (i32.and (local.get $t) (i32.const 1))))))
-        (local.set $bad (i32.or (local.get $bad) (local.get $v)))
-        (local.set $o2x (local.get $o1x))
-        (local.set $o1x (i32.and (local.get $v) (i32.const 0xffff)))
-        (i32.store16 (local.get $k) (local.get $v))
-        (local.set $t (i32.load offset=4 (local.get $src)))
-        (local.set $v (i32.add (select (local.get $o2y) (local.get $o1y) (local.get $two))
-          (i32.xor (i32.shr_u (local.get $t) (i32.const 1)) (i32.sub (i32.const 0) (i32.and (local.get $t) (i32.const 1))))))
-        (local.set $bad (i32.or (local.get $bad) (local.get $v)))
-        (local.set $o2y (local.get $o1y))
-        (local.set $o1y (i32.and (local.get $v) (i32.const 0xffff)))
-        (i32.store16 offset=2 (local.get $k) (local.get $v))
-        (local.set $t (i32.load offset=8 (local.get $src)))
-        (local.set $v (i32.add (select (local.get $o2z) (local.get $o1z) (local.get $two))
-          (i32.xor (i32.shr_u (local.get $t) (i32.const 1)) (i32.sub (i32.const 0) (i32.and (local.get $t) (i32.const 1))))))
-        (local.set $bad (i32.or (local.get $bad) (local.get $v)))
-        (local.set $o2z (local.get $o1z))
-        (local.set $o1z (i32.and (local.get $v) (i32.const 0xffff)))
-        (i32.store16 offset=4 (local.get $k) (local.get $v))
+        (local.set $res (v128.load (local.get $src)))
+        (local.set $v (i32x4.add
+          (select (result v128) (local.get $o2) (local.get $o1) (i32.eq (local.get $c) (i32.const 2)))
+          (v128.xor (i32x4.shr_u (local.get $res) (i32.const 1)) (i32x4.neg (v128.and (local.get $res) (local.get $one))))))
+        (local.set $bad (v128.or (local.get $bad) (local.get $v)))
+        (v128.store64_lane 0 (local.get $out) (i16x8.narrow_i32x4_u (local.get $v) (local.get $v)))
+        (local.set $o2 (local.get $o1))
+        (local.set $o1 (local.get $v))
+        (local.set $out (i32.add (local.get $out) (i32.const 6)))
         (local.set $i (i32.add (local.get $i) (i32.const 1)))
-        (local.set $k (i32.add (local.get $k) (i32.const 6)))
         (br $atoms)))
-    (i32.ne (i32.and (local.get $bad) (i32.const 0xffff0000)) (i32.const 0)))
+    (v128.any_true (v128.and (local.get $bad) (v128.const i32x4 0xffff0000 0xffff0000 0xffff0000 0))))
 
-  ;; hybrid(za, ma, zb, mb, ref, near, out, n): delta frames. Classes from the reference (the
-  ;; near rule of predict.ts: d_k = max over axes |ref[i] - ref[i-k]|, class 2 if d2 < d1 and
-  ;; d2 <= near, else 1 if d1 <= near, else 0; atom -1 and -2 sit 0x40000 away); class 0 predicts
-  ;; the reference atom (stream A), class c atom i - c of this frame (stream B). Status 2 / 3
-  ;; when stream A / B (ma / mb values) ends before the classes do.
+  ;; classes(ref, near, n, cls): the hybrid class of every atom (the near rule of predict.ts:
+  ;; d_k = max over axes |ref[i] - ref[i-k]|, class 2 if d2 < d1 and d2 <= near, else 1 if
+  ;; d1 <= near, else 0) as one byte per atom at cls, 8 atoms per iteration: the 24 u16 of 8
+  ;; atoms de-interleaved into x, y, z vectors by shuffles, atoms i - 1 and i - 2 shifted in from
+  ;; the previous group, |a - b| as the OR of the two saturated differences. Reads up to 48
+  ;; bytes past the reference and writes up to 8 past cls[n - 1] (the driver's slack); atoms 0
+  ;; and 1 (whose atoms -1 and -2 lie "infinitely far") are then set one by one.
+  (func $classes (param $ref i32) (param $near i32) (param $n i32) (param $cls i32)
+    (local $p i32) (local $end i32) (local $d i32) (local $t i32)
+    (local $v0 v128) (local $v1 v128) (local $v2 v128) (local $x v128) (local $y v128) (local $z v128)
+    (local $px v128) (local $py v128) (local $pz v128) (local $a v128) (local $b v128)
+    (local $d1 v128) (local $d2 v128) (local $lt v128) (local $nv v128)
+    (local.set $nv (i16x8.splat (local.get $near)))
+    (local.set $p (local.get $cls))
+    (local.set $end (i32.add (local.get $cls) (local.get $n)))
+    (block $done
+      (loop $groups
+        (br_if $done (i32.ge_u (local.get $p) (local.get $end)))
+        (local.set $v0 (v128.load (local.get $ref)))
+        (local.set $v1 (v128.load offset=16 (local.get $ref)))
+        (local.set $v2 (v128.load offset=32 (local.get $ref)))
+        (local.set $x (i8x16.shuffle 0 1 2 3 4 5 6 7 8 9 10 11 20 21 26 27
+          (i8x16.shuffle 0 1 6 7 12 13 18 19 24 25 30 31 0 0 0 0 (local.get $v0) (local.get $v1)) (local.get $v2)))
+        (local.set $y (i8x16.shuffle 0 1 2 3 4 5 6 7 8 9 16 17 22 23 28 29
+          (i8x16.shuffle 2 3 8 9 14 15 20 21 26 27 0 0 0 0 0 0 (local.get $v0) (local.get $v1)) (local.get $v2)))
+        (local.set $z (i8x16.shuffle 0 1 2 3 4 5 6 7 8 9 18 19 24 25 30 31
+          (i8x16.shuffle 4 5 10 11 16 17 22 23 28 29 0 0 0 0 0 0 (local.get $v0) (local.get $v1)) (local.get $v2)))
+        ;; d1: against atoms i - 1
+        (local.set $a (i8x16.shuffle 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 (local.get $px) (local.get $x)))
+        (local.set $d1 (v128.or (i16x8.sub_sat_u (local.get $x) (local.get $a)) (i16x8.sub_sat_u (local.get $a) (local.get $x))))
+        (local.set $a (i8x16.shuffle 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 (local.get $py) (local.get $y)))
+        (local.set $d1 (i16x8.max_u (local.get $d1) (v128.or (i16x8.sub_sat_u (local.get $y) (local.get $a)) (i16x8.sub_sat_u (local.get $a) (local.get $y)))))
+        (local.set $a (i8x16.shuffle 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 (local.get $pz) (local.get $z)))
+        (local.set $d1 (i16x8.max_u (local.get $d1) (v128.or (i16x8.sub_sat_u (local.get $z) (local.get $a)) (i16x8.sub_sat_u (local.get $a) (local.get $z)))))
+        ;; d2: against atoms i - 2
+        (local.set $b (i8x16.shuffle 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 (local.get $px) (local.get $x)))
+        (local.set $d2 (v128.or (i16x8.sub_sat_u (local.get $x) (local.get $b)) (i16x8.sub_sat_u (local.get $b) (local.get $x))))
+        (local.set $b (i8x16.shuffle 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 (local.get $py) (local.get $y)))
+        (local.set $d2 (i16x8.max_u (local.get $d2) (v128.or (i16x8.sub_sat_u (local.get $y) (local.get $b)) (i16x8.sub_sat_u (local.get $b) (local.get $y)))))
+        (local.set $b (i8x16.shuffle 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 (local.get $pz) (local.get $z)))
+        (local.set $d2 (i16x8.max_u (local.get $d2) (v128.or (i16x8.sub_sat_u (local.get $z) (local.get $b)) (i16x8.sub_sat_u (local.get $b) (local.get $z)))))
+        ;; class 2 where d2 < d1 and d2 <= near; class 1 where not (d2 < d1) and d1 <= near
+        (local.set $lt (i16x8.lt_u (local.get $d2) (local.get $d1)))
+        (v128.store64_lane 0 (local.get $p) (i8x16.narrow_i16x8_u
+          (v128.or
+            (v128.and (v128.and (local.get $lt) (i16x8.le_u (local.get $d2) (local.get $nv))) (v128.const i16x8 2 2 2 2 2 2 2 2))
+            (v128.and (v128.andnot (i16x8.le_u (local.get $d1) (local.get $nv)) (local.get $lt)) (v128.const i16x8 1 1 1 1 1 1 1 1)))
+          (local.get $v0)))
+        (local.set $px (local.get $x)) (local.set $py (local.get $y)) (local.set $pz (local.get $z))
+        (local.set $ref (i32.add (local.get $ref) (i32.const 48)))
+        (local.set $p (i32.add (local.get $p) (i32.const 8)))
+        (br $groups)))
+    (if (i32.eqz (local.get $n)) (then (return)))
+    (i32.store8 (local.get $cls) (i32.const 0))
+    (if (i32.lt_u (local.get $n) (i32.const 2)) (then (return)))
+    ;; atom 1: d1 = max |ref_1 - ref_0| (its d2 is infinite), ref rewound to atom 0
+    (local.set $ref (i32.sub (local.get $ref) (i32.mul (i32.sub (local.get $p) (local.get $cls)) (i32.const 6))))
+    (local.set $t (i32.sub (i32.load16_u offset=6 (local.get $ref)) (i32.load16_u (local.get $ref))))
+    (local.set $d (select (local.get $t) (i32.sub (i32.const 0) (local.get $t)) (i32.ge_s (local.get $t) (i32.const 0))))
+    (local.set $t (i32.sub (i32.load16_u offset=8 (local.get $ref)) (i32.load16_u offset=2 (local.get $ref))))
+    (local.set $t (select (local.get $t) (i32.sub (i32.const 0) (local.get $t)) (i32.ge_s (local.get $t) (i32.const 0))))
+    (local.set $d (select (local.get $d) (local.get $t) (i32.gt_s (local.get $d) (local.get $t))))
+    (local.set $t (i32.sub (i32.load16_u offset=10 (local.get $ref)) (i32.load16_u offset=4 (local.get $ref))))
+    (local.set $t (select (local.get $t) (i32.sub (i32.const 0) (local.get $t)) (i32.ge_s (local.get $t) (i32.const 0))))
+    (local.set $d (select (local.get $d) (local.get $t) (i32.gt_s (local.get $d) (local.get $t))))
+    (i32.store8 offset=1 (local.get $cls) (i32.le_s (local.get $d) (local.get $near))))
+
+  ;; hybrid(za, ma, zb, mb, ref, near, out, n, cls): delta frames. Classes from the reference
+  ;; ($classes, into the n + 8 bytes at cls); class 0 predicts the reference atom (stream A),
+  ;; class c atom i - c of this frame (stream B). Needs ma + mb = 3n (checked by the driver) and
+  ;; 12n + 16 readable bytes at za and at zb (corrupt classes may run a pointer past its stream's
+  ;; values; the result is then discarded). Status 2 / 3 when the classes need more values than
+  ;; stream A / B holds (with ma + mb = 3n exactly one of them runs out first, as in JavaScript).
   (func (export "hybrid") (param $za i32) (param $ma i32) (param $zb i32) (param $mb i32) (param $ref i32)
-    (param $near i32) (param $out i32) (param $n i32) (result i32)
-    (local $bad i32) (local $i i32) (local $k i32) (local $r i32)
-    (local $x i32) (local $y i32) (local $z i32) (local $x1 i32) (local $y1 i32) (local $z1 i32)
-    (local $x2 i32) (local $y2 i32) (local $z2 i32) (local $d1 i32) (local $d2 i32) (local $t i32)
-    (local $c i32) (local $far i32) (local $ua i32) (local $ub i32) (local $src i32) (local $pred i32)
-    (local $v i32) (local $p0 i32) (local $p1 i32) (local $p2 i32) (local $near1 i32)
-    (local $o1x i32) (local $o1y i32) (local $o1z i32) (local $o2x i32) (local $o2y i32) (local $o2z i32)
-    (local.set $x1 (i32.const 0x40000)) (local.set $y1 (i32.const 0x40000)) (local.set $z1 (i32.const 0x40000))
-    (local.set $x2 (i32.const 0x40000)) (local.set $y2 (i32.const 0x40000)) (local.set $z2 (i32.const 0x40000))
-    (local.set $k (local.get $out))
-    (local.set $r (local.get $ref))
+    (param $near i32) (param $out i32) (param $n i32) (param $cls i32) (result i32)
+    (local $end i32) (local $c i32) (local $far i32) (local $src i32) (local $nf i32)
+    (local $res v128) (local $rv v128) (local $v v128) (local $o1 v128) (local $o2 v128) (local $bad v128) (local $one v128)
+    (call $classes (local.get $ref) (local.get $near) (local.get $n) (local.get $cls))
+    (local.set $one (v128.const i32x4 1 1 1 1))
+    (local.set $end (i32.add (local.get $cls) (local.get $n)))
     (block $done
       (loop $atoms
-        (br_if $done (i32.ge_u (local.get $i) (local.get $n)))
-        (local.set $x (i32.load16_u (local.get $r)))
-        (local.set $y (i32.load16_u offset=2 (local.get $r)))
-        (local.set $z (i32.load16_u offset=4 (local.get $r)))
-        ;; d1 = max |ref_i - ref_{i-1}|
-        (local.set $t (i32.sub (local.get $x) (local.get $x1)))
-        (local.set $d1 (select (local.get $t) (i32.sub (i32.const 0) (local.get $t)) (i32.ge_s (local.get $t) (i32.const 0))))
-        (local.set $t (i32.sub (local.get $y) (local.get $y1)))
-        (local.set $t (select (local.get $t) (i32.sub (i32.const 0) (local.get $t)) (i32.ge_s (local.get $t) (i32.const 0))))
-        (local.set $d1 (select (local.get $d1) (local.get $t) (i32.gt_s (local.get $d1) (local.get $t))))
-        (local.set $t (i32.sub (local.get $z) (local.get $z1)))
-        (local.set $t (select (local.get $t) (i32.sub (i32.const 0) (local.get $t)) (i32.ge_s (local.get $t) (i32.const 0))))
-        (local.set $d1 (select (local.get $d1) (local.get $t) (i32.gt_s (local.get $d1) (local.get $t))))
-        ;; d2 = max |ref_i - ref_{i-2}|
-        (local.set $t (i32.sub (local.get $x) (local.get $x2)))
-        (local.set $d2 (select (local.get $t) (i32.sub (i32.const 0) (local.get $t)) (i32.ge_s (local.get $t) (i32.const 0))))
-        (local.set $t (i32.sub (local.get $y) (local.get $y2)))
-        (local.set $t (select (local.get $t) (i32.sub (i32.const 0) (local.get $t)) (i32.ge_s (local.get $t) (i32.const 0))))
-        (local.set $d2 (select (local.get $d2) (local.get $t) (i32.gt_s (local.get $d2) (local.get $t))))
-        (local.set $t (i32.sub (local.get $z) (local.get $z2)))
-        (local.set $t (select (local.get $t) (i32.sub (i32.const 0) (local.get $t)) (i32.ge_s (local.get $t) (i32.const 0))))
-        (local.set $d2 (select (local.get $d2) (local.get $t) (i32.gt_s (local.get $d2) (local.get $t))))
-        ;; c = d2 < d1 ? (d2 <= near ? 2 : 0) : (d1 <= near ? 1 : 0)
-        (local.set $c
-          (select
-            (select (i32.const 2) (i32.const 0) (i32.le_s (local.get $d2) (local.get $near)))
-            (select (i32.const 1) (i32.const 0) (i32.le_s (local.get $d1) (local.get $near)))
-            (i32.lt_s (local.get $d2) (local.get $d1))))
-        (local.set $x2 (local.get $x1)) (local.set $y2 (local.get $y1)) (local.set $z2 (local.get $z1))
-        (local.set $x1 (local.get $x)) (local.set $y1 (local.get $y)) (local.set $z1 (local.get $z))
+        (br_if $done (i32.ge_u (local.get $cls) (local.get $end)))
+        (local.set $c (i32.load8_u (local.get $cls)))
         (local.set $far (i32.eqz (local.get $c)))
-        ;; stream bookkeeping first: never read past a stream
-        (local.set $ua (i32.add (local.get $ua) (i32.mul (local.get $far) (i32.const 3))))
-        (local.set $ub (i32.add (local.get $ub) (i32.mul (i32.xor (local.get $far) (i32.const 1)) (i32.const 3))))
-        (if (i32.gt_u (local.get $ua) (local.get $ma)) (then (return (i32.const 2))))
-        (if (i32.gt_u (local.get $ub) (local.get $mb)) (then (return (i32.const 3))))
+        (local.set $nf (i32.add (local.get $nf) (local.get $far)))
         (local.set $src (select (local.get $za) (local.get $zb) (local.get $far)))
         (local.set $za (i32.add (local.get $za) (i32.mul (local.get $far) (i32.const 12))))
         (local.set $zb (i32.add (local.get $zb) (i32.mul (i32.xor (local.get $far) (i32.const 1)) (i32.const 12))))
-        ;; predictions: the reference atom (class 0) or atom i - c of this frame, whose u16 values
-        ;; are kept in locals (o1 = atom i - 1, o2 = atom i - 2: no store-to-load round trip)
-        (local.set $near1 (i32.eq (local.get $c) (i32.const 1)))
-        (local.set $p0 (select (local.get $x) (select (local.get $o1x) (local.get $o2x) (local.get $near1)) (local.get $far)))
-        (local.set $p1 (select (local.get $y) (select (local.get $o1y) (local.get $o2y) (local.get $near1)) (local.get $far)))
-        (local.set $p2 (select (local.get $z) (select (local.get $o1z) (local.get $o2z) (local.get $near1)) (local.get $far)))
-        (local.set $o2x (local.get $o1x)) (local.set $o2y (local.get $o1y)) (local.set $o2z (local.get $o1z))
-        (local.set $t (i32.load (local.get $src)))
-        (local.set $v (i32.add (local.get $p0)
-          (i32.xor (i32.shr_u (local.get $t) (i32.const 1)) (i32.sub (i32.const 0) (i32.and (local.get $t) (i32.const 1))))))
-        (local.set $bad (i32.or (local.get $bad) (local.get $v)))
-        (i32.store16 (local.get $k) (local.get $v))
-        (local.set $o1x (i32.and (local.get $v) (i32.const 0xffff)))
-        (local.set $t (i32.load offset=4 (local.get $src)))
-        (local.set $v (i32.add (local.get $p1)
-          (i32.xor (i32.shr_u (local.get $t) (i32.const 1)) (i32.sub (i32.const 0) (i32.and (local.get $t) (i32.const 1))))))
-        (local.set $bad (i32.or (local.get $bad) (local.get $v)))
-        (i32.store16 offset=2 (local.get $k) (local.get $v))
-        (local.set $o1y (i32.and (local.get $v) (i32.const 0xffff)))
-        (local.set $t (i32.load offset=8 (local.get $src)))
-        (local.set $v (i32.add (local.get $p2)
-          (i32.xor (i32.shr_u (local.get $t) (i32.const 1)) (i32.sub (i32.const 0) (i32.and (local.get $t) (i32.const 1))))))
-        (local.set $bad (i32.or (local.get $bad) (local.get $v)))
-        (i32.store16 offset=4 (local.get $k) (local.get $v))
-        (local.set $o1z (i32.and (local.get $v) (i32.const 0xffff)))
-        (local.set $i (i32.add (local.get $i) (i32.const 1)))
-        (local.set $k (i32.add (local.get $k) (i32.const 6)))
-        (local.set $r (i32.add (local.get $r) (i32.const 6)))
+        (local.set $res (v128.load (local.get $src)))
+        (local.set $rv (i32x4.extend_low_i16x8_u (v128.load64_zero (local.get $ref))))
+        (local.set $v (i32x4.add
+          (select (result v128) (local.get $rv)
+            (select (result v128) (local.get $o1) (local.get $o2) (i32.eq (local.get $c) (i32.const 1)))
+            (local.get $far))
+          (v128.xor (i32x4.shr_u (local.get $res) (i32.const 1)) (i32x4.neg (v128.and (local.get $res) (local.get $one))))))
+        (local.set $bad (v128.or (local.get $bad) (local.get $v)))
+        (v128.store64_lane 0 (local.get $out) (i16x8.narrow_i32x4_u (local.get $v) (local.get $v)))
+        (local.set $o2 (local.get $o1))
+        (local.set $o1 (local.get $v))
+        (local.set $out (i32.add (local.get $out) (i32.const 6)))
+        (local.set $ref (i32.add (local.get $ref) (i32.const 6)))
+        (local.set $cls (i32.add (local.get $cls) (i32.const 1)))
         (br $atoms)))
-    (i32.ne (i32.and (local.get $bad) (i32.const 0xffff0000)) (i32.const 0)))
+    (if (i32.gt_u (i32.mul (local.get $nf) (i32.const 3)) (local.get $ma)) (then (return (i32.const 2))))
+    (if (i32.lt_u (i32.mul (local.get $nf) (i32.const 3)) (local.get $ma)) (then (return (i32.const 3))))
+    (v128.any_true (v128.and (local.get $bad) (v128.const i32x4 0xffff0000 0xffff0000 0xffff0000 0))))
 )
