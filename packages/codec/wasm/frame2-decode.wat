@@ -187,7 +187,7 @@
   ;; the driver: its class-0 count matches stream A); class 0 predicts atom i - 1 (0 for atom 0)
   ;; from stream A, class c atom i - c from stream B.
   (func (export "spatial") (param $za i32) (param $zb i32) (param $map i32) (param $out i32) (param $n i32) (result i32)
-    (local $i i32) (local $word i32) (local $c i32) (local $far i32) (local $src i32)
+    (local $i i32) (local $word i32) (local $c i32) (local $far i32) (local $src i32) (local $t i32)
     (local $res v128) (local $v v128) (local $o1 v128) (local $o2 v128) (local $bad v128) (local $one v128)
     (local.set $one (v128.const i32x4 1 1 1 1))
     (block $done
@@ -199,8 +199,9 @@
         (local.set $word (i32.shr_u (local.get $word) (i32.const 2)))
         (local.set $far (i32.eqz (local.get $c)))
         (local.set $src (select (local.get $za) (local.get $zb) (local.get $far)))
-        (local.set $za (i32.add (local.get $za) (i32.mul (local.get $far) (i32.const 12))))
-        (local.set $zb (i32.add (local.get $zb) (i32.mul (i32.xor (local.get $far) (i32.const 1)) (i32.const 12))))
+        (local.set $t (i32.mul (local.get $far) (i32.const 12)))
+        (local.set $za (i32.add (local.get $za) (local.get $t)))
+        (local.set $zb (i32.sub (i32.add (local.get $zb) (i32.const 12)) (local.get $t)))
         (local.set $res (v128.load (local.get $src)))
         (local.set $v (i32x4.add
           (select (result v128) (local.get $o2) (local.get $o1) (i32.eq (local.get $c) (i32.const 2)))
@@ -217,8 +218,10 @@
   ;; classes(ref, near, n, cls): the hybrid class of every atom (the near rule of predict.ts:
   ;; d_k = max over axes |ref[i] - ref[i-k]|, class 2 if d2 < d1 and d2 <= near, else 1 if
   ;; d1 <= near, else 0) as one byte per atom at cls, 8 atoms per iteration: the 24 u16 of 8
-  ;; atoms de-interleaved into x, y, z vectors by shuffles, atoms i - 1 and i - 2 shifted in from
-  ;; the previous group, |a - b| as the OR of the two saturated differences. Reads up to 48
+  ;; atoms de-interleaved into x, y, z vectors (each the OR of three constant-mask swizzles, one
+  ;; per source vector: cheaper in V8 than two-input shuffles), atoms i - 1 and i - 2 shifted in
+  ;; from the previous group (byte-window shuffles), |a - b| as the OR of the two saturated
+  ;; differences. Reads up to 48
   ;; bytes past the reference and writes up to 8 past cls[n - 1] (the driver's slack); atoms 0
   ;; and 1 (whose atoms -1 and -2 lie "infinitely far") are then set one by one.
   (func $classes (param $ref i32) (param $near i32) (param $n i32) (param $cls i32)
@@ -235,12 +238,18 @@
         (local.set $v0 (v128.load (local.get $ref)))
         (local.set $v1 (v128.load offset=16 (local.get $ref)))
         (local.set $v2 (v128.load offset=32 (local.get $ref)))
-        (local.set $x (i8x16.shuffle 0 1 2 3 4 5 6 7 8 9 10 11 20 21 26 27
-          (i8x16.shuffle 0 1 6 7 12 13 18 19 24 25 30 31 0 0 0 0 (local.get $v0) (local.get $v1)) (local.get $v2)))
-        (local.set $y (i8x16.shuffle 0 1 2 3 4 5 6 7 8 9 16 17 22 23 28 29
-          (i8x16.shuffle 2 3 8 9 14 15 20 21 26 27 0 0 0 0 0 0 (local.get $v0) (local.get $v1)) (local.get $v2)))
-        (local.set $z (i8x16.shuffle 0 1 2 3 4 5 6 7 8 9 18 19 24 25 30 31
-          (i8x16.shuffle 4 5 10 11 16 17 22 23 28 29 0 0 0 0 0 0 (local.get $v0) (local.get $v1)) (local.get $v2)))
+        (local.set $x (v128.or (v128.or
+          (i8x16.swizzle (local.get $v0) (v128.const i8x16 0 1 6 7 12 13 255 255 255 255 255 255 255 255 255 255))
+          (i8x16.swizzle (local.get $v1) (v128.const i8x16 255 255 255 255 255 255 2 3 8 9 14 15 255 255 255 255)))
+          (i8x16.swizzle (local.get $v2) (v128.const i8x16 255 255 255 255 255 255 255 255 255 255 255 255 4 5 10 11))))
+        (local.set $y (v128.or (v128.or
+          (i8x16.swizzle (local.get $v0) (v128.const i8x16 2 3 8 9 14 15 255 255 255 255 255 255 255 255 255 255))
+          (i8x16.swizzle (local.get $v1) (v128.const i8x16 255 255 255 255 255 255 4 5 10 11 255 255 255 255 255 255)))
+          (i8x16.swizzle (local.get $v2) (v128.const i8x16 255 255 255 255 255 255 255 255 255 255 0 1 6 7 12 13))))
+        (local.set $z (v128.or (v128.or
+          (i8x16.swizzle (local.get $v0) (v128.const i8x16 4 5 10 11 255 255 255 255 255 255 255 255 255 255 255 255))
+          (i8x16.swizzle (local.get $v1) (v128.const i8x16 255 255 255 255 0 1 6 7 12 13 255 255 255 255 255 255)))
+          (i8x16.swizzle (local.get $v2) (v128.const i8x16 255 255 255 255 255 255 255 255 255 255 2 3 8 9 14 15))))
         ;; d1: against atoms i - 1
         (local.set $a (i8x16.shuffle 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 (local.get $px) (local.get $x)))
         (local.set $d1 (v128.or (i16x8.sub_sat_u (local.get $x) (local.get $a)) (i16x8.sub_sat_u (local.get $a) (local.get $x))))
@@ -289,8 +298,9 @@
   ;; stream A / B holds (with ma + mb = 3n exactly one of them runs out first, as in JavaScript).
   (func (export "hybrid") (param $za i32) (param $ma i32) (param $zb i32) (param $mb i32) (param $ref i32)
     (param $near i32) (param $out i32) (param $n i32) (param $cls i32) (result i32)
-    (local $end i32) (local $c i32) (local $far i32) (local $src i32) (local $nf i32)
+    (local $end i32) (local $c i32) (local $far i32) (local $src i32) (local $nf i32) (local $t i32) (local $za0 i32)
     (local $res v128) (local $rv v128) (local $v v128) (local $o1 v128) (local $o2 v128) (local $bad v128) (local $one v128)
+    (local.set $za0 (local.get $za))
     (call $classes (local.get $ref) (local.get $near) (local.get $n) (local.get $cls))
     (local.set $one (v128.const i32x4 1 1 1 1))
     (local.set $end (i32.add (local.get $cls) (local.get $n)))
@@ -299,10 +309,10 @@
         (br_if $done (i32.ge_u (local.get $cls) (local.get $end)))
         (local.set $c (i32.load8_u (local.get $cls)))
         (local.set $far (i32.eqz (local.get $c)))
-        (local.set $nf (i32.add (local.get $nf) (local.get $far)))
         (local.set $src (select (local.get $za) (local.get $zb) (local.get $far)))
-        (local.set $za (i32.add (local.get $za) (i32.mul (local.get $far) (i32.const 12))))
-        (local.set $zb (i32.add (local.get $zb) (i32.mul (i32.xor (local.get $far) (i32.const 1)) (i32.const 12))))
+        (local.set $t (i32.mul (local.get $far) (i32.const 12)))
+        (local.set $za (i32.add (local.get $za) (local.get $t)))
+        (local.set $zb (i32.sub (i32.add (local.get $zb) (i32.const 12)) (local.get $t)))
         (local.set $res (v128.load (local.get $src)))
         (local.set $rv (i32x4.extend_low_i16x8_u (v128.load64_zero (local.get $ref))))
         (local.set $v (i32x4.add
@@ -318,7 +328,9 @@
         (local.set $ref (i32.add (local.get $ref) (i32.const 6)))
         (local.set $cls (i32.add (local.get $cls) (i32.const 1)))
         (br $atoms)))
-    (if (i32.gt_u (i32.mul (local.get $nf) (i32.const 3)) (local.get $ma)) (then (return (i32.const 2))))
-    (if (i32.lt_u (i32.mul (local.get $nf) (i32.const 3)) (local.get $ma)) (then (return (i32.const 3))))
+    ;; 3 × the class-0 atoms: za advanced 12 bytes per class-0 atom
+    (local.set $nf (i32.shr_u (i32.sub (local.get $za) (local.get $za0)) (i32.const 2)))
+    (if (i32.gt_u (local.get $nf) (local.get $ma)) (then (return (i32.const 2))))
+    (if (i32.lt_u (local.get $nf) (local.get $ma)) (then (return (i32.const 3))))
     (v128.any_true (v128.and (local.get $bad) (v128.const i32x4 0xffff0000 0xffff0000 0xffff0000 0))))
 )
