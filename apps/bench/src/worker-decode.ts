@@ -6,7 +6,9 @@
  * stream order; the page then hands them to `window.vizstream.decodeInWorker`, which runs the
  * worker's FrameDecoder (the player's decoder, same @vizstream/codec build) over all of them,
  * pass after pass. out MB/s = decoded u16 position bytes (6 per atom per frame) per second of
- * decoding, median over the passes (each pass ≥ ~40 ms of work, ≥ ~1.5 s in all).
+ * decoding, median over samples of passes (each sample ≥ ~40 ms of work, ≥ ~1.5 s in all), taken
+ * after a warm-up of ≥ 1 s (quick) / 2 s of decoding that lasts until the pass rate stops rising
+ * (V8's optimizing tier arrives in the background, tens of passes in on this machine).
  */
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
@@ -28,6 +30,8 @@ export interface WorkerDecodeRow {
   outMBsMin: number;
   outMBsMax: number;
   passes: number;
+  /** decoding time spent warming up before the samples (ms) */
+  warmMs: number;
   chains: string;
 }
 
@@ -70,7 +74,24 @@ export async function measureWorkerDecode(ctx: BenchContext): Promise<WorkerDeco
               const v = window.vizstream;
               const kept = window.__vzTrajBench.kept;
               const one = await v.decodeInWorker(kept, 3, { reuse: o.reuse, backend: o.backend });
-              const per = Math.max(0.05, Math.min(...one.passMs));
+              // Warm-up to the steady state: V8 moves the WebAssembly kernel (and the JavaScript
+              // around it) to its optimizing tier in the background once it has run a while, and
+              // until then the same frames decode slower (md.xtc: ~700-850 MB/s per pass for tens
+              // of passes, then ~1200-1300). Decode in chunks of ~100 ms for at least warmMs, until
+              // a chunk is no longer >5 % faster than the one before (at most 4 × warmMs).
+              // (no named helpers in here: the page cannot see tsx's __name wrapper)
+              const chunk = Math.max(1, Math.ceil(100 / Math.max(0.05, Math.min(...one.passMs))));
+              let warmMs = one.passMs.reduce((a, x) => a + x, 0);
+              let prev = Infinity;
+              let last = one;
+              for (;;) {
+                last = await v.decodeInWorker(kept, chunk, { reuse: o.reuse, backend: o.backend });
+                const ms = last.passMs.reduce((a, x) => a + x, 0);
+                warmMs += ms;
+                if ((warmMs >= o.warmMs && ms > 0.95 * prev) || warmMs >= 4 * o.warmMs) break;
+                prev = ms;
+              }
+              const per = Math.max(0.05, Math.min(...last.passMs));
               const inner = Math.max(1, Math.ceil(40 / per));
               const outer = Math.max(5, Math.ceil(o.target / (inner * per)));
               // each sample: `inner` passes, so a sample spans >= ~40 ms (the worker's clock is coarse)
@@ -81,13 +102,13 @@ export async function measureWorkerDecode(ctx: BenchContext): Promise<WorkerDeco
                 samples.push(t.passMs.reduce((s, x) => s + x, 0) / inner);
                 chains = t.chains;
               }
-              return { samples, outBytesPerPass: one.outBytesPerPass, frames: one.frames, chains, passes: inner * outer, backend: one.backend };
-            }, { reuse, target, backend }));
+              return { samples, outBytesPerPass: one.outBytesPerPass, frames: one.frames, chains, passes: inner * outer, backend: one.backend, warmMs };
+            }, { reuse, target, backend, warmMs: quick ? 1000 : 2000 }));
             if (m.backend !== backend) ctx.fail(`worker decode ${name} ${c.chain}: asked for the ${backend} decoder, ${m.backend} ran`);
             const mbs = m.samples.map((ms) => m.outBytesPerPass / 1e6 / (ms / 1e3)).sort((a, b) => a - b);
             const row: WorkerDecodeRow = {
               data: name, chain: c.chain, reuse, backend, atoms: e.atoms, frames: m.frames,
-              bytesPerAtomPerFrame: bytes / e.frames / e.atoms,
+              bytesPerAtomPerFrame: bytes / e.frames / e.atoms, warmMs: m.warmMs,
               outMBs: mbs[Math.floor(mbs.length / 2)]!, outMBsMin: mbs[0]!, outMBsMax: mbs[mbs.length - 1]!,
               passes: m.passes, chains: m.chains.join(', '),
             };
