@@ -29,6 +29,12 @@ export interface WorkerDecodeRow {
   outMBs: number;
   outMBsMin: number;
   outMBsMax: number;
+  /**
+   * median over the single passes of all samples (MB/s): the decoder's own speed, robust to the
+   * worker being descheduled for tens of ms by other processes (a loaded machine), which the
+   * ≥ 40 ms samples include; each pass spans ≥ ~1 ms against the worker clock's ~0.1 ms
+   */
+  passMBs: number;
   passes: number;
   /** decoding time spent warming up before the samples (ms) */
   warmMs: number;
@@ -96,25 +102,28 @@ export async function measureWorkerDecode(ctx: BenchContext): Promise<WorkerDeco
               const outer = Math.max(5, Math.ceil(o.target / (inner * per)));
               // each sample: `inner` passes, so a sample spans >= ~40 ms (the worker's clock is coarse)
               const samples: number[] = [];
+              const passes: number[] = [];
               let chains: string[] = [];
               for (let i = 0; i < outer; i++) {
                 const t = await v.decodeInWorker(kept, inner, { reuse: o.reuse, backend: o.backend });
                 samples.push(t.passMs.reduce((s, x) => s + x, 0) / inner);
+                for (const x of t.passMs) passes.push(x);
                 chains = t.chains;
               }
-              return { samples, outBytesPerPass: one.outBytesPerPass, frames: one.frames, chains, passes: inner * outer, backend: one.backend, warmMs };
+              return { samples, passMs: passes, outBytesPerPass: one.outBytesPerPass, frames: one.frames, chains, passes: inner * outer, backend: one.backend, warmMs };
             }, { reuse, target, backend, warmMs: quick ? 1000 : 2000 }));
             if (m.backend !== backend) ctx.fail(`worker decode ${name} ${c.chain}: asked for the ${backend} decoder, ${m.backend} ran`);
             const mbs = m.samples.map((ms) => m.outBytesPerPass / 1e6 / (ms / 1e3)).sort((a, b) => a - b);
+            const pmbs = m.passMs.map((ms) => m.outBytesPerPass / 1e6 / (Math.max(ms, 0.001) / 1e3)).sort((a, b) => a - b);
             const row: WorkerDecodeRow = {
               data: name, chain: c.chain, reuse, backend, atoms: e.atoms, frames: m.frames,
               bytesPerAtomPerFrame: bytes / e.frames / e.atoms, warmMs: m.warmMs,
-              outMBs: mbs[Math.floor(mbs.length / 2)]!, outMBsMin: mbs[0]!, outMBsMax: mbs[mbs.length - 1]!,
+              outMBs: mbs[Math.floor(mbs.length / 2)]!, outMBsMin: mbs[0]!, outMBsMax: mbs[mbs.length - 1]!, passMBs: pmbs[Math.floor(pmbs.length / 2)]!,
               passes: m.passes, chains: m.chains.join(', '),
             };
             if (!Number.isFinite(row.outMBs) || row.outMBs <= 0) ctx.fail(`worker decode ${name} ${c.chain}: non-finite figure`);
             if (m.outBytesPerPass !== 6 * e.atoms * e.frames) ctx.fail(`worker decode ${name} ${c.chain}: ${m.outBytesPerPass} bytes decoded per pass, expected ${6 * e.atoms * e.frames}`);
-            ctx.log(`worker decode ${name} ${c.chain}${c.pack === 'bitpack' ? ` ${backend}` : ''}${reuse ? ' (reused buffers)' : ''}: ${row.outMBs.toFixed(0)} MB/s of output (${row.outMBsMin.toFixed(0)}–${row.outMBsMax.toFixed(0)}), ${row.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame`);
+            ctx.log(`worker decode ${name} ${c.chain}${c.pack === 'bitpack' ? ` ${backend}` : ''}${reuse ? ' (reused buffers)' : ''}: ${row.outMBs.toFixed(0)} MB/s of output (${row.outMBsMin.toFixed(0)}–${row.outMBsMax.toFixed(0)}; per-pass median ${row.passMBs.toFixed(0)}), ${row.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame`);
             rows.push(row);
           }
         }
