@@ -6,7 +6,9 @@
  * stream order; the page then hands them to `window.vizstream.decodeInWorker`, which runs the
  * worker's FrameDecoder (the player's decoder, same @vizstream/codec build) over all of them,
  * pass after pass. out MB/s = decoded u16 position bytes (6 per atom per frame) per second of
- * decoding, median over the passes (each pass ≥ ~40 ms of work, ≥ ~1.5 s in all).
+ * decoding, median over samples of passes (each sample ≥ ~40 ms of work, ≥ ~1.5 s in all), taken
+ * after a warm-up of ≥ 1 s (quick) / 2 s of decoding that lasts until the pass rate stops rising
+ * (V8's optimizing tier arrives in the background, tens of passes in on this machine).
  */
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
@@ -27,7 +29,15 @@ export interface WorkerDecodeRow {
   outMBs: number;
   outMBsMin: number;
   outMBsMax: number;
+  /**
+   * median over the single passes of all samples (MB/s): the decoder's own speed, robust to the
+   * worker being descheduled for tens of ms by other processes (a loaded machine), which the
+   * ≥ 40 ms samples include; each pass spans ≥ ~1 ms against the worker clock's ~0.1 ms
+   */
+  passMBs: number;
   passes: number;
+  /** decoding time spent warming up before the samples (ms) */
+  warmMs: number;
   chains: string;
 }
 
@@ -70,30 +80,50 @@ export async function measureWorkerDecode(ctx: BenchContext): Promise<WorkerDeco
               const v = window.vizstream;
               const kept = window.__vzTrajBench.kept;
               const one = await v.decodeInWorker(kept, 3, { reuse: o.reuse, backend: o.backend });
-              const per = Math.max(0.05, Math.min(...one.passMs));
+              // Warm-up to the steady state: V8 moves the WebAssembly kernel (and the JavaScript
+              // around it) to its optimizing tier in the background once it has run a while, and
+              // until then the same frames decode slower (md.xtc: ~700-850 MB/s per pass for tens
+              // of passes, then ~1200-1300). Decode in chunks of ~100 ms for at least warmMs, until
+              // a chunk is no longer >5 % faster than the one before (at most 4 × warmMs).
+              // (no named helpers in here: the page cannot see tsx's __name wrapper)
+              const chunk = Math.max(1, Math.ceil(100 / Math.max(0.05, Math.min(...one.passMs))));
+              let warmMs = one.passMs.reduce((a, x) => a + x, 0);
+              let prev = Infinity;
+              let last = one;
+              for (;;) {
+                last = await v.decodeInWorker(kept, chunk, { reuse: o.reuse, backend: o.backend });
+                const ms = last.passMs.reduce((a, x) => a + x, 0);
+                warmMs += ms;
+                if ((warmMs >= o.warmMs && ms > 0.95 * prev) || warmMs >= 4 * o.warmMs) break;
+                prev = ms;
+              }
+              const per = Math.max(0.05, Math.min(...last.passMs));
               const inner = Math.max(1, Math.ceil(40 / per));
               const outer = Math.max(5, Math.ceil(o.target / (inner * per)));
               // each sample: `inner` passes, so a sample spans >= ~40 ms (the worker's clock is coarse)
               const samples: number[] = [];
+              const passes: number[] = [];
               let chains: string[] = [];
               for (let i = 0; i < outer; i++) {
                 const t = await v.decodeInWorker(kept, inner, { reuse: o.reuse, backend: o.backend });
                 samples.push(t.passMs.reduce((s, x) => s + x, 0) / inner);
+                for (const x of t.passMs) passes.push(x);
                 chains = t.chains;
               }
-              return { samples, outBytesPerPass: one.outBytesPerPass, frames: one.frames, chains, passes: inner * outer, backend: one.backend };
-            }, { reuse, target, backend }));
+              return { samples, passMs: passes, outBytesPerPass: one.outBytesPerPass, frames: one.frames, chains, passes: inner * outer, backend: one.backend, warmMs };
+            }, { reuse, target, backend, warmMs: quick ? 1000 : 2000 }));
             if (m.backend !== backend) ctx.fail(`worker decode ${name} ${c.chain}: asked for the ${backend} decoder, ${m.backend} ran`);
             const mbs = m.samples.map((ms) => m.outBytesPerPass / 1e6 / (ms / 1e3)).sort((a, b) => a - b);
+            const pmbs = m.passMs.map((ms) => m.outBytesPerPass / 1e6 / (Math.max(ms, 0.001) / 1e3)).sort((a, b) => a - b);
             const row: WorkerDecodeRow = {
               data: name, chain: c.chain, reuse, backend, atoms: e.atoms, frames: m.frames,
-              bytesPerAtomPerFrame: bytes / e.frames / e.atoms,
-              outMBs: mbs[Math.floor(mbs.length / 2)]!, outMBsMin: mbs[0]!, outMBsMax: mbs[mbs.length - 1]!,
+              bytesPerAtomPerFrame: bytes / e.frames / e.atoms, warmMs: m.warmMs,
+              outMBs: mbs[Math.floor(mbs.length / 2)]!, outMBsMin: mbs[0]!, outMBsMax: mbs[mbs.length - 1]!, passMBs: pmbs[Math.floor(pmbs.length / 2)]!,
               passes: m.passes, chains: m.chains.join(', '),
             };
             if (!Number.isFinite(row.outMBs) || row.outMBs <= 0) ctx.fail(`worker decode ${name} ${c.chain}: non-finite figure`);
             if (m.outBytesPerPass !== 6 * e.atoms * e.frames) ctx.fail(`worker decode ${name} ${c.chain}: ${m.outBytesPerPass} bytes decoded per pass, expected ${6 * e.atoms * e.frames}`);
-            ctx.log(`worker decode ${name} ${c.chain}${c.pack === 'bitpack' ? ` ${backend}` : ''}${reuse ? ' (reused buffers)' : ''}: ${row.outMBs.toFixed(0)} MB/s of output (${row.outMBsMin.toFixed(0)}–${row.outMBsMax.toFixed(0)}), ${row.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame`);
+            ctx.log(`worker decode ${name} ${c.chain}${c.pack === 'bitpack' ? ` ${backend}` : ''}${reuse ? ' (reused buffers)' : ''}: ${row.outMBs.toFixed(0)} MB/s of output (${row.outMBsMin.toFixed(0)}–${row.outMBsMax.toFixed(0)}; per-pass median ${row.passMBs.toFixed(0)}), ${row.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame`);
             rows.push(row);
           }
         }
