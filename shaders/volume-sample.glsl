@@ -32,10 +32,15 @@ float sampleLevel0(vec3 p) {
 }
 #endif
 
-float sampleVolume(vec3 p) {
 #ifdef SCHEME_MIP
+// Finest resident level of the brick region holding p (255 = nothing resident yet).
+uint residentLevel(vec3 p) {
   ivec3 c = clamp(ivec3(floor(p / uBrickSize)), ivec3(0), uResidencyDims - 1);
-  uint level = texelFetch(uResidency, c, 0).r;
+  return texelFetch(uResidency, c, 0).r;
+}
+
+// The value at p from a given resident level (0 where nothing is resident).
+float sampleResident(vec3 p, uint level) {
   if (level == 255u) return 0.0;
 #ifdef SLABS
   if (level == 0u) return sampleLevel0(p);
@@ -43,6 +48,21 @@ float sampleVolume(vec3 p) {
 #else
   return textureLod(uVolume, p * uTexScale, float(level)).r;
 #endif
+}
+
+// Ray parameter where the ray leaves the brick region holding p.
+float regionExit(vec3 p, vec3 ro, vec3 invDir) {
+  vec3 lo = floor(p / uBrickSize) * uBrickSize;
+  vec3 t1 = (lo - ro) * invDir;
+  vec3 t2 = (lo + uBrickSize - ro) * invDir;
+  vec3 tm = max(t1, t2);
+  return min(tm.x, min(tm.y, tm.z));
+}
+#endif
+
+float sampleVolume(vec3 p) {
+#ifdef SCHEME_MIP
+  return sampleResident(p, residentLevel(p));
 #else
   return texture(uVolume, p * uTexScale).r;
 #endif

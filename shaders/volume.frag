@@ -17,6 +17,9 @@ uniform vec3 uDims;
 uniform vec3 uEyeVoxel;     // perspective: eye in voxel space
 uniform vec3 uViewDirVoxel; // orthographic: view direction in voxel space (normalized)
 uniform float uStep;        // sample spacing, level-0 voxels
+#ifdef SCHEME_MIP
+uniform float uStepLevelCap; // coarse regions: step at most uStep · 2^cap (the coarsest level)
+#endif
 uniform highp sampler2D uTransfer; // 256 × 1 RGBA8
 uniform vec2 uViewport;
 #ifdef SHADING
@@ -80,8 +83,7 @@ void main() {
 #ifdef JITTER
   t0 += uStep * hash12(gl_FragCoord.xy);
 #endif
-  // Opacity correction: the transfer function's alpha is per voxel of path length.
-  float alphaExp = uStep;
+  // Opacity correction: the transfer function's alpha is per voxel of path length (the step).
   vec4 acc = vec4(0.0);
   float mipMax = 0.0;
   ivec3 lastCell = ivec3(-1);
@@ -104,7 +106,23 @@ void main() {
       continue;
     }
 #endif
+#ifdef SCHEME_MIP
+    // No upsampling: a region resident at level l holds voxels 2^l level-0 voxels wide, so it is
+    // sampled 2^l times as far apart (not beyond the region's end): a frame while bricks stream
+    // in costs what its resident data needs, not what the full volume would (a coarse frame of a
+    // 1024³ volume marched at the level-0 step takes seconds on a software rasterizer). Fully
+    // refined, every region is level 0 and the step is uStep everywhere.
+    uint level = residentLevel(p);
+    float v = sampleResident(p, level);
+    float dt = uStep;
+    if (level > 0u) {
+      float coarse = uStep * exp2(min(float(level), uStepLevelCap));
+      dt = max(uStep, min(coarse, regionExit(p, ro, invDir) - t + 0.01));
+    }
+#else
     float v = sampleVolume(p);
+    float dt = uStep;
+#endif
 #ifdef MODE_MIP
     if (v > mipMax) {
       mipMax = v;
@@ -117,7 +135,7 @@ void main() {
 #else
     vec4 c = transfer(v);
     if (c.a > 0.0) {
-      float a = 1.0 - pow(1.0 - min(c.a, 0.999), alphaExp);
+      float a = 1.0 - pow(1.0 - min(c.a, 0.999), dt);
       vec3 rgb = c.rgb;
 #ifdef SHADING
       vec3 g = gradientAt(p);
@@ -135,7 +153,7 @@ void main() {
 #endif
     }
 #endif
-    t += uStep;
+    t += dt;
   }
 #ifdef MODE_MIP
   fragColor = vec4(vec3(mipMax), mipMax);

@@ -127,6 +127,8 @@ export class VolumeMode {
   private firstPending = false;
   /** Timer of a streamed frame waiting for the GPU (0: none). */
   private frameWait = 0;
+  /** Bricks were uploaded since the last drawn frame (a waiting streamed frame is still needed). */
+  private undrawn = false;
   private lastReadout = 0;
   private readonly observer: ResizeObserver;
   private cssSize: [number, number] = [1, 1];
@@ -518,6 +520,7 @@ export class VolumeMode {
    */
   private requestStreamFrame(): void {
     const r = this.renderer;
+    this.undrawn = true;
     if (!r || r.idle) {
       this.d.loop.request();
       return;
@@ -525,7 +528,8 @@ export class VolumeMode {
     if (this.frameWait !== 0) return;
     const poll = () => {
       this.frameWait = 0;
-      if (this.renderer !== r) return;
+      // A frame drawn meanwhile (one someone waited for) already shows the uploads: no other one.
+      if (this.renderer !== r || !this.undrawn) return;
       if (r.idle) this.d.loop.request();
       else this.frameWait = window.setTimeout(poll, 8);
     };
@@ -587,6 +591,7 @@ export class VolumeMode {
     const first = this.firstPending;
     const t0 = performance.now();
     const res = r.draw(view);
+    if (res.drawn) this.undrawn = false;
     if (sync || this.firstPending) r.readPixel(0, 0);
     if (first && res.drawn) {
       this.stats_.firstImage.drawMs = performance.now() - t0;
@@ -600,6 +605,7 @@ export class VolumeMode {
     const r = this.renderer;
     if (!r || !this.inScene) return;
     const res = r.draw(view, { clear: false, depth });
+    if (res.drawn) this.undrawn = false;
     if (this.firstPending) r.readPixel(0, 0);
     this.afterDraw(res);
   }

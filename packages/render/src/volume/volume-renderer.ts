@@ -85,6 +85,12 @@ export class VolumeRenderer {
   private readonly transferTex: WebGLTexture;
   private readonly rangeTex: WebGLTexture;
   private textures: VolumeTextures | null = null;
+  /**
+   * The previous volume's textures after `setPreview`: deleted by the first `apply` (after the
+   * first image), not before the preview's draw — freeing a large volume's storage (~70 ms for
+   * 1.1 GB on SwiftShader) is then not on the way to the next volume's first image.
+   */
+  private retired: VolumeTextures | null = null;
   /** The first image's texture (the coarsest brick alone) until the full-size textures exist. */
   private preview: PreviewTextures | null = null;
   private setup: VolumeSetup | null = null;
@@ -172,7 +178,10 @@ export class VolumeRenderer {
       throw new Error(`this GPU has no filterable 16-bit volume texture: open the volume with bits 8`);
     }
     this.place(setup);
-    this.textures?.dispose();
+    if (this.textures) {
+      this.retired?.dispose();
+      this.retired = this.textures;
+    }
     this.textures = null;
     this.preview?.dispose();
     this.preview = preview;
@@ -192,6 +201,7 @@ export class VolumeRenderer {
   /** The full-size textures of the placed volume (replacing the previous volume's). */
   private allocate(): VolumeTextures {
     const setup = this.setup!;
+    this.releaseRetired();
     this.textures?.dispose();
     this.textures = null;
     const next = new VolumeTextures(this.gl, setup.layout, setup.scheme, this.occupancyCells, this.voxelFormatFor(setup.bits ?? 8), setup.maxTextureBytes);
@@ -201,6 +211,11 @@ export class VolumeRenderer {
     }
     this.textures = next;
     return next;
+  }
+
+  private releaseRetired(): void {
+    this.retired?.dispose();
+    this.retired = null;
   }
 
   /** True while the image comes from the coarsest brick alone (no full-size texture yet). */
@@ -351,6 +366,7 @@ export class VolumeRenderer {
       for (let i = 0; i < 4; i++) gl.uniform1i(prog.u(`uSlab${i}`), UNIT.slab0 + Math.min(i, sl.length - 1));
     }
     gl.uniform1f(prog.u('uBrickSize'), setup.layout.brickSize);
+    gl.uniform1f(prog.u('uStepLevelCap'), setup.layout.levels.length - 1);
     gl.uniform3i(prog.u('uResidencyDims'), ...setup.layout.levels[0]!.bricks);
     gl.uniform1f(prog.u('uCellSize'), pre ? Math.max(...dims) : this.occupancyCell);
     if (pre) gl.uniform3i(prog.u('uCellDims'), 1, 1, 1);
@@ -418,6 +434,7 @@ export class VolumeRenderer {
 
   dispose(): void {
     const gl = this.gl;
+    this.releaseRetired();
     this.textures?.dispose();
     this.textures = null;
     this.preview?.dispose();

@@ -13,6 +13,10 @@
  *          uSlab0…3     only when level 0 exceeds SLAB_BUDGET in one texture (1024³ u8): level 0 in
  *                       z slabs of whole bricks plus one apron plane per inner edge (planSlabs),
  *                       LINEAR; uVolume then starts at level 1 (mip l−1 = level l, base halved).
+ *                       Each slab's storage is allocated by the first level-0 brick that reaches it
+ *                       (a 1×1×1 placeholder is bound until then; the indirection texture never
+ *                       sends a sample there): the coarse levels of a 1024³ volume stream in
+ *                       ~146 MB instead of 1.1 GB, and a load stopped early never holds level 0.
  *  preview      (PreviewTextures, before either) uVolume = the coarsest brick alone, its level's
  *               dims, 1 level, LINEAR, addressed like mip level L (p / (dims_L · 2^L)); uOccupancy
  *               one texel (0, 255): nothing skipped. The first image is drawn from it, so no
@@ -159,12 +163,18 @@ export class VolumeTextures {
   /** Base dims of uVolume. */
   readonly base: Vec3i;
   readonly mipLevels: number;
-  /** Bytes of GPU memory allocated for the 3D textures. */
-  readonly bytes: number;
+  /** Bytes of GPU memory allocated for the 3D textures (so far: slabs are allocated as level 0 arrives). */
+  get bytes(): number {
+    return this.bytes_;
+  }
   readonly voxel: VoxelFormat;
   /** Mip scheme, large volumes: level 0 in z slabs (uVolume then holds levels 1 … L as mips 0 … L−1). */
   readonly slabs: Slab[] = [];
-  readonly slabTextures: WebGLTexture[] = [];
+  /** Level-0 slab textures, null until a brick reaches the slab. */
+  readonly slabTextures: (WebGLTexture | null)[] = [];
+  /** Bound to the units of slabs not allocated yet (never sampled: see the header). */
+  private placeholder: WebGLTexture | null = null;
+  private bytes_ = 0;
 
   constructor(
     private readonly gl: WebGL2RenderingContext,
@@ -198,17 +208,14 @@ export class VolumeTextures {
     for (const w of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R]) gl.texParameteri(gl.TEXTURE_3D, w, gl.CLAMP_TO_EDGE);
     let bytes = 0;
     for (let l = 0; l < this.mipLevels; l++) bytes += this.voxel.bytes * Math.max(1, this.base[0] >> l) * Math.max(1, this.base[1] >> l) * Math.max(1, this.base[2] >> l);
-    this.slabs.forEach((sl, i) => {
-      const t = gl.createTexture()!;
-      gl.activeTexture(gl.TEXTURE0 + UNIT.slab0 + i);
-      gl.bindTexture(gl.TEXTURE_3D, t);
-      gl.texStorage3D(gl.TEXTURE_3D, 1, this.voxel.internal, layout.dims[0], layout.dims[1], sl.size);
-      gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
-      gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
-      for (const w of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R]) gl.texParameteri(gl.TEXTURE_3D, w, gl.CLAMP_TO_EDGE);
-      this.slabTextures.push(t);
-      bytes += this.voxel.bytes * layout.dims[0] * layout.dims[1] * sl.size;
-    });
+    if (this.slabs.length > 0) {
+      this.slabTextures = this.slabs.map(() => null);
+      this.placeholder = gl.createTexture()!;
+      gl.activeTexture(gl.TEXTURE0 + UNIT.slab0);
+      gl.bindTexture(gl.TEXTURE_3D, this.placeholder);
+      gl.texStorage3D(gl.TEXTURE_3D, 1, this.voxel.internal, 1, 1, 1);
+      this.nearest(gl.TEXTURE_3D);
+    }
     if (scheme === 'mip') {
       const cells = layout.levels[0]!.bricks;
       const tex = gl.createTexture()!;
@@ -229,8 +236,28 @@ export class VolumeTextures {
     const empty = new Uint8Array(2 * n);
     for (let i = 0; i < n; i++) empty[2 * i] = 255;
     gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, 0, ...occupancyCells, gl.RG, gl.UNSIGNED_BYTE, empty);
-    this.bytes = bytes + 2 * n;
+    this.bytes_ = bytes + 2 * n;
     checkAllocation(gl, `volume textures (${this.base.join('x')})`);
+  }
+
+  /** Slab i's texture, allocated now if no brick reached it before. */
+  private slabTexture(i: number): WebGLTexture {
+    const have = this.slabTextures[i];
+    if (have) return have;
+    const gl = this.gl;
+    const sl = this.slabs[i]!;
+    const d = this.layout.dims;
+    const t = gl.createTexture()!;
+    gl.activeTexture(gl.TEXTURE0 + UNIT.slab0 + i);
+    gl.bindTexture(gl.TEXTURE_3D, t);
+    gl.texStorage3D(gl.TEXTURE_3D, 1, this.voxel.internal, d[0], d[1], sl.size);
+    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    for (const w of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R]) gl.texParameteri(gl.TEXTURE_3D, w, gl.CLAMP_TO_EDGE);
+    checkAllocation(gl, `level-0 slab ${i + 1} of ${this.slabs.length} (${d[0]}x${d[1]}x${sl.size})`);
+    this.slabTextures[i] = t;
+    this.bytes_ += this.voxel.bytes * d[0] * d[1] * sl.size;
+    return t;
   }
 
   private nearest(target: number): void {
@@ -259,8 +286,9 @@ export class VolumeTextures {
       if (level === 0) {
         const plane = box.size[0] * box.size[1];
         for (const part of slabParts(this.slabs, box)) {
+          const t = this.slabTexture(part.slab);
           gl.activeTexture(gl.TEXTURE0 + UNIT.slab0 + part.slab);
-          gl.bindTexture(gl.TEXTURE_3D, this.slabTextures[part.slab]!);
+          gl.bindTexture(gl.TEXTURE_3D, t);
           gl.texSubImage3D(gl.TEXTURE_3D, 0, box.min[0], box.min[1], part.z, box.size[0], box.size[1], part.planes[1] - part.planes[0], v.format, v.type, src.subarray(part.planes[0] * plane, part.planes[1] * plane));
         }
         return;
@@ -305,7 +333,7 @@ export class VolumeTextures {
     }
     this.slabTextures.forEach((t, i) => {
       gl.activeTexture(gl.TEXTURE0 + UNIT.slab0 + i);
-      gl.bindTexture(gl.TEXTURE_3D, t);
+      gl.bindTexture(gl.TEXTURE_3D, t ?? this.placeholder);
     });
   }
 
@@ -314,6 +342,7 @@ export class VolumeTextures {
     gl.deleteTexture(this.volume);
     gl.deleteTexture(this.occupancy);
     if (this.residency) gl.deleteTexture(this.residency);
-    for (const t of this.slabTextures) gl.deleteTexture(t);
+    for (const t of this.slabTextures) if (t) gl.deleteTexture(t);
+    if (this.placeholder) gl.deleteTexture(this.placeholder);
   }
 }
