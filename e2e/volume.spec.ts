@@ -208,6 +208,40 @@ test.describe('volumes', () => {
     const d = imageDifference(slabbed, reference, 24);
     expect(d.mean, 'slabbed mip scheme vs reference').toBeLessThan(1.5);
     expect(d.bigShare).toBeLessThan(0.01);
+
+    // Slabs are allocated by the first level-0 brick that reaches them: with only the coarsest
+    // brick resident (applied after the first image), the GPU holds the coarse levels alone.
+    const level0 = 48 * 40 * 36;
+    expect(await reopen(page, { volume: id, variant: '32-thesis', scheme: 'mip', textureBudget: 48 * 40 * 34, holdAfter: 1 })).toBeNull();
+    await page.evaluate(() => window.vizstream.frame());
+    await expect.poll(async () => (await stats(page)).textureBytes, { timeout: 10_000 }).toBeGreaterThan(24 * 20 * 18);
+    const coarse = await stats(page);
+    expect(coarse).toMatchObject({ slabs: 2, bricksLoaded: 1 });
+    expect(coarse.textureBytes, 'no level-0 slab before a level-0 brick').toBeLessThan(level0);
+    await page.evaluate(() => window.vizstream.releaseVolume());
+    await refined(page);
+    expect((await stats(page)).textureBytes, 'both slabs once level 0 is in').toBeGreaterThanOrEqual(level0);
+    const again = imageDifference(await canvasImage(page), reference, 24);
+    expect(again.mean, 'lazily allocated slabs vs reference').toBeLessThan(1.5);
+  });
+
+  test('no-upsampling scheme while coarse: marched at the resident level’s step, the image matches the upsampled (thesis) one', async ({ page }) => {
+    const id = await volumeId(SYNTHETIC_VOLUME);
+    await openLink(page, { volume: id, variant: '32-thesis', vmode: 'tf', tf: 'rainbow' });
+    const coarse: Image[] = [];
+    for (const scheme of ['thesis', 'mip'] as const) {
+      // Only the coarsest brick (level 1), applied to the full-size textures after the first image.
+      expect(await reopen(page, { volume: id, variant: '32-thesis', scheme, holdAfter: 1 })).toBeNull();
+      await expect.poll(async () => (await stats(page)).textureBytes, { timeout: 10_000 }).toBeGreaterThan(24 * 20 * 18 + 16);
+      await page.evaluate(() => window.vizstream.frame());
+      expect(await stats(page)).toMatchObject({ scheme, bricksLoaded: 1, fullResolutionFraction: 0 });
+      coarse.push(await canvasImage(page));
+    }
+    expect(fraction(foreground(coarse[1]!)), 'the coarse mip-scheme image is not blank').toBeGreaterThan(0.05);
+    // Same data, the mip scheme samples it every level-1 voxel instead of every half level-0 voxel.
+    const d = imageDifference(coarse[1]!, coarse[0]!, 24);
+    expect(d.mean, 'coarse mip scheme vs coarse thesis scheme').toBeLessThan(3);
+    expect(d.bigShare).toBeLessThan(0.03);
   });
 
   test('a lost WebGL context: a clear message, and the next volume loads on a fresh context', async ({ page }) => {
