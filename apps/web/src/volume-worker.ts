@@ -6,8 +6,10 @@
  * fetches the remaining bricks in importance order in batches (one request for several bricks,
  * `bricks?list=…`, brick-batch.ts; each brick is decoded as soon as its bytes are in) with a
  * bounded number of requests in flight — one request per brick where the server has no batches
- * (a static pack: 404 on the batch URL),
- * decodes them (`decodeBrickAsync`: Snappy when flagged), converts them to u8, runs the level map
+ * (a static pack: 404 on the batch URL). Responses are read as their bytes arrive and the bricks
+ * queued (brick-ready-queue.ts): a request leaves the window once read, not once processed, so
+ * the link keeps moving while the worker works on earlier bricks. Each queued brick
+ * is decoded (`decodeBrickAsync`: Snappy when flagged), converted to u8, runs the level map
  * (coarse never overwrites fine) and — for the thesis scheme — the upsampling, and posts each
  * UploadPlan with its buffers as transferables. Any failure (HTTP status, a brick that does not
  * decode or does not match the layout) ends the request with one error reply.
@@ -16,6 +18,7 @@
 import { decodeBrickAsync, decodeVolumeHead, type VolumeHead } from '@vizstream/codec';
 import { BrickResidency, brickBox, occupancyCellSize, totalBricks, type UploadPlan, type VolumeLayout } from '@vizstream/render/volume-core';
 import { MessageSplitter, batchSize, batchUrl, requestsInFlight, takeBatch } from './brick-batch.ts';
+import { BrickReadyQueue, READY_BYTES_MAX } from './brick-ready-queue.ts';
 import { brickToU16, brickToU8 } from './volume-convert.ts';
 import { brickOrder, brickUrl, parseMeta, type BrickRef, type VolumeMetaDoc } from './volume-meta.ts';
 import type { VolumeOpenRequest, VolumeWorkerReply, VolumeWorkerRequest } from './volume-protocol.ts';
@@ -41,6 +44,16 @@ interface Session {
   delivered: number;
   t0: number;
   failed: boolean;
+  /** 'done' was posted. */
+  finished: boolean;
+  /** Received bricks waiting for decode, conversion and residency (in arrival order). */
+  ready: BrickReadyQueue<ReceivedBrick>;
+}
+
+interface ReceivedBrick {
+  ref: BrickRef;
+  bytes: Uint8Array;
+  fetchMs: number;
 }
 
 let current: Session | null = null;
@@ -107,6 +120,7 @@ function fail(s: Session, message: string): void {
   if (s.failed || currentSeq !== s.req.seq) return;
   s.failed = true;
   s.abort.abort();
+  s.ready.stop();
   post({ type: 'error', seq: s.req.seq, message });
 }
 
@@ -133,7 +147,8 @@ async function fetchBrick(s: Session, ref: BrickRef, preview = false): Promise<v
     throw new Error(`${label}: ${msg || res.statusText} (HTTP ${res.status})`);
   }
   const bytes = new Uint8Array(await res.arrayBuffer());
-  await ingestBrick(s, ref, bytes, performance.now() - t0, preview);
+  if (preview) await ingestBrick(s, ref, bytes, performance.now() - t0, true);
+  else if (currentSeq === s.req.seq && !s.failed) s.ready.push({ ref, bytes, fetchMs: performance.now() - t0 }, bytes.byteLength);
 }
 
 /** A brick message as received: checked against the layout, converted, previewed, planned and posted. */
@@ -215,11 +230,11 @@ async function fetchBatch(s: Session, refs: BrickRef[]): Promise<'handed back' |
       const m = msgs[i]!;
       const ref = refs[split.count - msgs.length + i];
       if (!ref) throw new Error(`brick batch: more than the ${refs.length} bricks asked for`);
-      await ingestBrick(s, ref, m, performance.now() - t0, false);
-      if (currentSeq !== s.req.seq || s.failed) {
-        await reader.cancel();
-        return;
-      }
+      s.ready.push({ ref, bytes: m, fetchMs: performance.now() - t0 }, m.byteLength);
+    }
+    if (currentSeq !== s.req.seq || s.failed) {
+      await reader.cancel();
+      return;
     }
   }
   if (split.count < refs.length) throw new Error(`brick batch: the response ended after ${split.count} of ${refs.length} bricks${split.pending ? ` (${split.pending} bytes of the next)` : ''}`);
@@ -230,7 +245,7 @@ function settleBrick(s: Session, brick: Promise<unknown>): void {
   brick.then(
     () => {
       s.inFlight--;
-      if (s.ordered && s.queue.length === 0 && s.inFlight === 0 && !s.failed && currentSeq === s.req.seq) post({ type: 'done', seq: s.req.seq, ms: performance.now() - s.t0 });
+      maybeDone(s);
       pump(s);
     },
     (e: unknown) => {
@@ -241,9 +256,16 @@ function settleBrick(s: Session, brick: Promise<unknown>): void {
   );
 }
 
+/** Every brick fetched and processed: the stream is over. */
+function maybeDone(s: Session): void {
+  if (s.finished || !s.ordered || s.queue.length > 0 || s.inFlight > 0 || s.ready.busy || s.failed || currentSeq !== s.req.seq) return;
+  s.finished = true;
+  post({ type: 'done', seq: s.req.seq, ms: performance.now() - s.t0 });
+}
+
 function pump(s: Session): void {
   if (s.failed || currentSeq !== s.req.seq) return;
-  while (s.ordered && s.queue.length > 0 && s.inFlight < (s.batches ? requestsInFlight(batchSize(s.layout.brickSize), s.req.maxInFlight) : s.req.maxInFlight) && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
+  while (s.ordered && s.queue.length > 0 && s.inFlight < (s.batches ? requestsInFlight(batchSize(s.layout.brickSize), s.req.maxInFlight) : s.req.maxInFlight) && s.ready.bytes < READY_BYTES_MAX && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
     const allowed = s.req.holdAfter === null ? null : s.req.holdAfter - s.started;
     const refs = takeBatch(s.queue, s.batches ? batchSize(s.layout.brickSize) : 1, allowed);
     s.inFlight++;
@@ -259,6 +281,7 @@ function pump(s: Session): void {
 
 async function open(req: VolumeOpenRequest): Promise<void> {
   current?.abort.abort();
+  current?.ready.stop();
   current = null;
   currentSeq = req.seq;
   const abort = new AbortController();
@@ -274,7 +297,12 @@ async function open(req: VolumeOpenRequest): Promise<void> {
     const cell = occupancyCellSize(layout);
     const top = layout.levels.length - 1;
     const first: BrickRef = { level: top, brick: [0, 0, 0], importance: Infinity };
-    const s: Session = { req, abort, meta, layout, residency: new BrickResidency(layout, req.scheme, cell), importance: null, queue: [], ordered: false, inFlight: 0, batches: true, started: 0, delivered: 0, t0, failed: false };
+    const s: Session = { req, abort, meta, layout, residency: new BrickResidency(layout, req.scheme, cell), importance: null, queue: [], ordered: false, inFlight: 0, batches: true, started: 0, delivered: 0, t0, failed: false, finished: false, ready: null! };
+    s.ready = new BrickReadyQueue<ReceivedBrick>((b) => ingestBrick(s, b.ref, b.bytes, b.fetchMs, false), {
+      processed: () => pump(s),
+      idle: () => maybeDone(s),
+      failed: (e) => fail(s, (e as Error).message),
+    });
     current = s;
     post({ type: 'meta', seq: req.seq, meta, bricksTotal: totalBricks(layout), occupancyCell: cell, order: [first] });
     // The coarsest brick now (no round trip for the importance list on the way to the first
@@ -291,7 +319,7 @@ async function open(req: VolumeOpenRequest): Promise<void> {
     s.importance = importance;
     s.queue = order.filter((r) => !(r.level === top && r.brick[0] === 0 && r.brick[1] === 0 && r.brick[2] === 0));
     s.ordered = true;
-    if (s.queue.length === 0 && s.inFlight === 0) post({ type: 'done', seq: s.req.seq, ms: performance.now() - s.t0 });
+    maybeDone(s);
     pump(s);
   } catch (e) {
     if ((e as Error).name === 'AbortError' || currentSeq !== req.seq) return;
@@ -325,6 +353,7 @@ self.onmessage = (ev: MessageEvent<VolumeWorkerRequest>) => {
     }
     case 'close':
       current?.abort.abort();
+      current?.ready.stop();
       current = null;
       currentSeq = -1;
       break;
