@@ -111,17 +111,12 @@ export class FramesError extends Error {
 
 async function refinedFrames(page: Page, o: FramesOptions, capMs: number, first: FirstImage[], images: SectionImage[]): Promise<VolumeFrames> {
   const c = o.config;
-  let refinedScheme: 'thesis' | 'mip' = 'thesis';
-  let full;
-  try {
-    full = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme: 'thesis', mode: 'tf' }, capMs);
-  } catch (e) {
-    // 1024³: the thesis scheme's one full-resolution texture (1 GiB) may not fit; the mip scheme's slabs do.
-    if (o.voxels < 1024 ** 3) throw e;
-    o.log(`${o.label}: thesis scheme not refined (${(e as Error).message.split('\n')[0]}); frame rates with the mip scheme`);
-    refinedScheme = 'mip';
-    full = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme: 'mip', mode: 'tf' }, capMs);
-  }
+  // 1024³ and up: the mip scheme (z slabs of level 0). The thesis scheme's one 1 GiB texture
+  // loses the context on SwiftShader, and Chromium then gives the page no WebGL2 at all ("WebGL2
+  // is not available", checked: a thesis refinement of 1024³, then any open fails in 30 ms), so
+  // trying it first left the fallback nothing to measure on.
+  const refinedScheme: 'thesis' | 'mip' = o.voxels >= 1024 ** 3 ? 'mip' : 'thesis';
+  const full = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme: refinedScheme, mode: 'tf' }, capMs);
   o.log(`${o.label}: refined (${refinedScheme} scheme, unthrottled) in ${full.stats.refinementMs?.toFixed(0)} ms`);
   await page.evaluate(() => window.vizstream.frame());
   // The element itself (as e2e/page-helpers.ts canvasImage): the volume canvas sits below the
