@@ -101,9 +101,13 @@ const suite: BenchSuite = {
   },
 };
 
-/** Issue #3: decoding format 2 in a worker at >= 1 GB/s of output, for a chain within 3 B/atom/frame (reported, not gated). */
+/** Issue #3: decoding format 2 in a worker at >= 1 GB/s of output, for a chain within 3 B/atom/frame, by the player's decoder (reported, not gated). */
 function workerTargets(rows: WorkerDecodeRow[]): { name: string; value: string; met: boolean | null }[] {
-  return rows.filter((r) => r.reuse && r.chain.includes('[1,5,6]')).map((r) => ({ name: `${r.data} ${r.chain} decoded in the page's trajectory worker (${r.backend === 'wasm' ? 'WebAssembly' : 'JavaScript'}) >= 1000 MB/s of output`, value: `${r.outMBs.toFixed(0)} MB/s (per-pass median ${r.passMBs.toFixed(0)}; ${r.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame)`, met: r.outMBs >= 1000 && r.bytesPerAtomPerFrame <= 3 }));
+  // Judged on the decoder the player runs: WebAssembly where the page has it (the JavaScript rows
+  // stay in the table as the comparison), else JavaScript.
+  const bitpack = rows.filter((r) => r.reuse && r.chain.includes('[1,5,6]'));
+  const played = bitpack.some((r) => r.backend === 'wasm') ? bitpack.filter((r) => r.backend === 'wasm') : bitpack;
+  return played.map((r) => ({ name: `${r.data} ${r.chain} decoded in the page's trajectory worker (${r.backend === 'wasm' ? 'WebAssembly' : 'JavaScript'}) >= 1000 MB/s of output`, value: `${r.outMBs.toFixed(0)} MB/s (per-pass median ${r.passMBs.toFixed(0)}; ${r.bytesPerAtomPerFrame.toFixed(3)} B/atom/frame)`, met: r.outMBs >= 1000 && r.bytesPerAtomPerFrame <= 3 }));
 }
 
 /** Issue #3: at most 3 bytes per atom per frame at 0.02 Å with the [1,5,6] chain (reported, not gated). */
