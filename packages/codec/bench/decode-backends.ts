@@ -10,42 +10,18 @@
  * bytes (6 per atom per frame) per second; median, min and max over the passes. Also checks
  * that both backends give the same positions. A benchmark, never a unit test.
  */
-import { existsSync, readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { FrameDecoder, FrameEncoder, float32ErrorBound, type DecodeBackend, type Frame2 } from '../src/index.ts';
-import { readDcd } from '../test/helpers.ts';
-// bench only (not part of the package): the XTC reader of the structure package
-import { memoryByteSource, openTrajectory } from '../../structure/src/trajectory/index.ts';
+import { FrameDecoder, type DecodeBackend, type Frame2 } from '../src/index.ts';
+import { REAL_MD_FILES, encodeBitpack002, loadRealMd } from './real-md-frames.ts';
 
-const dir = fileURLToPath(new URL('../../../../shared/data/trajectories/', import.meta.url));
 const passes = Number(process.argv[2] ?? 40);
 
-async function load(name: string): Promise<{ atoms: number; frames: Float32Array[] } | null> {
-  if (!existsSync(dir + name)) return null;
-  if (name.endsWith('.dcd')) {
-    const t = readDcd(readFileSync(dir + name));
-    return { atoms: t.atomCount, frames: t.frames };
-  }
-  const r = await openTrajectory(memoryByteSource(new Uint8Array(readFileSync(dir + name))), name);
-  const frames: Float32Array[] = [];
-  for (let i = 0; i < r.frameCount; i++) frames.push(new Float32Array((await r.readFrame(i)).positions));
-  return { atoms: r.atomCount, frames };
-}
-
-for (const name of ['adk_dims.dcd', 'md.xtc']) {
-  const t = await load(name);
+for (const name of REAL_MD_FILES) {
+  const t = await loadRealMd(name);
   if (!t) {
     console.log(`${name}: absent, skipped`);
     continue;
   }
-  const lo = [Infinity, Infinity, Infinity];
-  const hi = [-Infinity, -Infinity, -Infinity];
-  for (const f of t.frames) for (let i = 0; i < f.length; i++) {
-    lo[i % 3] = Math.min(lo[i % 3]!, f[i]!);
-    hi[i % 3] = Math.max(hi[i % 3]!, f[i]!);
-  }
-  const enc = new FrameEncoder({ bboxMin: lo, bboxMax: hi, keyInterval: 10, errorBound: float32ErrorBound(0.02, lo, hi), pack: 'bitpack' });
-  const msgs = t.frames.map((f, i) => enc.encode(f, i));
+  const msgs = encodeBitpack002(t.frames);
   const outBytes = 6 * t.atoms * msgs.length;
   const decodeAll = (backend: DecodeBackend, keep?: Uint16Array[]): number => {
     const d = new FrameDecoder({ reuse: true, backend });

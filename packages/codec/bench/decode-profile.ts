@@ -9,26 +9,10 @@
  *
  * A benchmark, never a unit test.
  */
-import { existsSync, readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { FrameDecoder, FrameEncoder, decodeFrame, float32ErrorBound, type Frame2 } from '../src/index.ts';
-import { readDcd } from '../test/helpers.ts';
-import { memoryByteSource, openTrajectory } from '../../structure/src/trajectory/index.ts';
+import { FrameDecoder, decodeFrame, type Frame2 } from '../src/index.ts';
+import { REAL_MD_FILES, encodeBitpack002, loadRealMd } from './real-md-frames.ts';
 
-const dir = fileURLToPath(new URL('../../../../shared/data/trajectories/', import.meta.url));
 const reps = Number(process.argv[2] ?? 30);
-
-async function load(name: string): Promise<{ atoms: number; frames: Float32Array[] } | null> {
-  if (!existsSync(dir + name)) return null;
-  if (name.endsWith('.dcd')) {
-    const t = readDcd(readFileSync(dir + name));
-    return { atoms: t.atomCount, frames: t.frames };
-  }
-  const r = await openTrajectory(memoryByteSource(new Uint8Array(readFileSync(dir + name))), name);
-  const frames: Float32Array[] = [];
-  for (let i = 0; i < r.frameCount; i++) frames.push(new Float32Array((await r.readFrame(i)).positions));
-  return { atoms: r.atomCount, frames };
-}
 
 /** Block headers of one stream: [b, x, e] per block. */
 function blocks(u8: Uint8Array, off: number, m: number, L: number): number[][] {
@@ -49,17 +33,10 @@ function blocks(u8: Uint8Array, off: number, m: number, L: number): number[][] {
   return out;
 }
 
-for (const name of ['adk_dims.dcd', 'md.xtc']) {
-  const t = await load(name);
+for (const name of REAL_MD_FILES) {
+  const t = await loadRealMd(name);
   if (!t) continue;
-  const lo = [Infinity, Infinity, Infinity];
-  const hi = [-Infinity, -Infinity, -Infinity];
-  for (const f of t.frames) for (let i = 0; i < f.length; i++) {
-    lo[i % 3] = Math.min(lo[i % 3]!, f[i]!);
-    hi[i % 3] = Math.max(hi[i % 3]!, f[i]!);
-  }
-  const enc = new FrameEncoder({ bboxMin: lo, bboxMax: hi, keyInterval: 10, errorBound: float32ErrorBound(0.02, lo, hi), pack: 'bitpack' });
-  const msgs = t.frames.map((f, i) => enc.encode(f, i));
+  const msgs = encodeBitpack002(t.frames);
   const d = new FrameDecoder();
   const pos = msgs.map((m) => (d.decode(m) as Frame2).positions.slice());
   console.log(`\n${name}: ${t.atoms} atoms × ${msgs.length} frames`);
