@@ -22,6 +22,7 @@ import type { BenchContext, BenchSuite, Section, SectionImage } from '../suite.t
 import { thumbnail } from '../thumbnail.ts';
 import { ladderDir, ladderSizes, ladderSource } from '../trajectory-ladder.ts';
 import { VOLUME_CACHE, dimsText, volumeDatasets } from '../volume-datasets.ts';
+import { volumeFileName } from '../../../../fixtures/volume-generators.ts';
 
 const WIDTH = 640;
 const HEIGHT = 360;
@@ -98,7 +99,8 @@ const suite: BenchSuite = {
         const list = (await (await fetch(`${server.url}/api/volumes`)).json()) as { id: string; name: string }[];
         for (const v of vols) {
           const dims = v.request.dims;
-          const entry = list.find((x) => x.name.startsWith(`${v.request.kind === 'blobs' ? 'synthetic' : v.request.kind === 'molecule' ? '3J6R_a1_density' : 'turbulent'}_`) && x.name.includes(`_${dims.join('x')}_`));
+          const name = volumeFileName(v.request);
+          const entry = list.find((x) => x.name === name);
           if (!entry) { skipped.push(`volume ${v.label}: not generated yet (the volume suite writes ${VOLUME_CACHE})`); continue; }
           if (dims[0] * dims[1] * dims[2] > MAX_VOLUME_VOXELS) { skipped.push(`volume ${v.label}: ${dimsText(dims)} takes minutes to refine on SwiftShader; snapshot it by hand with the command below`); continue; }
           const query = new URLSearchParams({ volume: entry.id }).toString();
