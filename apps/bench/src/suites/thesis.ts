@@ -5,7 +5,7 @@
  * columns), and the findings stated for Figures 6.6–6.7 next to "Volumes". Nothing is measured
  * here; the section is regenerated with `pnpm -s bench --only thesis --merge-docs`.
  */
-import type { BenchSuite, Cell, Section, Table } from '../suite.ts';
+import type { BenchSuite, Section, Table } from '../suite.ts';
 import {
   THESIS_STATIC_PLATFORM, THESIS_TABLE_4_1, THESIS_TABLES_5_2_TO_5_4, THESIS_TRAJECTORY_PLATFORM, THESIS_VOLUME_FINDINGS, THESIS_VOLUME_PLATFORM,
 } from '../thesis-reference.ts';
@@ -27,8 +27,6 @@ function staticTable(): Table {
   };
 }
 
-const cell = (x: number | null): Cell => x;
-
 function trajectoryTable(): Table {
   return {
     id: 'thesis-5-2-5-4', title: 'Tables 5.2–5.4 as published (plain float layout, and the optimized quantized layout = our format 1)',
@@ -45,7 +43,7 @@ function trajectoryTable(): Table {
       lp: r.lanMsPlain, lo: r.lanMsOptimized, wp: r.wifiMsPlain, wo: r.wifiMsOptimized,
       f3pc: r.fpsPlainPcLan,
       f3li: `${r.fpsPlainLaptopLanIntel ?? '–'} (${r.fpsPlainLaptopLanNvidia})`, f3wi: `${r.fpsPlainLaptopWifiIntel ?? '–'} (${r.fpsPlainLaptopWifiNvidia})`,
-      f4pc: cell(r.fpsOptimizedPcLan), f4l: cell(r.fpsOptimizedLaptopLan), f4w: cell(r.fpsOptimizedLaptopWifi),
+      f4pc: r.fpsOptimizedPcLan, f4l: r.fpsOptimizedLaptopLan, f4w: r.fpsOptimizedLaptopWifi,
     })),
   };
 }
