@@ -84,6 +84,10 @@ try {
           const s = r.stats;
           const ideal = idealMs(net, s.bytesReceived);
           console.log(`${variant} ${id}: ${s.refinementMs?.toFixed(0)} ms for ${s.bricksLoaded} bricks, ${(s.bytesReceived / 1e6).toFixed(2)} MB, ideal ${ideal.toFixed(0)} ms, ratio ${((s.refinementMs ?? NaN) / ideal).toFixed(2)}, first image ${s.firstImageMs?.toFixed(0)} ms`);
+          // When the received bytes (counted as each brick reaches the page) crossed each share: a
+          // slope below the link rate in the middle is the pipeline, a long tail the last bricks' work.
+          const at = (share: number) => r.curve.find((p) => p.bytes >= share * s.bytesReceived)?.ms ?? NaN;
+          console.log(`  bytes at the page: 10 % ${at(0.1).toFixed(0)} ms, 50 % ${at(0.5).toFixed(0)}, 90 % ${at(0.9).toFixed(0)}, 100 % ${at(1).toFixed(0)}; 10→90 % at ${((0.8 * s.bytesReceived * 8) / (at(0.9) - at(0.1)) / 1e3).toFixed(1)} Mbit/s (link ${net.downBits / 1e6})`);
         } finally {
           await emulate(cdp, null);
         }

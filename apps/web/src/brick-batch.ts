@@ -8,19 +8,28 @@ import type { BrickRef } from './volume-meta.ts';
 
 /** The server takes at most 256 bricks per batch (apps/server/src/volumes/brick-list.ts); we ask for fewer. */
 export const MAX_BATCH = 128;
-/** Voxels one batch aims at (before compression): 8 bricks of 64³, 64 of 32³, 1 of 128³ or larger. */
-export const BATCH_VOXELS = 2 ** 21;
-
-/** Batch requests in flight at most while each carries several bricks (fewer keep the order sharper). */
-export const BATCHES_IN_FLIGHT = 3;
+/**
+ * Voxels one batch aims at (before compression): 16 bricks of 64³, 128 of 32³, 2 of 128³, 1 of
+ * 256³ or larger. Each request costs a round trip in which its connection carries nothing; 4 M
+ * voxels (~1.4 MB of Snappy-coded 64³ bricks of the 512³ benchmark volume) make that a few per
+ * cent on Wi-Fi. Measured there, 6 requests in flight: 2 M voxels per batch 1.12–1.18× bytes ÷
+ * rate, 4 M 1.10× (three loads each).
+ */
+export const BATCH_VOXELS = 2 ** 22;
 
 /**
- * Requests in flight for batches of `size` bricks: BATCHES_IN_FLIGHT, or the single-brick limit
- * when a batch is one brick (128³ and up: a long decode in the worker must not leave the link
- * idle for want of responses being buffered).
+ * A batch gives up its place in the window once this many of its `n` bricks are in, so the next
+ * request's round trip overlaps the batch's last bytes. Without it the requests of a window start
+ * together, share the link, end together, and the link stands idle for one round trip per window
+ * (measured on emulated Wi-Fi, 20 ms: request → first byte 30–60 ms in every ~300 ms window).
+ *
+ * The window itself is the single-brick limit (6, the browser's connections per host on
+ * HTTP/1.1), batches or not. Chromium's link emulation gives one request only part of the rate:
+ * pulling 43 MB of 64³ batches over emulated Wi-Fi took 1.72× bytes ÷ rate one request at a time,
+ * 1.10× with 3 at once and 1.02× with 6 (no decoding; apps/bench/scratch measurement, 2026-12-15).
  */
-export function requestsInFlight(size: number, maxInFlight: number): number {
-  return size > 1 ? Math.min(BATCHES_IN_FLIGHT, maxInFlight) : maxInFlight;
+export function releaseAfter(n: number): number {
+  return n > 1 ? Math.ceil(n * 0.75) : n;
 }
 
 /** Bricks per batch for a brick size: BATCH_VOXELS worth, at least 1, at most MAX_BATCH. */
@@ -30,10 +39,13 @@ export function batchSize(brickSize: number): number {
 
 /**
  * Takes the next batch off the front of `queue` (priority order kept): `size` bricks at most,
- * fewer when only `allowed` more may start (the hold test hook; null = no limit).
+ * fewer when only `allowed` more may start (the hold test hook; null = no limit). With `spread`,
+ * the end of the queue is shared out: at most ⌈queue / spread⌉ bricks, so the last bricks go
+ * out as `spread` requests side by side instead of one or two long ones (the link emulation, and
+ * a real link's per-request round trips, leave it half used by one request).
  */
-export function takeBatch(queue: BrickRef[], size: number, allowed: number | null): BrickRef[] {
-  const n = Math.min(queue.length, size, allowed === null ? Infinity : Math.max(0, allowed));
+export function takeBatch(queue: BrickRef[], size: number, allowed: number | null, spread = 1): BrickRef[] {
+  const n = Math.min(queue.length, size, Math.ceil(queue.length / Math.max(1, spread)), allowed === null ? Infinity : Math.max(0, allowed));
   return queue.splice(0, n);
 }
 

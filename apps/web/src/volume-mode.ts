@@ -20,6 +20,7 @@ import { VolumeControls } from './volume-controls.ts';
 import { isImportanceMeasure, type ImportanceMeasure, type VolumeMetaDoc } from './volume-meta.ts';
 import type { VolumeBrickReply, VolumeMetaReply, VolumePreviewReply } from './volume-protocol.ts';
 import type { VolumeStats } from './volume-stats.ts';
+import { RefinementPacer } from './refinement-pacer.ts';
 import { transferFunctionFromFile } from './volume-tf-file.ts';
 import { DEFAULT_VARIANT, isVariant, readVolumeFromUrl, sixteenBitVariant, writeVolumeToUrl, type VolumeLink } from './volume-url.ts';
 
@@ -127,6 +128,9 @@ export class VolumeMode {
   private firstPending = false;
   /** Timer of a streamed frame waiting for the GPU (0: none). */
   private frameWait = 0;
+  /** Timer of the poll that sees the last frame finished on the GPU (0: none). */
+  private fenceWatch = 0;
+  private readonly pacer = new RefinementPacer();
   /** Bricks were uploaded since the last drawn frame (a waiting streamed frame is still needed). */
   private undrawn = false;
   private lastReadout = 0;
@@ -515,13 +519,14 @@ export class VolumeMode {
   }
 
   /**
-   * A frame for newly uploaded bricks: at once when the GPU has finished the last one, else as
-   * soon as it has (polled), so at most one streamed frame is queued on the GPU.
+   * A frame for newly uploaded bricks, paced (refinement-pacer.ts): never while the GPU still
+   * works on the last frame, so at most one streamed frame is queued, and no sooner than the
+   * pacer allows, so refinement frames leave the machine to the brick worker and the uploads.
    */
   private requestStreamFrame(): void {
     const r = this.renderer;
     this.undrawn = true;
-    if (!r || r.idle) {
+    if (!r) {
       this.d.loop.request();
       return;
     }
@@ -530,10 +535,26 @@ export class VolumeMode {
       this.frameWait = 0;
       // A frame drawn meanwhile (one someone waited for) already shows the uploads: no other one.
       if (this.renderer !== r || !this.undrawn) return;
-      if (r.idle) this.d.loop.request();
-      else this.frameWait = window.setTimeout(poll, 8);
+      const now = performance.now();
+      if (this.pacer.waiting && r.idle) this.pacer.finished(now);
+      const at = this.pacer.nextAt(now);
+      if (at !== null && at <= now) this.d.loop.request();
+      else this.frameWait = window.setTimeout(poll, at === null ? 8 : at - now);
     };
-    this.frameWait = window.setTimeout(poll, 8);
+    poll();
+  }
+
+  /** A frame was submitted: its cost for the pacer is measured by polling the GPU's fence. */
+  private watchFrame(r: VolumeRenderer): void {
+    this.pacer.drawn(performance.now());
+    if (this.fenceWatch !== 0) return;
+    const poll = () => {
+      this.fenceWatch = 0;
+      if (this.renderer !== r || !this.pacer.waiting) return;
+      if (r.idle) this.pacer.finished(performance.now());
+      else this.fenceWatch = window.setTimeout(poll, 8);
+    };
+    this.fenceWatch = window.setTimeout(poll, 8);
   }
 
   /** After the first image: the plans that waited for it (the first allocates the full-size textures). */
@@ -591,7 +612,10 @@ export class VolumeMode {
     const first = this.firstPending;
     const t0 = performance.now();
     const res = r.draw(view);
-    if (res.drawn) this.undrawn = false;
+    if (res.drawn) {
+      this.undrawn = false;
+      this.watchFrame(r);
+    }
     if (sync || this.firstPending) r.readPixel(0, 0);
     if (first && res.drawn) {
       this.stats_.firstImage.drawMs = performance.now() - t0;
@@ -605,7 +629,10 @@ export class VolumeMode {
     const r = this.renderer;
     if (!r || !this.inScene) return;
     const res = r.draw(view, { clear: false, depth });
-    if (res.drawn) this.undrawn = false;
+    if (res.drawn) {
+      this.undrawn = false;
+      this.watchFrame(r);
+    }
     if (this.firstPending) r.readPixel(0, 0);
     this.afterDraw(res);
   }

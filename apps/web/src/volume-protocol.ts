@@ -12,7 +12,7 @@ export interface VolumeOpenRequest {
   base: string;
   scheme: ResidencyScheme;
   measure: ImportanceMeasure;
-  /** Requests in flight at most (default 6): single bricks, or batches (at most BATCHES_IN_FLIGHT of them, brick-batch.ts). */
+  /** Requests in flight at most (default 6), single bricks or batches; a batch in its last quarter no longer counts (brick-batch.ts releaseAfter). */
   maxInFlight: number;
   /** Stop starting fetches after this many bricks (test hook; null = all). */
   holdAfter: number | null;

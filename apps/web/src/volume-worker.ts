@@ -8,7 +8,8 @@
  * bounded number of requests in flight — one request per brick where the server has no batches
  * (a static pack: 404 on the batch URL). Responses are read as their bytes arrive and the bricks
  * queued (brick-ready-queue.ts): a request leaves the window once read, not once processed, so
- * the link keeps moving while the worker works on earlier bricks. Each queued brick
+ * the link keeps moving while the worker works on earlier bricks; a batch leaves it once three
+ * quarters of its bricks are in, so the next request's round trip overlaps its tail. Each queued brick
  * is decoded (`decodeBrickAsync`: Snappy when flagged), converted to u8, runs the level map
  * (coarse never overwrites fine) and — for the thesis scheme — the upsampling, and posts each
  * UploadPlan with its buffers as transferables. Any failure (HTTP status, a brick that does not
@@ -17,7 +18,7 @@
 /// <reference lib="webworker" />
 import { decodeBrickAsync, decodeVolumeHead, type VolumeHead } from '@vizstream/codec';
 import { BrickResidency, brickBox, occupancyCellSize, totalBricks, type UploadPlan, type VolumeLayout } from '@vizstream/render/volume-core';
-import { MessageSplitter, batchSize, batchUrl, requestsInFlight, takeBatch } from './brick-batch.ts';
+import { MessageSplitter, batchSize, batchUrl, releaseAfter, takeBatch } from './brick-batch.ts';
 import { BrickReadyQueue, READY_BYTES_MAX } from './brick-ready-queue.ts';
 import { brickToU16, brickToU8 } from './volume-convert.ts';
 import { brickOrder, brickUrl, parseMeta, type BrickRef, type VolumeMetaDoc } from './volume-meta.ts';
@@ -38,6 +39,8 @@ interface Session {
   ordered: boolean;
   /** Requests in flight (a batch or a single brick). */
   inFlight: number;
+  /** Requests that count against the window: in flight and not yet in their last quarter (brick-batch.ts releaseAfter). */
+  windowed: number;
   /** The server answers brick batches (false after a 404 on one: fetch brick by brick). */
   batches: boolean;
   started: number;
@@ -188,7 +191,7 @@ function maxBrickBytes(layout: VolumeLayout): number {
  * bytes are in (in list order). A server without batches (404, 405, 501, or not a binary body)
  * puts the bricks back at the front of the queue and switches the session to single fetches.
  */
-async function fetchBatch(s: Session, refs: BrickRef[]): Promise<'handed back' | void> {
+async function fetchBatch(s: Session, refs: BrickRef[], release: () => void): Promise<'handed back' | void> {
   const t0 = performance.now();
   const res = await fetch(batchUrl(s.meta.brickUrl, s.req.base, refs), { signal: s.abort.signal });
   const type = res.headers.get('content-type') ?? '';
@@ -232,6 +235,7 @@ async function fetchBatch(s: Session, refs: BrickRef[]): Promise<'handed back' |
       if (!ref) throw new Error(`brick batch: more than the ${refs.length} bricks asked for`);
       s.ready.push({ ref, bytes: m, fetchMs: performance.now() - t0 }, m.byteLength);
     }
+    if (split.count >= releaseAfter(refs.length)) release();
     if (currentSeq !== s.req.seq || s.failed) {
       await reader.cancel();
       return;
@@ -240,16 +244,31 @@ async function fetchBatch(s: Session, refs: BrickRef[]): Promise<'handed back' |
   if (split.count < refs.length) throw new Error(`brick batch: the response ended after ${split.count} of ${refs.length} bricks${split.pending ? ` (${split.pending} bytes of the next)` : ''}`);
 }
 
+/** Starts one request's slot: the returned release frees its place in the window (once). */
+function takeSlot(s: Session): () => void {
+  s.inFlight++;
+  s.windowed++;
+  let held = true;
+  return () => {
+    if (!held) return;
+    held = false;
+    s.windowed--;
+    pump(s);
+  };
+}
+
 /** One request in flight settled: free its slot, report the end of the stream or the failure, go on. */
-function settleBrick(s: Session, brick: Promise<unknown>): void {
+function settleBrick(s: Session, brick: Promise<unknown>, release: () => void): void {
   brick.then(
     () => {
       s.inFlight--;
+      release();
       maybeDone(s);
       pump(s);
     },
     (e: unknown) => {
       s.inFlight--;
+      release();
       if ((e as Error).name === 'AbortError') return;
       fail(s, (e as Error).message);
     },
@@ -265,17 +284,17 @@ function maybeDone(s: Session): void {
 
 function pump(s: Session): void {
   if (s.failed || currentSeq !== s.req.seq) return;
-  while (s.ordered && s.queue.length > 0 && s.inFlight < (s.batches ? requestsInFlight(batchSize(s.layout.brickSize), s.req.maxInFlight) : s.req.maxInFlight) && s.ready.bytes < READY_BYTES_MAX && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
+  while (s.ordered && s.queue.length > 0 && s.windowed < s.req.maxInFlight && s.ready.bytes < READY_BYTES_MAX && (s.req.holdAfter === null || s.started < s.req.holdAfter)) {
     const allowed = s.req.holdAfter === null ? null : s.req.holdAfter - s.started;
-    const refs = takeBatch(s.queue, s.batches ? batchSize(s.layout.brickSize) : 1, allowed);
-    s.inFlight++;
+    const refs = takeBatch(s.queue, s.batches ? batchSize(s.layout.brickSize) : 1, allowed, s.req.maxInFlight);
+    const release = takeSlot(s);
     s.started += refs.length;
     if (s.batches) {
       // Bricks a server without batches handed back are started again (as singles).
-      settleBrick(s, fetchBatch(s, refs).then((r) => {
+      settleBrick(s, fetchBatch(s, refs, release).then((r) => {
         if (r === 'handed back') s.started -= refs.length;
-      }));
-    } else settleBrick(s, fetchBrick(s, refs[0]!));
+      }), release);
+    } else settleBrick(s, fetchBrick(s, refs[0]!), release);
   }
 }
 
@@ -297,7 +316,7 @@ async function open(req: VolumeOpenRequest): Promise<void> {
     const cell = occupancyCellSize(layout);
     const top = layout.levels.length - 1;
     const first: BrickRef = { level: top, brick: [0, 0, 0], importance: Infinity };
-    const s: Session = { req, abort, meta, layout, residency: new BrickResidency(layout, req.scheme, cell), importance: null, queue: [], ordered: false, inFlight: 0, batches: true, started: 0, delivered: 0, t0, failed: false, finished: false, ready: null! };
+    const s: Session = { req, abort, meta, layout, residency: new BrickResidency(layout, req.scheme, cell), importance: null, queue: [], ordered: false, inFlight: 0, windowed: 0, batches: true, started: 0, delivered: 0, t0, failed: false, finished: false, ready: null! };
     s.ready = new BrickReadyQueue<ReceivedBrick>((b) => ingestBrick(s, b.ref, b.bytes, b.fetchMs, false), {
       processed: () => pump(s),
       idle: () => maybeDone(s),
@@ -307,12 +326,12 @@ async function open(req: VolumeOpenRequest): Promise<void> {
     post({ type: 'meta', seq: req.seq, meta, bricksTotal: totalBricks(layout), occupancyCell: cell, order: [first] });
     // The coarsest brick now (no round trip for the importance list on the way to the first
     // image); importance.json once its bytes are in, so the two do not share the link.
-    s.inFlight++;
+    const firstRelease = takeSlot(s);
     s.started++;
     const firstBrick = head ? ingestBrick(s, first, head.brick, headMs, true).catch((e: unknown) => {
       throw new Error(`head.bin: ${(e as Error).message}`);
     }) : fetchBrick(s, first, true);
-    settleBrick(s, firstBrick);
+    settleBrick(s, firstBrick, firstRelease);
     const importance = await getJson(new URL('importance.json', req.base).href, abort.signal, 'importance.json');
     if (currentSeq !== req.seq || s.failed) return;
     const order = brickOrder(importance, layout, s.req.measure);

@@ -1,6 +1,6 @@
 /** The worker's batching (brick-batch.ts): batch sizes, priority order and holds, the URL, and cutting a streamed batch into messages. */
 import { describe, expect, it } from 'vitest';
-import { BATCHES_IN_FLIGHT, MAX_BATCH, MessageSplitter, batchSize, batchUrl, requestsInFlight, takeBatch } from '../src/brick-batch.ts';
+import { MAX_BATCH, MessageSplitter, batchSize, batchUrl, releaseAfter, takeBatch } from '../src/brick-batch.ts';
 import type { BrickRef } from '../src/volume-meta.ts';
 
 const ref = (level: number, x: number, y = 0, z = 0): BrickRef => ({ level, brick: [x, y, z], importance: 0 });
@@ -14,18 +14,20 @@ function message(len: number, fill: number): Uint8Array {
 }
 
 describe('batch size and order', () => {
-  it('about 2 M voxels per batch: 8 × 64³, 64 × 32³, one brick of 128³ and up', () => {
-    expect(batchSize(64)).toBe(8);
-    expect(batchSize(32)).toBe(64);
-    expect(batchSize(128)).toBe(1);
+  it('about 4 M voxels per batch: 16 × 64³, 128 × 32³, 2 × 128³, one brick of 256³ and up', () => {
+    expect(batchSize(64)).toBe(16);
+    expect(batchSize(32)).toBe(128);
+    expect(batchSize(128)).toBe(2);
+    expect(batchSize(256)).toBe(1);
     expect(batchSize(512)).toBe(1);
     expect(batchSize(8)).toBe(MAX_BATCH);
   });
 
-  it('requests in flight: BATCHES_IN_FLIGHT for multi-brick batches, the single-brick limit for one-brick batches', () => {
-    expect(requestsInFlight(8, 6)).toBe(BATCHES_IN_FLIGHT);
-    expect(requestsInFlight(8, 2)).toBe(2);
-    expect(requestsInFlight(1, 6)).toBe(6);
+  it('a batch leaves the window once three quarters of its bricks are in; a single brick once read', () => {
+    expect(releaseAfter(8)).toBe(6);
+    expect(releaseAfter(64)).toBe(48);
+    expect(releaseAfter(2)).toBe(2);
+    expect(releaseAfter(1)).toBe(1);
   });
 
   it('takes the front of the queue in priority order, at most the size, at most what the hold allows', () => {
@@ -35,6 +37,18 @@ describe('batch size and order', () => {
     expect(takeBatch(q, 8, 0)).toEqual([]);
     expect(takeBatch(q, 8, null)).toEqual([ref(0, 3), ref(0, 1)]);
     expect(q).toEqual([]);
+  });
+
+  it('shares the end of the queue out over `spread` requests', () => {
+    const q = Array.from({ length: 20 }, (_, i) => ref(0, i));
+    // 20 queued, 6 requests: at most ⌈20/6⌉ = 4 in this one although 16 would fit.
+    expect(takeBatch(q, 16, null, 6).map((r) => r.brick[0])).toEqual([0, 1, 2, 3]);
+    expect(takeBatch(q, 16, null, 6)).toHaveLength(3);
+    expect(takeBatch(q, 2, null, 6)).toHaveLength(2);
+    const big = Array.from({ length: 200 }, (_, i) => ref(0, i));
+    expect(takeBatch(big, 16, null, 6)).toHaveLength(16);
+    const one = [ref(0, 0)];
+    expect(takeBatch(one, 16, null, 6)).toHaveLength(1);
   });
 });
 
