@@ -17,6 +17,7 @@ uniform vec3 uDims;
 uniform vec3 uEyeVoxel;     // perspective: eye in voxel space
 uniform vec3 uViewDirVoxel; // orthographic: view direction in voxel space (normalized)
 uniform float uStep;        // sample spacing, level-0 voxels
+uniform float uJitter;      // JITTER amplitude: 1, or 0 for the first image (whole-voxel steps of the coarsest brick)
 #ifdef SCHEME_MIP
 uniform float uStepLevelCap; // coarse regions: step at most uStep · 2^cap (the coarsest level)
 #endif
@@ -81,7 +82,7 @@ void main() {
   vec3 dirWorld = normalize(uBoxToWorld3 * dir);
 #endif
 #ifdef JITTER
-  t0 += uStep * hash12(gl_FragCoord.xy);
+  t0 += uStep * uJitter * hash12(gl_FragCoord.xy);
 #endif
   // Opacity correction: the transfer function's alpha is per voxel of path length (the step).
   vec4 acc = vec4(0.0);

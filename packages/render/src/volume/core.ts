@@ -8,6 +8,7 @@ export { LevelMap, NOT_RESIDENT, type Claim } from './level-map.ts';
 export { upsampleBrick, type VoxelArray } from './upsample.ts';
 export { chooseVoxelFormat, u16ToUnitFloat, type VoxelPrecision, type VoxelFormatName, type VoxelCaps } from './voxel-format.ts';
 export { OccupancyGrid, occupancyCellSize, rangeOpacityTable } from './occupancy.ts';
+export { previewScale } from './preview-scale.ts';
 export { BrickResidency, RESIDENCY_SCHEMES, type ResidencyScheme, type UploadPlan, type BoxData } from './residency.ts';
 export { TF_PRESETS, transferFunctionPreset, transferFunctionFromRow, isTransferFunctionPreset, type TransferFunctionPreset } from './transfer-function.ts';
 export { boxToWorldFromAffine, depthToRayDistance, mat4Invert, transformPoint, transformDirection } from './affine.ts';

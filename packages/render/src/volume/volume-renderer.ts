@@ -20,6 +20,7 @@ import type { Vec3i, VolumeLayout } from './layout.ts';
 import { occupancyCellSize, rangeOpacityTable } from './occupancy.ts';
 import type { ResidencyScheme, UploadPlan } from './residency.ts';
 import { transferFunctionPreset } from './transfer-function.ts';
+import { previewScale } from './preview-scale.ts';
 import { checkContext, PreviewTextures, UNIT, VolumeTextures } from './volume-textures.ts';
 import type { VoxelArray } from './upsample.ts';
 import { chooseVoxelFormat, voxelCaps, type VoxelFormatName, type VoxelPrecision } from './voxel-format.ts';
@@ -99,6 +100,8 @@ export class VolumeRenderer {
   private occupancyCell = 8;
   private occupancyCells: Vec3i = [1, 1, 1];
   private tf: Uint8Array = transferFunctionPreset('grey');
+  /** Reduced-resolution target of the first image (previewScale), kept for the next volume. */
+  private previewTarget: { fb: WebGLFramebuffer; rb: WebGLRenderbuffer; width: number; height: number } | null = null;
   /** Fence after the last draw (null once the GPU has finished it). */
   private fence: WebGLSync | null = null;
   settings: VolumeRenderSettings = { ...DEFAULT_VOLUME_SETTINGS };
@@ -316,7 +319,11 @@ export class VolumeRenderer {
   draw(view: ViewState, opts: VolumeDrawOptions = {}): VolumeDrawResult {
     const gl = this.gl;
     const t0 = performance.now();
-    gl.viewport(0, 0, view.width, view.height);
+    // The first image on its own canvas: marched at reduced resolution, then scaled up.
+    const scale = !this.textures && this.preview && this.setup && !opts.depth && (opts.clear ?? true) ? previewScale(view.width, view.height, this.setup.layout.levels[this.preview.level]!.dims) : 1;
+    const [vw, vh] = [Math.ceil(view.width / scale), Math.ceil(view.height / scale)];
+    if (scale > 1) gl.bindFramebuffer(gl.FRAMEBUFFER, this.bindPreviewTarget(vw, vh));
+    gl.viewport(0, 0, vw, vh);
     if (opts.clear ?? true) {
       gl.clearColor(...this.background);
       gl.clearDepth(1);
@@ -345,11 +352,12 @@ export class VolumeRenderer {
     // sample per preview voxel: it is a coarse image the next brick replaces, and its cost must
     // stay that of a small volume whatever the full one's size).
     gl.uniform1f(prog.u('uStep'), pre ? Math.max(s.step, 1) * 2 ** pre.level : s.step);
+    gl.uniform1f(prog.u('uJitter'), pre ? 0 : 1);
     const b = this.voxelToWorld;
     const w = this.worldToVoxel;
     gl.uniformMatrix3fv(prog.u('uBoxToWorld3'), false, [b[0]!, b[1]!, b[2]!, b[4]!, b[5]!, b[6]!, b[8]!, b[9]!, b[10]!]);
     gl.uniformMatrix3fv(prog.u('uGradToWorld'), false, [w[0]!, w[4]!, w[8]!, w[1]!, w[5]!, w[9]!, w[2]!, w[6]!, w[10]!]);
-    gl.uniform2f(prog.u('uViewport'), view.width, view.height);
+    gl.uniform2f(prog.u('uViewport'), vw, vh);
     if (pre) gl.uniform3f(prog.u('uTexScale'), ...pre.texScale);
     else {
       // With slabs uVolume's base is level 1's: level-0 p addresses it at p / (2 · base).
@@ -401,6 +409,13 @@ export class VolumeRenderer {
     gl.cullFace(gl.BACK);
     gl.depthMask(true);
     gl.enable(gl.DEPTH_TEST);
+    if (scale > 1) {
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.previewTarget!.fb);
+      gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+      gl.blitFramebuffer(0, 0, vw, vh, 0, 0, view.width, view.height, gl.COLOR_BUFFER_BIT, gl.LINEAR);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.viewport(0, 0, view.width, view.height);
+    }
     if (this.fence) gl.deleteSync(this.fence);
     this.fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
     gl.flush();
@@ -423,6 +438,26 @@ export class VolumeRenderer {
     return true;
   }
 
+  /** The first image's reduced-resolution framebuffer at `width` × `height` (made or resized here). */
+  private bindPreviewTarget(width: number, height: number): WebGLFramebuffer {
+    const gl = this.gl;
+    let t = this.previewTarget;
+    if (!t) {
+      t = { fb: gl.createFramebuffer()!, rb: gl.createRenderbuffer()!, width: 0, height: 0 };
+      this.previewTarget = t;
+    }
+    if (t.width !== width || t.height !== height) {
+      gl.bindRenderbuffer(gl.RENDERBUFFER, t.rb);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, width, height);
+      gl.bindRenderbuffer(gl.RENDERBUFFER, null);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, t.rb);
+      t.width = width;
+      t.height = height;
+    }
+    return t.fb;
+  }
+
   /** RGBA of one pixel of the drawing buffer, (0, 0) = top left (right after draw, in the same task). */
   readPixel(x: number, y: number): Uint8Array {
     const gl = this.gl;
@@ -442,6 +477,11 @@ export class VolumeRenderer {
     this.setup = null;
     if (this.fence) gl.deleteSync(this.fence);
     this.fence = null;
+    if (this.previewTarget) {
+      gl.deleteFramebuffer(this.previewTarget.fb);
+      gl.deleteRenderbuffer(this.previewTarget.rb);
+      this.previewTarget = null;
+    }
     gl.deleteTexture(this.transferTex);
     gl.deleteTexture(this.rangeTex);
     gl.deleteBuffer(this.cube);
