@@ -32,7 +32,8 @@ export const FIRST_IMAGE_REPS = 5;
 /** `firstImageMs` / `firstBrickMs` are medians over `samples` (request to first drawn image, ms). */
 /** `breakdown`: each sample's VolumeStats.firstImage (where its time went: meta, fetch, decode, upload, draw). */
 export interface FirstImage { scheme: 'thesis' | 'mip'; firstImageMs: number | null; firstBrickMs: number | null; samples: number[]; minMs: number | null; maxMs: number | null; breakdown: VolumeStats['firstImage'][]; error?: string }
-export interface FrameRate { label: string; mode: 'mip' | 'tf'; accel: boolean; fps: number; frames: number; ms: number; frameMsMedian: number }
+/** fps = median over `windows` spin windows (each ≥ minMs and ≥ minFrames); frames and ms summed over them. */
+export interface FrameRate { label: string; mode: 'mip' | 'tf'; accel: boolean; fps: number; fpsMin: number; fpsMax: number; windows: number; frames: number; ms: number; frameMsMedian: number }
 export interface VolumeFrames { first: FirstImage[]; refineMs: number | null; coverage: number; rates: FrameRate[]; /** Scheme of the refined load the frame rates were measured on. */ refinedScheme: 'thesis' | 'mip' }
 
 export interface FramesOptions {
@@ -127,9 +128,20 @@ async function refinedFrames(page: Page, o: FramesOptions, capMs: number, first:
   const rates: FrameRate[] = [];
   const spin = async (label: string, mode: 'mip' | 'tf', accel: boolean) => {
     await page.evaluate(({ mode, accel }) => window.vizstream.setRendering({ mode, skipping: accel, earlyTermination: accel }), { mode, accel });
-    const s = await ourSpin(page, { minMs: c.minMs, minFrames: c.minFrames, capMs: c.capMs, dps: c.spinDps });
-    rates.push({ label, mode, accel, fps: s.fps, frames: s.frames, ms: s.ms, frameMsMedian: median(s.frameMs) });
-    o.log(`${o.label} ${label}: ${s.fps.toFixed(2)} fps over ${s.frames} frames`);
+    // Repeated windows (config.reps): the row is their median with min–max, as elsewhere in the report.
+    const fps: number[] = [];
+    const frameMs: number[] = [];
+    let frames = 0;
+    let ms = 0;
+    for (let rep = 0; rep < c.reps; rep++) {
+      const s = await ourSpin(page, { minMs: c.minMs, minFrames: c.minFrames, capMs: c.capMs, dps: c.spinDps });
+      fps.push(s.fps);
+      frameMs.push(...s.frameMs);
+      frames += s.frames;
+      ms += s.ms;
+      o.log(`${o.label} ${label}: ${s.fps.toFixed(2)} fps over ${s.frames} frames${c.reps > 1 ? ` (window ${rep + 1} of ${c.reps})` : ''}`);
+    }
+    rates.push({ label, mode, accel, fps: median(fps), fpsMin: Math.min(...fps), fpsMax: Math.max(...fps), windows: fps.length, frames, ms, frameMsMedian: median(frameMs) });
   };
   if (o.molecule) {
     await spin('TF, skipping + early termination', 'tf', true);

@@ -14,7 +14,7 @@ import { NETWORKS, cdpSession } from '../network.ts';
 import { bytesText, fmt } from '../stats.ts';
 import type { BenchContext, BenchSuite, Cell, LinePlot, Section, SectionImage, Table } from '../suite.ts';
 import { dimsText, ensureVolumes, volumeDatasets, VOLUME_CACHE, type VolumeDataset } from '../volume-datasets.ts';
-import { FIRST_IMAGE_REPS, FRAME_VARIANT, FramesError, measureFrames, type FirstImage, type VolumeFrames } from '../volume-frames.ts';
+import { FIRST_IMAGE_REPS, FRAME_VARIANT, FramesError, measureFrames, type FirstImage, type FrameRate, type VolumeFrames } from '../volume-frames.ts';
 import { loadVolume, openVolumePage } from '../volume-page.ts';
 import { warmVariant } from '../volume-server.ts';
 import { measureTransfer, type TransferRun } from '../volume-transfer.ts';
@@ -25,6 +25,15 @@ function brickSizes(dims: readonly number[]): number[] {
   const out: number[] = [];
   for (const s of BRICK_SIZES) if (s >= 32) { out.push(s); if (s >= max) break; }
   return out.sort((a, b) => b - a);
+}
+
+/** The brick size the refinement targets are judged on (64³ + Snappy, the thesis's recommendation); its loads are repeated. */
+const TARGET_BRICK = 64;
+const TARGET_VARIANT = `${TARGET_BRICK}-thesis-snappy`;
+
+/** "min–max" of a frame rate's windows, or null (one window). */
+function fpsSpread(r: FrameRate | null): string | null {
+  return r && r.windows > 1 ? `${fmt(r.fpsMin, 2)}–${fmt(r.fpsMax, 2)}` : null;
 }
 
 /** "min–max" of a first-image measurement, or null. */
@@ -44,12 +53,13 @@ function transferSection(transfer: VolumeDataset, runs: TransferRun[]): { tables
     brick: r.brickSize >= maxDim ? `${r.brickSize}³ (one brick)` : `${r.brickSize}³`,
     snappy: r.snappy ? 'on' : 'off', bricks: r.bricks, bytes: bytesText(r.bytes), totalMs: r.totalMs, perBrickMs: r.perBrickMs,
     idealMs: r.idealMs, ratio: r.totalMs / r.idealMs, firstImageMs: r.firstImageMs,
+    range: r.samples.length > 1 ? `${fmt(Math.min(...r.samples), 0)}–${fmt(Math.max(...r.samples), 0)} (${r.samples.length} loads)` : null,
   }));
   const series = (y: (r: TransferRun) => number) => NETWORKS.flatMap((n) => [false, true].map((snappy) => ({
     name: `${n.id}${snappy ? ' + Snappy' : ''}`,
     points: runs.filter((r) => r.network === n.id && r.snappy === snappy).map((r) => ({ x: r.brickSize, y: y(r) })).sort((a, b) => a.x - b.x),
   }))).filter((s) => s.points.length);
-  const curveVariant = `64-thesis-snappy`;
+  const curveVariant = TARGET_VARIANT;
   const curves: LinePlot = {
     kind: 'line', id: 'volume-refinement', title: `Refinement: share at full resolution against time since the request (${transfer.label}, ${curveVariant}, per-level scheme)`,
     xLabel: 'ms since request', yLabel: 'full-resolution fraction',
@@ -59,7 +69,7 @@ function transferSection(transfer: VolumeDataset, runs: TransferRun[]): { tables
     tables: [{
       id: 'volume-transfer', title: `Figures 6.6 / 6.7: transfer + decompression of ${transfer.label} (${bytesText(voxels(transfer))} u8) by brick size`,
       note: `Total = request (openVolume) to the last brick decoded in the worker and uploaded (VolumeStats.refinementMs), every level of the pyramid included, per-level scheme (no upsampling), browser cache emptied before each load, every brick encoded on the server beforehand; per brick = total ÷ bricks. Links emulated with CDP Network.emulateNetworkConditions on the page, which here throttles the page's and its brick worker's fetches (checked: total ≥ bytes ÷ rate on the slow links); latency is added per request; the worker asks for bricks in batches (one request for about 4 M voxels: 16 bricks of 64³, 128 of 32³, 2 of 128³, one of 256³ and up; the queue's last bricks shared out over the requests), 6 requests in flight, a batch leaving the window once 3/4 of its bricks are in; refinement frames paced to 1/4 of the renderer's time. Ideal = received bytes ÷ link rate.`,
-      columns: [col('network', 'link'), col('brick', 'brick'), col('snappy', 'Snappy'), col('bricks', 'bricks', 0), col('bytes', 'received'), col('totalMs', 'total ms', 0), col('perBrickMs', 'ms / brick', 2), col('idealMs', 'bytes ÷ rate ms', 0), col('ratio', 'total ÷ ideal', 2), col('firstImageMs', 'first image ms', 0)],
+      columns: [col('network', 'link'), col('brick', 'brick'), col('snappy', 'Snappy'), col('bricks', 'bricks', 0), col('bytes', 'received'), col('totalMs', 'total ms', 0), col('range', 'min–max ms'), col('perBrickMs', 'ms / brick', 2), col('idealMs', 'bytes ÷ rate ms', 0), col('ratio', 'total ÷ ideal', 2), col('firstImageMs', 'first image ms', 0)],
       rows,
     }],
     plots: [
@@ -102,7 +112,7 @@ async function run(ctx: BenchContext): Promise<Section> {
       const vp = await openVolumePage(context, server.url, transfer.file!, 64, 48, c.loadCapMs);
       const cdp = await cdpSession(vp.page);
       await warmPage(vp.page, server.url, transfer.file!, ['mip'], c.loadCapMs);
-      runs = await measureTransfer(vp.page, cdp, { server: server.url, id: transfer.file!, sizes: brickSizes(transfer.dims!), networks: NETWORKS, capMs: c.loadCapMs, log: ctx.log });
+      runs = await measureTransfer(vp.page, cdp, { server: server.url, id: transfer.file!, sizes: brickSizes(transfer.dims!), networks: NETWORKS, capMs: c.loadCapMs, repeat: { sizes: [TARGET_BRICK], reps: c.reps }, log: ctx.log });
       for (const r of runs) if (!Number.isFinite(r.totalMs) || r.totalMs <= 0 || r.bytes <= 0) ctx.fail(`volumes: transfer ${r.variant} on ${r.network}: no time or no bytes`);
       // A throttle that did not apply would make every link row a loopback figure.
       for (const r of runs) if (r.network !== 'lan' && r.totalMs < 0.9 * r.idealMs) ctx.fail(`volumes: ${r.variant} on ${r.network} took ${r.totalMs.toFixed(0)} ms, less than bytes ÷ rate ${r.idealMs.toFixed(0)} ms: the link emulation did not apply`);
@@ -155,8 +165,8 @@ function summarize(ctx: BenchContext, r: Results): Section {
     const a = rate(f, m ? 'TF, skipping + early termination' : 'MIP'), b = rate(f, m ? 'TF, plain marching' : 'TF');
     return {
       dataset: f.dataset.label, dims: dimsText(f.dataset.dims!), bytes: bytesText(voxels(f.dataset)),
-      first: m ? 'TF + skipping + ET' : 'MIP', firstFps: a?.fps ?? null, firstFrames: a?.frames ?? null,
-      second: m ? 'TF, plain marching' : 'TF', secondFps: b?.fps ?? null, secondFrames: b?.frames ?? null,
+      first: m ? 'TF + skipping + ET' : 'MIP', firstFps: a?.fps ?? null, firstRange: fpsSpread(a), firstFrames: a?.frames ?? null,
+      second: m ? 'TF, plain marching' : 'TF', secondFps: b?.fps ?? null, secondRange: fpsSpread(b), secondFrames: b?.frames ?? null,
       covered: f.frames ? f.frames.coverage * 100 : null, refineMs: f.frames?.refineMs ?? null,
       thesisFirst: (f.frames?.first ?? f.first)?.find((x) => x.scheme === 'thesis')?.firstImageMs ?? null,
       thesisRange: spread((f.frames?.first ?? f.first)?.find((x) => x.scheme === 'thesis')),
@@ -167,8 +177,8 @@ function summarize(ctx: BenchContext, r: Results): Section {
   });
   const fpsTable: Table = {
     id: 'volume-fps', title: `Frame rates and time to first image (${r.width}×${r.height}, variant ${FRAME_VARIANT})`,
-    note: `fps: finished frames per second while spinning at ${ctx.config.spinDps}°/s, a 1-pixel read-back after each frame, over ≥ ${ctx.config.minMs / 1000} s and ≥ ${ctx.config.minFrames} frames (at most ${ctx.config.capMs / 1000} s), fully refined, thesis scheme (upsampled into one full-resolution texture; 1024³: mip scheme, whose level-0 z slabs fit where the thesis scheme's one 1 GiB texture loses WebGL for the page), step 0.5 voxel; MIP and TF with empty-space skipping and early termination on, unless "plain marching". First image: request to the first drawn image on emulated Wi-Fi (72 Mbit/s, 20 ms) with an empty browser cache and a warm server, median (min–max) of ${FIRST_IMAGE_REPS} loads after one unmeasured warm-up load per volume and scheme, per residency scheme (thesis = upsampling; mip = per-level textures + indirection, no upsampling). Refined: unthrottled load until every brick is uploaded. On SwiftShader cost follows shaded pixels: read fps next to covered %.`,
-    columns: [col('dataset', 'volume'), col('dims', 'dims'), col('bytes', 'u8 size'), col('first', 'render'), col('firstFps', 'fps', 2), col('firstFrames', 'frames', 0), col('second', 'render'), col('secondFps', 'fps', 2), col('secondFrames', 'frames', 0), col('covered', 'covered %', 1), col('refineMs', 'refined ms', 0), col('thesisFirst', 'first image ms (thesis)', 0), col('thesisRange', 'min–max'), col('mipFirst', 'first image ms (mip)', 0), col('mipRange', 'min–max'), col('status', 'status')],
+    note: `fps: finished frames per second while spinning at ${ctx.config.spinDps}°/s, a 1-pixel read-back after each frame, over ≥ ${ctx.config.minMs / 1000} s and ≥ ${ctx.config.minFrames} frames (at most ${ctx.config.capMs / 1000} s) per window, median (min–max) of ${ctx.config.reps} window(s) one after the other; frames = all windows' frames; fully refined, thesis scheme (upsampled into one full-resolution texture; 1024³: mip scheme, whose level-0 z slabs fit where the thesis scheme's one 1 GiB texture loses WebGL for the page), step 0.5 voxel; MIP and TF with empty-space skipping and early termination on, unless "plain marching". First image: request to the first drawn image on emulated Wi-Fi (72 Mbit/s, 20 ms) with an empty browser cache and a warm server, median (min–max) of ${FIRST_IMAGE_REPS} loads after one unmeasured warm-up load per volume and scheme, per residency scheme (thesis = upsampling; mip = per-level textures + indirection, no upsampling). Refined: unthrottled load until every brick is uploaded. On SwiftShader cost follows shaded pixels: read fps next to covered %.`,
+    columns: [col('dataset', 'volume'), col('dims', 'dims'), col('bytes', 'u8 size'), col('first', 'render'), col('firstFps', 'fps', 2), col('firstRange', 'min–max'), col('firstFrames', 'frames', 0), col('second', 'render'), col('secondFps', 'fps', 2), col('secondRange', 'min–max'), col('secondFrames', 'frames', 0), col('covered', 'covered %', 1), col('refineMs', 'refined ms', 0), col('thesisFirst', 'first image ms (thesis)', 0), col('thesisRange', 'min–max'), col('mipFirst', 'first image ms (mip)', 0), col('mipRange', 'min–max'), col('status', 'status')],
     rows: fpsRows,
   };
   const sized = ok.filter((f) => f.dataset.role === 'frames');
@@ -189,8 +199,9 @@ function summarize(ctx: BenchContext, r: Results): Section {
   for (const net of ['wifi', 'lte']) {
     const rs = r.runs.filter((x) => x.network === net);
     const best = rs.length ? rs.reduce((a, b) => (a.totalMs / a.idealMs <= b.totalMs / b.idealMs ? a : b)) : null;
-    const def = rs.find((x) => x.variant === '64-thesis-snappy');
-    targets.push({ name: stand(`full refinement ≤ 1.15 × compressed bytes ÷ link rate on ${NETWORKS.find((n) => n.id === net)!.label}`), value: def && best ? `64-thesis-snappy ${fmt(def.totalMs / def.idealMs, 2)}× (${fmt(def.totalMs, 0)} of ${fmt(def.idealMs, 0)} ms); best ${best.variant} ${fmt(best.totalMs / best.idealMs, 2)}×` : 'not measured', met: def ? def.totalMs / def.idealMs <= 1.15 : null });
+    const def = rs.find((x) => x.variant === TARGET_VARIANT);
+    const loads = def && def.samples.length > 1 ? `, median of ${def.samples.length} loads, ${def.samples.map((x) => fmt(x / def.idealMs, 2)).join(' / ')}×` : '';
+    targets.push({ name: stand(`full refinement ≤ 1.15 × compressed bytes ÷ link rate on ${NETWORKS.find((n) => n.id === net)!.label}`), value: def && best ? `${TARGET_VARIANT} ${fmt(def.totalMs / def.idealMs, 2)}× (${fmt(def.totalMs, 0)} of ${fmt(def.idealMs, 0)} ms${loads}); best ${best.variant} ${fmt(best.totalMs / best.idealMs, 2)}×` : 'not measured', met: def ? def.totalMs / def.idealMs <= 1.15 : null });
   }
   const mol = ok.find((f) => f.dataset.role === 'molecule');
   const acc = mol ? rate(mol, 'TF, skipping + early termination') : null, plain = mol ? rate(mol, 'TF, plain marching') : null;
