@@ -271,7 +271,7 @@ export class VolumeRenderer {
     // Hand the uploads to the GPU now. With refinement frames paced, many bricks are uploaded
     // between two draws (the draw is what flushed before). Without this flush, 5 of 32 loads of
     // the 512³ benchmark volume under Chromium's link emulation stalled for 28–127 s at their
-    // start (each response then got ~40 KB every 0.8 s); with it, 1 of 32 (SwiftShader, 2 cores).
+    // start (each response then got ~40 KB every 0.8 s); with it, 2 of 32 (SwiftShader, 2 cores).
     this.gl.flush();
   }
 
