@@ -6,9 +6,11 @@
  */
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { FrameEncoder, float32ErrorBound } from '../src/index.ts';
 import { readDcd } from '../test/helpers.ts';
 import { memoryByteSource, openTrajectory } from '../../structure/src/trajectory/index.ts';
+
+/** The [1,5,6] 0.02 Å encoder the tests use (one definition for tests and benchmarks). */
+export { encodeBitpack002 } from '../test/helpers.ts';
 
 const dir = fileURLToPath(new URL('../../../../shared/data/trajectories/', import.meta.url));
 
@@ -25,16 +27,4 @@ export async function loadRealMd(name: string): Promise<{ atoms: number; frames:
   const frames: Float32Array[] = [];
   for (let i = 0; i < r.frameCount; i++) frames.push(new Float32Array((await r.readFrame(i)).positions));
   return { atoms: r.atomCount, frames };
-}
-
-/** The frames as chain [1,5,6] messages at 0.02 Å in the box of the whole trajectory. */
-export function encodeBitpack002(frames: Float32Array[]): Uint8Array[] {
-  const lo = [Infinity, Infinity, Infinity];
-  const hi = [-Infinity, -Infinity, -Infinity];
-  for (const f of frames) for (let i = 0; i < f.length; i++) {
-    lo[i % 3] = Math.min(lo[i % 3]!, f[i]!);
-    hi[i % 3] = Math.max(hi[i % 3]!, f[i]!);
-  }
-  const enc = new FrameEncoder({ bboxMin: lo, bboxMax: hi, keyInterval: 10, errorBound: float32ErrorBound(0.02, lo, hi), pack: 'bitpack' });
-  return frames.map((f, i) => enc.encode(f, i));
 }

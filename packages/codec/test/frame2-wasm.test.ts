@@ -7,9 +7,9 @@
  * what scripts/gen-wasm.ts compiles, and the backend option forces either path.
  */
 import { describe, expect, it } from 'vitest';
-import { CodecError, FrameDecoder, FrameEncoder, decodeFrame, encodeFrame2, float32ErrorBound, resolveDecodeBackend, setDecodeBackend, type DecodeBackend, type Frame2 } from '../src/index.ts';
+import { CodecError, FrameDecoder, decodeFrame, encodeFrame2, resolveDecodeBackend, setDecodeBackend, type DecodeBackend, type Frame2 } from '../src/index.ts';
 import { wasmKernel } from '../src/frame2-wasm.ts';
-import { fs, hasSharedData, loadAdk, sharedData } from './helpers.ts';
+import { encodeBitpack002, fs, hasSharedData, loadAdk, sharedData } from './helpers.ts';
 
 function rng(seed: number): () => number {
   let s = seed >>> 0 || 1;
@@ -175,17 +175,9 @@ describe.skipIf(!wasmKernel())('chain [1,5,6]: WebAssembly decode = JavaScript d
       sets.push({ name: 'md.xtc', frames });
     } else console.log(`${xtc} is absent: md.xtc not compared`);
     for (const { frames } of sets) {
-      const lo = [Infinity, Infinity, Infinity];
-      const hi = [-Infinity, -Infinity, -Infinity];
-      for (const f of frames) for (let i = 0; i < f.length; i++) {
-        lo[i % 3] = Math.min(lo[i % 3]!, f[i]!);
-        hi[i % 3] = Math.max(hi[i % 3]!, f[i]!);
-      }
-      const enc = new FrameEncoder({ bboxMin: lo, bboxMax: hi, keyInterval: 10, errorBound: float32ErrorBound(0.02, lo, hi), pack: 'bitpack' });
       const js = new FrameDecoder({ reuse: true, backend: 'js' });
       const wasm = new FrameDecoder({ reuse: true, backend: 'wasm' });
-      frames.forEach((xyz, i) => {
-        const m = enc.encode(xyz, i);
+      encodeBitpack002(frames).forEach((m) => {
         const a = js.decode(m) as Frame2;
         const b = wasm.decode(m) as Frame2;
         expect(b.positions.length).toBe(a.positions.length);

@@ -2,6 +2,8 @@
  * Test helpers: access to the real data in ../shared/data without Node types in the pure
  * packages' type-check (Node built-ins are reached through process.getBuiltinModule at run time).
  */
+import { FrameEncoder, float32ErrorBound } from '../src/index.ts';
+
 interface FsLike {
   readFileSync(path: string): Uint8Array;
   existsSync(path: string): boolean;
@@ -100,3 +102,15 @@ interface ChildProcessLike {
 }
 export const childProcess = nodeProcess.getBuiltinModule('node:child_process') as ChildProcessLike;
 export const os = nodeProcess.getBuiltinModule('node:os') as { tmpdir(): string };
+
+/** The frames as chain [1,5,6] messages at 0.02 Å in the box of the whole trajectory. */
+export function encodeBitpack002(frames: Float32Array[]): Uint8Array[] {
+  const lo = [Infinity, Infinity, Infinity];
+  const hi = [-Infinity, -Infinity, -Infinity];
+  for (const f of frames) for (let i = 0; i < f.length; i++) {
+    lo[i % 3] = Math.min(lo[i % 3]!, f[i]!);
+    hi[i % 3] = Math.max(hi[i % 3]!, f[i]!);
+  }
+  const enc = new FrameEncoder({ bboxMin: lo, bboxMax: hi, keyInterval: 10, errorBound: float32ErrorBound(0.02, lo, hi), pack: 'bitpack' });
+  return frames.map((f, i) => enc.encode(f, i));
+}
