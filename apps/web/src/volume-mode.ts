@@ -535,8 +535,8 @@ export class VolumeMode {
       this.frameWait = 0;
       // A frame drawn meanwhile (one someone waited for) already shows the uploads: no other one.
       if (this.renderer !== r || !this.undrawn) return;
+      // The last frame's end is seen by watchFrame's poll (null here until then).
       const now = performance.now();
-      if (this.pacer.waiting && r.idle) this.pacer.finished(now);
       const at = this.pacer.nextAt(now);
       if (at !== null && at <= now) this.d.loop.request();
       else this.frameWait = window.setTimeout(poll, at === null ? 8 : at - now);
