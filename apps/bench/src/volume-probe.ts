@@ -17,6 +17,7 @@ import { fileURLToPath } from 'node:url';
 import { startServer } from '../../../e2e/server-process.ts';
 import { launchBrowser } from './browser.ts';
 import { NETWORKS, cdpSession, clearCache, emulate, idealMs } from './network.ts';
+import { figure } from './stats.ts';
 import { VOLUME_CACHE } from './volume-datasets.ts';
 import { FRAME_VARIANT } from './volume-frames.ts';
 import { loadVolume, openVolumePage, quiesceVolume } from './volume-page.ts';
@@ -34,7 +35,7 @@ const reps = Number(opt('--reps', what === 'first' ? '5' : '1'));
 const width = Number(opt('--width', what === 'first' ? '1024' : '64'));
 const height = Number(opt('--height', what === 'first' ? '768' : '48'));
 const capMs = Number(opt('--cap', '600000'));
-const median = (xs: number[]) => { const v = [...xs].sort((a, b) => a - b); return v.length % 2 ? v[v.length >> 1]! : (v[v.length / 2 - 1]! + v[v.length / 2]!) / 2; };
+const median = (xs: number[]) => figure(xs, 'ms').median;
 
 const server = await startServer([VOLUME_CACHE, join(repoRoot, 'fixtures', 'structures')]);
 const browser = await launchBrowser();
