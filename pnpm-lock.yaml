@@ -139,6 +139,10 @@ importers:
       three:
         specifier: ^0.187.0
         version: 0.187.0
+    devDependencies:
+      wabt:
+        specifier: 1.0.39
+        version: 1.0.39
 
   packages/structure:
     dependencies:

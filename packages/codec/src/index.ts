@@ -36,7 +36,7 @@ export {
   type LengthParams,
 } from './codecs.ts';
 export { type PackOptions, setDecodeBackend, resolveDecodeBackend } from './frame2-pack.ts';
-export { type DecodeBackend } from './frame2-wasm.ts';
+export { type DecodeBackend, base64Bytes } from './frame2-wasm.ts';
 export { type PredictorName } from './predict.ts';
 export { ensureSnappy, setSnappy, getSnappy, type SnappyCodec } from './snappy.ts';
 export { encodeVolumeHead, decodeVolumeHead, VOLUME_HEAD_VERSION, type VolumeHead } from './volume-head.ts';

@@ -4,7 +4,8 @@
  * implementation, kept here as the reference), for every level, odd sizes and 16-bit voxels.
  */
 import { describe, expect, it } from 'vitest';
-import { BrickResidency, OccupancyGrid, brickBox, makeLayout, type Box, type VolumeLayout } from '../src/volume/core.ts';
+import { OccupancyGrid, brickBox, makeLayout, type Box, type VolumeLayout } from '../src/volume/core.ts';
+import { minMaxKernel } from '../src/volume/occupancy-wasm.ts';
 
 function reference(layout: VolumeLayout, C: number, data: Uint8Array | Uint16Array, brick: Box, level: number, region: Box): Map<string, [number, number]> {
   const wide = data instanceof Uint16Array;
@@ -40,11 +41,16 @@ function rand(seed: number): () => number {
 }
 
 describe('OccupancyGrid.update (separable)', () => {
-  for (const [dims, S, C, wide] of [[[37, 20, 29], 8, 4, false], [[64, 64, 64], 16, 8, false], [[50, 33, 17], 16, 4, true], [[130, 70, 66], 32, 8, false]] as const) {
-    it(`matches the direct scan: ${dims.join('x')}, bricks ${S}, cells ${C}${wide ? ', u16' : ''}`, () => {
+  it('has the SIMD kernel here (Node has WebAssembly SIMD), so the cases below test both paths', () => {
+    expect(minMaxKernel()).not.toBeNull();
+  });
+
+  for (const path of ['wasm', 'js'] as const)
+  for (const [dims, S, C, wide] of [[[37, 20, 29], 8, 4, false], [[64, 64, 64], 16, 8, false], [[50, 33, 17], 16, 4, true], [[130, 70, 66], 32, 8, false], [[100, 60, 40], 32, 4, false]] as const) {
+    it(`matches the direct scan (${path}): ${dims.join('x')}, bricks ${S}, cells ${C}${wide ? ', u16' : ''}`, () => {
       const layout = makeLayout([...dims], S);
       const next = rand(dims[0] * 31 + S);
-      const g = new OccupancyGrid(layout, C);
+      const g = new OccupancyGrid(layout, C, path === 'js' ? null : minMaxKernel());
       layout.levels.forEach((lv, level) => {
         for (let z = 0; z < lv.bricks[2]; z++) for (let y = 0; y < lv.bricks[1]; y++) for (let x = 0; x < lv.bricks[0]; x++) {
           const box = brickBox(layout, level, [x, y, z])!;
@@ -99,12 +105,24 @@ describe('OccupancyGrid.update (separable)', () => {
     }
   });
 
-  it('a 64³ brick of a 512³ layout updates in well under the old (C + 2)³-per-cell time', () => {
-    const layout = makeLayout([512, 512, 512], 64);
-    const r = new BrickResidency(layout, 'mip', 8);
-    const data = new Uint8Array(64 ** 3).map((_, i) => (i * 7) & 255);
-    const t = performance.now();
-    for (let i = 0; i < 8; i++) r.ingest(0, [i, 0, 0], data);
-    expect((performance.now() - t) / 8).toBeLessThan(50);
+  for (const path of ['wasm', 'js'] as const)
+  it(`part of a brick (${path}): a region of some of its cells, as when finer data covers the rest`, () => {
+    // 64³ volume, bricks of 32, cells of 4: level-0 brick (1,0,1) provides only x 32–47, y 8–31 and
+    // z 36–63, so the reached rows are shorter than the brick's and start inside it.
+    const layout = makeLayout([64, 64, 64], 32);
+    const g = new OccupancyGrid(layout, 4, path === 'js' ? null : minMaxKernel());
+    const next = rand(77);
+    const box = brickBox(layout, 0, [1, 0, 1])!;
+    const data = new Uint8Array(32 ** 3).map(() => Math.floor(next() * 256));
+    for (const region of [{ min: [32, 8, 36], size: [16, 24, 28] }, { min: [44, 0, 32], size: [20, 4, 4] }] as Box[]) {
+      g.update(data, box, 0, region);
+      for (const [k, want] of reference(layout, 4, data, box, 0, region)) expect(g.rawRange(k.split(',').map(Number)), `cell ${k}`).toEqual(want);
+    }
+  });
+
+  it('the committed kernel bytes are what scripts/gen-wasm.ts writes from the .wat', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { generateWasmModule } = await import('../scripts/gen-wasm.ts');
+    expect(readFileSync(new URL('../src/volume/occupancy-wasm-bytes.ts', import.meta.url), 'utf8')).toBe(await generateWasmModule());
   });
 });

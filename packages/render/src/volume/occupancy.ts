@@ -13,6 +13,12 @@
  * min > max (255, 0) marks a cell with nothing resident (never sampled, always skipped).
  */
 import type { Box, Vec3i, VolumeLayout } from './layout.ts';
+import { minMaxKernel, type MinMaxKernel } from './occupancy-wasm.ts';
+
+/** What the z and y passes of OccupancyGrid.update need: brick row and plane sizes, the cells' reach (brick-relative, inclusive pairs), the reached x and y ranges. */
+interface Fold {
+  bx: number; by: number; rz: Int32Array; ry: Int32Array; xLo: number; yLo: number; W: number; H: number; nz: number; ny: number;
+}
 
 /** Occupancy cell edge for a volume: ~64 cells along the longest axis, 4 … brick size. */
 export function occupancyCellSize(layout: VolumeLayout): number {
@@ -26,10 +32,17 @@ export class OccupancyGrid {
   readonly cells: Vec3i;
   /** Raw per-cell ranges (2 bytes per cell: min, max). */
   private readonly raw: Uint8Array;
+  /** Reused work buffers of `update` (per-axis partial minima and maxima), grown on demand. */
+  private readonly scratch: Uint16Array[] = [];
 
+  /**
+   * `kernel`: the SIMD min / max kernel for u8 voxels (default: this thread's, where WebAssembly
+   * SIMD exists); null keeps every pass in JavaScript (as for 16-bit voxels).
+   */
   constructor(
     readonly layout: VolumeLayout,
     readonly cellSize: number = occupancyCellSize(layout),
+    private readonly kernel: MinMaxKernel | null = minMaxKernel(),
   ) {
     if (layout.brickSize % cellSize !== 0) throw new Error(`occupancy cell ${cellSize} must divide the brick size ${layout.brickSize}`);
     this.cells = layout.dims.map((d) => Math.ceil(d / cellSize)) as Vec3i;
@@ -52,9 +65,7 @@ export class OccupancyGrid {
     const c0 = region.min.map((v) => Math.floor(v / C)) as Vec3i;
     const c1 = region.min.map((v, a) => Math.ceil((v + region.size[a]!) / C)) as Vec3i;
     // Per axis, the level-l voxels (brick-relative, inclusive) a sample in each cell can touch:
-    // a 1-voxel margin, clipped to the brick. The reach of a cell is a product of the three
-    // intervals, so the min / max over it is taken one axis at a time (x, then y, then z): about
-    // one read per voxel instead of (C + 2)³ per cell.
+    // a 1-voxel margin, clipped to the brick (the intervals grow monotonically with the cell).
     const reach = (a: number): Int32Array => {
       const n = c1[a]! - c0[a]!;
       const out = new Int32Array(2 * n);
@@ -69,63 +80,135 @@ export class OccupancyGrid {
     };
     const rx = reach(0), ry = reach(1), rz = reach(2);
     const nx = rx.length / 2, ny = ry.length / 2, nz = rz.length / 2;
-    // Rows of the brick that some cell reaches (y, z), then cells along x: min/max per (cell x, y, z).
-    const yLo = ny > 0 ? ry[0]! : 0, yHi = ny > 0 ? ry[2 * ny - 1]! : -1;
-    const zLo = nz > 0 ? rz[0]! : 0, zHi = nz > 0 ? rz[2 * nz - 1]! : -1;
-    const rows = (yHi - yLo + 1) * (zHi - zLo + 1);
-    if (nx === 0 || rows <= 0) return this.changed(c0, c1);
-    const ax = new Uint16Array(2 * nx * rows); // [cell x][row]: min, max
-    const ry1 = yHi - yLo + 1;
-    for (let z = zLo; z <= zHi; z++)
-      for (let y = yLo; y <= yHi; y++) {
-        const row = bx * (y + by * z);
-        const r = 2 * (y - yLo + ry1 * (z - zLo));
+    if (nx === 0 || ny === 0 || nz === 0) return this.changed(c0, c1);
+    // The brick voxels some cell reaches: x in [xLo, xLo + W), y in [yLo, yLo + H).
+    const xLo = rx[0]!, yLo = ry[0]!;
+    const W = rx[2 * nx - 1]! - xLo + 1, H = ry[2 * ny - 1]! - yLo + 1;
+    // The reach of a cell is a product of three intervals, so its min / max is taken one axis at a
+    // time: first along z, element by element over whole rows of x (long contiguous runs, the
+    // bulk of the work, about 1.25 reads per voxel), then along y over the per-z-cell planes, then
+    // along x over the per-(z, y)-cell rows, which are short by then. The first two passes run in
+    // the SIMD kernel for u8 voxels where there is one.
+    const f: Fold = { bx, by, rz, ry, xLo, yLo, W, H, nz, ny };
+    const { min: yMin, max: yMax } = this.kernel && data instanceof Uint8Array ? this.foldWasm(this.kernel, data, f) : this.foldJs(data, f);
+    for (let l = 0; l < nz; l++)
+      for (let j = 0; j < ny; j++) {
+        const row = W * (j + ny * l) - xLo;
         for (let k = 0; k < nx; k++) {
           let mn = 65535;
           let mx = 0;
-          const end = row + rx[2 * k + 1]!;
-          for (let i = row + rx[2 * k]!; i <= end; i++) {
-            const v = data[i]!;
-            mn = v < mn ? v : mn;
-            mx = v > mx ? v : mx;
-          }
-          const i = r + 2 * rows * k;
-          ax[i] = mn;
-          ax[i + 1] = mx;
-        }
-      }
-    // Then along y (per cell x, cell y, z) and along z (per cell).
-    const rz1 = zHi - zLo + 1;
-    const axy = new Uint16Array(2 * nx * ny * rz1);
-    for (let k = 0; k < nx; k++)
-      for (let j = 0; j < ny; j++)
-        for (let z = 0; z < rz1; z++) {
-          let mn = 65535;
-          let mx = 0;
-          for (let y = ry[2 * j]! - yLo; y <= ry[2 * j + 1]! - yLo; y++) {
-            const i = 2 * (y + ry1 * z + rows * k);
-            if (ax[i]! < mn) mn = ax[i]!;
-            if (ax[i + 1]! > mx) mx = ax[i + 1]!;
-          }
-          const o = 2 * (z + rz1 * (j + ny * k));
-          axy[o] = mn;
-          axy[o + 1] = mx;
-        }
-    for (let k = 0; k < nx; k++)
-      for (let j = 0; j < ny; j++)
-        for (let l = 0; l < nz; l++) {
-          let mn = 65535;
-          let mx = 0;
-          for (let z = rz[2 * l]! - zLo; z <= rz[2 * l + 1]! - zLo; z++) {
-            const i = 2 * (z + rz1 * (j + ny * k));
-            if (axy[i]! < mn) mn = axy[i]!;
-            if (axy[i + 1]! > mx) mx = axy[i + 1]!;
+          for (let x = row + rx[2 * k]!; x <= row + rx[2 * k + 1]!; x++) {
+            if (yMin[x]! < mn) mn = yMin[x]!;
+            if (yMax[x]! > mx) mx = yMax[x]!;
           }
           const i = 2 * (c0[0] + k + gx * (c0[1] + j + gy * (c0[2] + l)));
           this.raw[i] = wide ? Math.floor(mn / 257) : Math.min(mn, 255);
           this.raw[i + 1] = wide ? Math.ceil(mx / 257) : mx;
         }
+      }
     return this.changed(c0, c1);
+  }
+
+  /** Passes z and y in JavaScript: per (z cell, y cell) the min / max over their reach, rows of W. */
+  private foldJs(data: Uint8Array | Uint16Array, f: Fold): { min: Uint16Array; max: Uint16Array } {
+    const { bx, by, rz, ry, xLo, yLo, W, H, nz, ny } = f;
+    const plane = W * H;
+    const zMin = this.scratchBuffer(0, nz * plane), zMax = this.scratchBuffer(1, nz * plane);
+    for (let l = 0; l < nz; l++) {
+      const o = l * plane;
+      for (let z = rz[2 * l]!; z <= rz[2 * l + 1]!; z++) {
+        const first = z === rz[2 * l];
+        for (let y = 0; y < H; y++) {
+          const src = xLo + bx * (yLo + y + by * z);
+          const dst = o + W * y;
+          if (first) {
+            for (let x = 0; x < W; x++) {
+              const v = data[src + x]!;
+              zMin[dst + x] = v;
+              zMax[dst + x] = v;
+            }
+          } else {
+            for (let x = 0; x < W; x++) {
+              const v = data[src + x]!;
+              if (v < zMin[dst + x]!) zMin[dst + x] = v;
+              if (v > zMax[dst + x]!) zMax[dst + x] = v;
+            }
+          }
+        }
+      }
+    }
+    const yMin = this.scratchBuffer(2, nz * ny * W), yMax = this.scratchBuffer(3, nz * ny * W);
+    for (let l = 0; l < nz; l++)
+      for (let j = 0; j < ny; j++) {
+        const dst = W * (j + ny * l);
+        for (let y = ry[2 * j]! - yLo; y <= ry[2 * j + 1]! - yLo; y++) {
+          const src = l * plane + W * y;
+          if (y === ry[2 * j]! - yLo) {
+            for (let x = 0; x < W; x++) {
+              yMin[dst + x] = zMin[src + x]!;
+              yMax[dst + x] = zMax[src + x]!;
+            }
+          } else {
+            for (let x = 0; x < W; x++) {
+              if (zMin[src + x]! < yMin[dst + x]!) yMin[dst + x] = zMin[src + x]!;
+              if (zMax[src + x]! > yMax[dst + x]!) yMax[dst + x] = zMax[src + x]!;
+            }
+          }
+        }
+      }
+    return { min: yMin, max: yMax };
+  }
+
+  /**
+   * The same two passes in the SIMD kernel (u8 voxels). Kernel memory: the brick's voxels at 0,
+   * then the per-z-cell planes (min, max: nz · W · H bytes each), then the per-(z, y)-cell rows
+   * (min, max: nz · ny · W bytes each). Returns views of the rows (valid until the next update).
+   */
+  private foldWasm(k: MinMaxKernel, data: Uint8Array, f: Fold): { min: Uint8Array; max: Uint8Array } {
+    const { bx, by, rz, ry, xLo, yLo, W, H, nz, ny } = f;
+    const plane = W * H;
+    const rows = nz * ny * W;
+    const zMin = data.length, zMax = zMin + nz * plane, yMin = zMax + nz * plane, yMax = yMin + rows;
+    k.reserve(yMax + rows);
+    const mem = k.bytes();
+    mem.set(data, 0);
+    // Along z: whole planes where the cells reach every row of x (one run of W · H bytes), else row by row.
+    const runs = W === bx ? 1 : H;
+    const run = W === bx ? plane : W;
+    for (let l = 0; l < nz; l++) {
+      const o = l * plane;
+      for (let z = rz[2 * l]!; z <= rz[2 * l + 1]!; z++) {
+        const first = z === rz[2 * l];
+        for (let y = 0; y < runs; y++) {
+          const src = xLo + bx * (yLo + y + by * z);
+          const dst = o + W * y;
+          if (first) {
+            mem.copyWithin(zMin + dst, src, src + run);
+            mem.copyWithin(zMax + dst, src, src + run);
+          } else k.accumulate(src, src, zMin + dst, zMax + dst, run);
+        }
+      }
+    }
+    for (let l = 0; l < nz; l++)
+      for (let j = 0; j < ny; j++) {
+        const dst = W * (j + ny * l);
+        for (let y = ry[2 * j]! - yLo; y <= ry[2 * j + 1]! - yLo; y++) {
+          const src = l * plane + W * y;
+          if (y === ry[2 * j]! - yLo) {
+            mem.copyWithin(yMin + dst, zMin + src, zMin + src + W);
+            mem.copyWithin(yMax + dst, zMax + src, zMax + src + W);
+          } else k.accumulate(zMin + src, zMax + src, yMin + dst, yMax + dst, W);
+        }
+      }
+    return { min: mem.subarray(yMin, yMin + rows), max: mem.subarray(yMax, yMax + rows) };
+  }
+
+  private scratchBuffer(slot: number, n: number): Uint16Array {
+    const b = this.scratch[slot];
+    if (b && b.length >= n) return b;
+    const grown = new Uint16Array(Math.max(n, 2 * (b?.length ?? 0)));
+    this.scratch[slot] = grown;
+    return grown;
   }
 
   /** The box of cells whose texture value may change when the raw ranges of [c0, c1) do. */
