@@ -33,7 +33,7 @@ const opt = (n: string) => { const i = argv.indexOf(n); return i >= 0 ? argv[i +
 const quick = flag('--quick');
 const config: BenchConfig = quick
   ? { mode: 'quick', width: 480, height: 360, reps: 1, repsLarge: 1, minMs: 5000, minFrames: 3, capMs: 30_000, loadCapMs: 120_000, spinDps: 30, structures: QUICK_KEYS, peers: true }
-  : { mode: 'full', width: 1280, height: 720, reps: 3, repsLarge: 1, minMs: 5000, minFrames: 3, capMs: 60_000, loadCapMs: 150_000, spinDps: 30, structures: FULL_KEYS, peers: true };
+  : { mode: 'full', width: 1280, height: 720, reps: 3, repsLarge: 3, minMs: 5000, minFrames: 3, capMs: 60_000, loadCapMs: 150_000, spinDps: 30, structures: FULL_KEYS, peers: true };
 if (opt('--structures')) config.structures = opt('--structures')!.split(',');
 if (opt('--reps')) config.reps = Math.max(1, Number(opt('--reps')) | 0);
 if (opt('--reps-large')) config.repsLarge = Math.max(1, Number(opt('--reps-large')) | 0);

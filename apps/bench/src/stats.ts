@@ -8,6 +8,16 @@ export function figure(values: number[], unit: string): Figure {
   return { median, min: v[0]!, max: v[v.length - 1]!, n: v.length, values, unit };
 }
 
+/**
+ * The run whose `key` is the median of the runs' (the lower middle one for an even count): a
+ * whole measured run stands for the repetitions, so its other fields stay consistent with it.
+ */
+export function medianBy<T>(runs: T[], key: (r: T) => number): T {
+  if (runs.length === 0) throw new Error('medianBy: no runs');
+  const sorted = [...runs].sort((a, b) => key(a) - key(b));
+  return sorted[(sorted.length - 1) >> 1]!;
+}
+
 export function isFigure(c: unknown): c is Figure {
   return typeof c === 'object' && c !== null && 'median' in c && 'values' in c;
 }

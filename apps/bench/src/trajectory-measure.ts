@@ -224,6 +224,8 @@ export type WireSpeedResult =
     window: number | null;
     /** How the frames travelled (trajectory().transport: http or websocket), when reported. */
     transport: string | null;
+    /** Received frames/s of every window when several were measured (this result is their median window). */
+    samples?: number[];
   };
 
 /** Whether the page offers the wire-speed contract. */

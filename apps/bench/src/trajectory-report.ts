@@ -114,21 +114,22 @@ function playbackTable(results: SizeResult[], reps: { reps: number; repsLarge: n
 
 function wireTable(results: SizeResult[], wireKey: string, canvas: { width: number; height: number }): Table {
   const r = results.find((x) => x.key === wireKey);
+  const range = (xs: number[] | undefined) => (xs && xs.length > 1 ? `${Math.min(...xs).toFixed(1)}–${Math.max(...xs).toFixed(1)} (${xs.length})` : null);
   const row = (where: string, w: WireSpeedResult | null) => isWireMeasured(w)
-    ? { atoms: r!.atoms, where, status: `measured (${w.mode}${w.transport ? `, ${w.transport}` : ''}${w.window !== null ? `, window ${w.window}` : ''})`, rec: w.receivedFps, dec: w.decodedFps, drawn: w.drawnFps, mbs: w.bytes / 1000 / w.ms, long: w.longestTaskMs }
-    : { atoms: r!.atoms, where, status: w ? `skipped: ${w.skipped}` : 'not run', rec: null, dec: null, drawn: null, mbs: null, long: null };
+    ? { atoms: r!.atoms, where, status: `measured (${w.mode}${w.transport ? `, ${w.transport}` : ''}${w.window !== null ? `, window ${w.window}` : ''})`, rec: w.receivedFps, range: range(w.samples), dec: w.decodedFps, drawn: w.drawnFps, mbs: w.bytes / 1000 / w.ms, long: w.longestTaskMs }
+    : { atoms: r!.atoms, where, status: w ? `skipped: ${w.skipped}` : 'not run', rec: null, range: null, dec: null, drawn: null, mbs: null, long: null };
   const sock = r?.wireSocket ?? null;
   const socketRow = sock === null
     ? null
     : 'error' in sock
-      ? { atoms: r!.atoms, where: 'server + socket alone (Node client)', status: `failed: ${sock.error}`, rec: null, dec: null, drawn: null, mbs: null, long: null }
-      : { atoms: r!.atoms, where: 'server + socket alone (Node client)', status: `measured (window ${sock.window}, ${sock.frames} frames)`, rec: sock.fps, dec: null, drawn: null, mbs: sock.mbs, long: null };
+      ? { atoms: r!.atoms, where: 'server + socket alone (Node client)', status: `failed: ${sock.error}`, rec: null, range: null, dec: null, drawn: null, mbs: null, long: null }
+      : { atoms: r!.atoms, where: 'server + socket alone (Node client)', status: `measured (window ${sock.window}, ${sock.frames} frames)`, rec: sock.fps, range: range(sock.samples), dec: null, drawn: null, mbs: sock.mbs, long: null };
   return {
     id: 'trajectory-wire', title: 'Wire speed (format 2 raw u16, loopback)',
-    note: `Page mode \`wire-speed\` (\`/?trajectory=&top=&mode=wire-speed\`, \`setMode\`, \`trajectory()\`): frames requested as fast as they are delivered (the player's window of frames in flight), each received, decoded and uploaded; the newest frame drawn whenever the rasterizer is free. The player's transport is \`auto\` (HTTP stream of GET /api/trajectory-frames from 1 MB frames, socket requests below; docs/wire-format.md); the default canvas is measured again with the frames as socket requests for the comparison. Measured on the default canvas (the target's row) and on a ${WIRE_SMALL_CANVAS.width}×${WIRE_SMALL_CANVAS.height} canvas, where SwiftShader's draws take less of the 2 cores that the server, the socket and the upload share; "server + socket alone" is a WebSocket client in the bench's Node process (no browser) on the same session type and window: server read + quantize + encode + send over loopback, the ceiling of the end-to-end figure on this machine. Target: ≥ 30 frames/s received + decoded + uploaded with the longest main-thread task < 50 ms.`,
+    note: `Page mode \`wire-speed\` (\`/?trajectory=&top=&mode=wire-speed\`, \`setMode\`, \`trajectory()\`): frames requested as fast as they are delivered (the player's window of frames in flight), each received, decoded and uploaded; the newest frame drawn whenever the rasterizer is free. The player's transport is \`auto\` (HTTP stream of GET /api/trajectory-frames from 1 MB frames, socket requests below; docs/wire-format.md); the default canvas is measured again with the frames as socket requests for the comparison. Measured on the default canvas (the target's row) and on a ${WIRE_SMALL_CANVAS.width}×${WIRE_SMALL_CANVAS.height} canvas, where SwiftShader's draws take less of the 2 cores that the server, the socket and the upload share; "server + socket alone" is a WebSocket client in the bench's Node process (no browser) on the same session type and window: server read + quantize + encode + send over loopback, the ceiling of the end-to-end figure on this machine. Each row is the median of the repeated windows (min–max of received /s beside it); the longest task is the longest in any window. Target: ≥ 30 frames/s received + decoded + uploaded with the longest main-thread task < 50 ms.`,
     columns: [
       { key: 'atoms', label: 'atoms', digits: 0 }, { key: 'where', label: 'measured where' }, { key: 'status', label: 'status' },
-      { key: 'rec', label: 'received /s', digits: 1 }, { key: 'dec', label: 'decoded /s', digits: 1 }, { key: 'drawn', label: 'drawn /s', digits: 1 },
+      { key: 'rec', label: 'received /s', digits: 1 }, { key: 'range', label: 'min–max (windows)' }, { key: 'dec', label: 'decoded /s', digits: 1 }, { key: 'drawn', label: 'drawn /s', digits: 1 },
       { key: 'mbs', label: 'MB/s', digits: 1 }, { key: 'long', label: 'longest task ms', digits: 0 },
     ],
     rows: r ? [row(`browser, ${canvas.width}×${canvas.height}`, r.wireSpeed), ...(r.wireSpeedSocket ? [row(`browser, ${canvas.width}×${canvas.height}, frames as socket requests`, r.wireSpeedSocket)] : []), ...(r.wireSpeedSmall ? [row(`browser, ${WIRE_SMALL_CANVAS.width}×${WIRE_SMALL_CANVAS.height}`, r.wireSpeedSmall)] : []), ...(socketRow ? [socketRow] : [])] : [],

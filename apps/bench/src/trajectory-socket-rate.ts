@@ -21,6 +21,8 @@ export interface SocketRate {
   /** MB/s of frame messages received (10^6 bytes). */
   mbs: number;
   window: number;
+  /** Frames/s of every window when several were measured (this result is their median window). */
+  samples?: number[];
 }
 
 export function socketRate(base: string, o: SocketRateOptions): Promise<SocketRate> {

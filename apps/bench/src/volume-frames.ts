@@ -65,21 +65,24 @@ export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOption
       const samples: number[] = [];
       const bricks: number[] = [];
       const breakdown: VolumeStats['firstImage'][] = [];
-      for (let rep = -1; rep < FIRST_IMAGE_REPS; rep++) {
-        // Nothing left streaming or drawing from the load before (quiesceVolume).
-        await quiesceVolume(page, o.id, FRAME_VARIANT, capMs);
-        await clearCache(cdp);
-        await emulate(cdp, o.wifi);
-        try {
+      // The link stays emulated through all the loads (quiesce included: it fetches one brick).
+      // Switching the emulation off and on between loads makes Chromium throttle the next load's
+      // start far below the link rate now and then (seen as stalls of seconds at 1 Gbit/s).
+      await emulate(cdp, o.wifi);
+      try {
+        for (let rep = -1; rep < FIRST_IMAGE_REPS; rep++) {
+          // Nothing left streaming or drawing from the load before (quiesceVolume).
+          await quiesceVolume(page, o.id, FRAME_VARIANT, capMs);
+          await clearCache(cdp);
           const r = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme, mode: 'mip', refine: false }, capMs);
           if (rep < 0) continue;
           if (r.stats.firstImageMs === null) throw new Error('no first image time');
           samples.push(r.stats.firstImageMs);
           breakdown.push(r.stats.firstImage);
           if (r.stats.firstBrickMs !== null) bricks.push(r.stats.firstBrickMs);
-        } finally {
-          await emulate(cdp, null);
         }
+      } finally {
+        await emulate(cdp, null);
       }
       first.push({ scheme, firstImageMs: median(samples), firstBrickMs: bricks.length ? median(bricks) : null, samples, minMs: Math.min(...samples), maxMs: Math.max(...samples), breakdown });
       o.log(`${o.label} ${scheme}: first image median ${median(samples).toFixed(0)} ms (${samples.map((x) => x.toFixed(0)).join(', ')}) on ${o.wifi.id}, after a warm-up load`);

@@ -54,7 +54,8 @@ export async function loadVolume(page: Page, o: LoadOptions, capMs: number): Pro
       await new Promise((ok) => setTimeout(ok, pollMs));
       const s = v.volume();
       const ms = performance.now() - t0;
-      if (s.volume === volume && s.variant === variant && s.bricksLoaded > 0) curve.push({ ms, fraction: s.fullResolutionFraction, bricks: s.bricksLoaded, bytes: s.bytesReceived });
+      // From the first image on: until then volume() may still describe the previous load of the same variant.
+      if (first === null && s.volume === volume && s.variant === variant && s.bricksLoaded > 0) curve.push({ ms, fraction: s.fullResolutionFraction, bricks: s.bricksLoaded, bytes: s.bytesReceived });
       if (typeof first === 'string') return { ok: false as const, error: first };
       if (s.error) return { ok: false as const, error: s.error };
       if (first === null && (!refine || !s.loading)) return { ok: true as const, stats: s, curve, wallMs: ms };
@@ -70,7 +71,7 @@ export async function loadVolume(page: Page, o: LoadOptions, capMs: number): Pro
  * Leaves the page quiet before a measured load: the previous load (stopped at its first image)
  * would otherwise go on streaming and drawing behind the next one — on a software rasterizer a
  * refining frame at a large canvas takes seconds, and the next first image would wait for it.
- * Opens `volume` holding all but the coarsest brick (unthrottled: call it with no link emulation),
+ * Opens `volume` holding all but the coarsest brick (one small fetch: fine under link emulation),
  * then waits for a finished frame.
  */
 export async function quiesceVolume(page: Page, volume: string, variant: string, capMs: number): Promise<void> {

@@ -51,20 +51,21 @@ try {
     for (const f of files) await warmVariant(server.url, f, FRAME_VARIANT, false);
     for (const scheme of opt('--schemes', 'thesis,mip').split(',') as ('thesis' | 'mip')[]) {
       const samples = new Map<string, number[]>(files.map((f) => [f, []]));
-      for (let rep = -1; rep < reps; rep++) {
-        for (const f of files) {
-          await quiesceVolume(vp.page, f, FRAME_VARIANT, capMs);
-          await clearCache(cdp);
-          await emulate(cdp, wifi);
-          try {
+      // As the suite (volume-frames.ts): the link stays emulated through every load, quiesce included.
+      await emulate(cdp, wifi);
+      try {
+        for (let rep = -1; rep < reps; rep++) {
+          for (const f of files) {
+            await quiesceVolume(vp.page, f, FRAME_VARIANT, capMs);
+            await clearCache(cdp);
             const r = await loadVolume(vp.page, { volume: f, variant: FRAME_VARIANT, scheme, mode: 'mip', refine: false }, capMs);
             const b = r.stats.firstImage;
             console.log(`${f} ${scheme} ${rep < 0 ? 'warm-up' : `rep ${rep}`}: first image ${r.stats.firstImageMs?.toFixed(0)} ms (meta ${b.metaMs?.toFixed(0)}, brick ${b.brickMs?.toFixed(0)}, fetch ${b.fetchMs?.toFixed(0)}, decode ${b.decodeMs?.toFixed(0)}, upload ${b.uploadMs?.toFixed(0)}, draw ${b.drawMs?.toFixed(0)}, texture ${b.textureBytes} B)`);
             if (rep >= 0 && r.stats.firstImageMs !== null) samples.get(f)!.push(r.stats.firstImageMs);
-          } finally {
-            await emulate(cdp, null);
           }
         }
+      } finally {
+        await emulate(cdp, null);
       }
       const meds = files.map((f) => median(samples.get(f)!));
       for (const f of files) console.log(`${f} ${scheme}: median ${median(samples.get(f)!).toFixed(0)} ms (${samples.get(f)!.map((x) => x.toFixed(0)).join(', ')})`);
@@ -78,9 +79,11 @@ try {
     for (let rep = 0; rep < reps; rep++) {
       for (const id of opt('--networks', 'lan,wifi').split(',')) {
         const net = NETWORKS.find((n) => n.id === id)!;
-        await clearCache(cdp);
+        // As the suite (volume-transfer.ts): a head-brick load between switching the emulation on and the measured load.
         await emulate(cdp, net);
         try {
+          await quiesceVolume(vp.page, file, variant, capMs);
+          await clearCache(cdp);
           const r = await loadVolume(vp.page, { volume: file, variant, scheme: 'mip', mode: 'mip' }, capMs);
           const s = r.stats;
           const ideal = idealMs(net, s.bytesReceived);
@@ -88,6 +91,8 @@ try {
           // When the received bytes (counted as each brick reaches the page) crossed each share: a
           // slope below the link rate in the middle is the pipeline, a long tail the last bricks' work.
           const at = (share: number) => r.curve.find((p) => p.bytes >= share * s.bytesReceived)?.ms ?? NaN;
+          const w = s.work;
+          console.log(`  client work: worker decode ${w.decodeMs.toFixed(0)} ms, plan ${w.planMs.toFixed(0)} ms; main-thread upload ${w.uploadMs.toFixed(0)} ms; ${w.frames} refinement frames, ${w.frameGpuMs.toFixed(0)} ms on the GPU`);
           console.log(`  bytes at the page: 10 % ${at(0.1).toFixed(0)} ms, 50 % ${at(0.5).toFixed(0)}, 90 % ${at(0.9).toFixed(0)}, 100 % ${at(1).toFixed(0)}; 10→90 % at ${((0.8 * s.bytesReceived * 8) / (at(0.9) - at(0.1)) / 1e3).toFixed(1)} Mbit/s (link ${net.downBits / 1e6})`);
         } finally {
           await emulate(cdp, null);

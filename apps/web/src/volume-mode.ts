@@ -170,7 +170,7 @@ export class VolumeMode {
   }
 
   private static emptyStats(): Omit<VolumeStats, 'mode' | 'step' | 'importance' | 'scheme' | 'combined' | 'visible' | 'bits' | 'voxelFormat' | 'textureBytes' | 'slabs'> {
-    return { firstImage: { metaMs: null, fetchMs: null, decodeMs: null, brickMs: null, uploadMs: null, drawMs: null, textureBytes: null }, volume: null, variant: null, bricksLoaded: 0, bricksTotal: 0, bytesReceived: 0, firstImageMs: null, firstBrickMs: null, refinementMs: null, fullResolutionFraction: 0, bricksRedundant: 0, frameMs: 0, dims: null, levels: 0, loading: false, error: null };
+    return { firstImage: { metaMs: null, fetchMs: null, decodeMs: null, brickMs: null, uploadMs: null, drawMs: null, textureBytes: null }, volume: null, variant: null, bricksLoaded: 0, bricksTotal: 0, bytesReceived: 0, firstImageMs: null, firstBrickMs: null, refinementMs: null, fullResolutionFraction: 0, bricksRedundant: 0, work: { decodeMs: 0, planMs: 0, uploadMs: 0, frames: 0, frameGpuMs: 0 }, frameMs: 0, dims: null, levels: 0, loading: false, error: null };
   }
 
   /** The volume has the viewport to itself (its own canvas and camera). */
@@ -503,6 +503,7 @@ export class VolumeMode {
   private applyBrick(b: VolumeBrickReply): void {
     const r = this.renderer;
     if (!r) return;
+    const t = performance.now();
     try {
       r.apply(b.plan);
     } catch (e) {
@@ -510,6 +511,9 @@ export class VolumeMode {
       return;
     }
     const s = this.stats_;
+    s.work.uploadMs += performance.now() - t;
+    s.work.decodeMs += b.decodeMs;
+    s.work.planMs += b.planMs;
     s.bricksLoaded = b.delivered;
     // The preview already counted the first brick's bytes.
     if (b.delivered > 1 || !this.shown?.previewed) s.bytesReceived += b.bytes;
@@ -547,12 +551,15 @@ export class VolumeMode {
   /** A frame was submitted: its cost for the pacer is measured by polling the GPU's fence. */
   private watchFrame(r: VolumeRenderer): void {
     this.pacer.drawn(performance.now());
+    if (this.stats_.loading) this.stats_.work.frames++;
     if (this.fenceWatch !== 0) return;
     const poll = () => {
       this.fenceWatch = 0;
       if (this.renderer !== r || !this.pacer.waiting) return;
-      if (r.idle) this.pacer.finished(performance.now());
-      else this.fenceWatch = window.setTimeout(poll, 8);
+      if (r.idle) {
+        this.pacer.finished(performance.now());
+        if (this.stats_.loading) this.stats_.work.frameGpuMs += this.pacer.lastCostMs ?? 0;
+      } else this.fenceWatch = window.setTimeout(poll, 8);
     };
     this.fenceWatch = window.setTimeout(poll, 8);
   }
@@ -658,7 +665,7 @@ export class VolumeMode {
 
   stats(): VolumeStats {
     const s = this.settings ?? this.renderer?.settings;
-    return { ...this.stats_, firstImage: { ...this.stats_.firstImage }, textureBytes: this.renderer?.textureBytes ?? 0, slabs: this.renderer?.slabCount ?? 0, mode: s?.mode ?? 'tf', step: s?.step ?? 0.5, importance: this.importance, scheme: this.shown?.scheme ?? this.scheme, combined: this.inScene, visible: this.visible, bits: this.shown?.bits ?? this.bits, voxelFormat: this.renderer?.voxelFormat ?? null };
+    return { ...this.stats_, firstImage: { ...this.stats_.firstImage }, work: { ...this.stats_.work }, textureBytes: this.renderer?.textureBytes ?? 0, slabs: this.renderer?.slabCount ?? 0, mode: s?.mode ?? 'tf', step: s?.step ?? 0.5, importance: this.importance, scheme: this.shown?.scheme ?? this.scheme, combined: this.inScene, visible: this.visible, bits: this.shown?.bits ?? this.bits, voxelFormat: this.renderer?.voxelFormat ?? null };
   }
 
   /** Rendering settings; resolves once a frame with them is drawn. */

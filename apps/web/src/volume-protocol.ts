@@ -44,7 +44,10 @@ export interface VolumeBrickReply {
   /** Bytes of the brick message as received. */
   bytes: number;
   fetchMs: number;
+  /** Worker time to decode the message (Snappy where flagged) and convert its voxels, ms. */
   decodeMs: number;
+  /** Worker time to plan the upload (level map, occupancy ranges, the thesis scheme's upsampling), ms. */
+  planMs: number;
   /** Bricks delivered so far in this request, this one included. */
   delivered: number;
 }

@@ -28,6 +28,13 @@ export interface VolumeStats {
   textureBytes: number;
   /** Mip scheme: level-0 z slabs (0 = level 0 is a mip level of the one volume texture). */
   slabs: number;
+  /**
+   * Where the client's time went while bricks streamed in, summed over the bricks of the volume on
+   * screen (ms): the worker's decoding (Snappy, voxel conversion) and upload planning (level map,
+   * occupancy ranges, upsampling), the main thread's uploads (VolumeRenderer.apply), and the
+   * refinement frames drawn (`frames`) with their GPU time, submit to fence (`frameGpuMs`).
+   */
+  work: { decodeMs: number; planMs: number; uploadMs: number; frames: number; frameGpuMs: number };
   /** From the request until every brick was uploaded, ms. */
   refinementMs: number | null;
   /** Share of the volume's voxels resident at level 0. */

@@ -176,9 +176,10 @@ async function ingestBrick(s: Session, ref: BrickRef, bytes: Uint8Array, fetchMs
     const copy = data.slice();
     post({ type: 'preview', seq: s.req.seq, level: ref.level, brick: ref.brick, data: copy, bytes: bytes.byteLength, fetchMs, decodeMs: performance.now() - t1 }, [copy.buffer as ArrayBuffer]);
   }
+  const t2 = performance.now();
   const plan = s.residency.ingest(ref.level, ref.brick, data);
   s.delivered++;
-  post({ type: 'brick', seq: s.req.seq, plan, bytes: bytes.byteLength, fetchMs, decodeMs: performance.now() - t1, delivered: s.delivered }, transferables(plan));
+  post({ type: 'brick', seq: s.req.seq, plan, bytes: bytes.byteLength, fetchMs, decodeMs: t2 - t1, planMs: performance.now() - t2, delivered: s.delivered }, transferables(plan));
 }
 
 /** Largest brick message of the layout (f32 voxels, Snappy's worst case, headers): the splitter's bound. */

@@ -43,7 +43,11 @@ interface PeerRun {
   rep: number; peer: string; variant: string; variantLabel: string; status: 'ok' | 'timeout' | 'crashed';
   message?: string; loadMs?: number; fps?: number; frames?: number; ms?: number; coverage?: number; buffer?: [number, number]; atoms?: number | null;
 }
-interface DatasetResult { dataset: Dataset; ours: OurRun[]; peers: PeerRun[]; gridDims: [number, number, number] | null; fileBytes: number; unavailable: Record<string, string> }
+interface DatasetResult {
+  dataset: Dataset; ours: OurRun[]; peers: PeerRun[]; gridDims: [number, number, number] | null; fileBytes: number; unavailable: Record<string, string>;
+  /** Renderers that reached the frame-rate cap in an earlier repetition: not spun again (the same cap would be reached). */
+  tooSlow: Partial<Record<Renderer, string>>;
+}
 
 const LARGE = 500_000;
 
@@ -108,6 +112,7 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
     let timedOut = false;
     for (const r of RENDERERS) {
       if (res.unavailable[r]) continue;
+      if (res.tooSlow[r]) { run.renderers[r] = { error: `too slow in an earlier repetition: ${res.tooSlow[r]}` }; continue; }
       try {
         if (r !== 'impostor') {
           const t = performance.now();
@@ -134,7 +139,8 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
           // Slow, not broken: keep what was measured. The page is still busy drawing: the
           // matched-coverage spin below runs on a fresh page; the client-grid columns are skipped.
           run.renderers[r] = { error: `too slow: ${msg}` };
-          ctx.log(`${tag} ${r}: too slow (${msg}); the other renderers' measurements go on in a fresh page`);
+          res.tooSlow[r] = msg;
+          ctx.log(`${tag} ${r}: too slow (${msg}); the other measurements go on in a fresh page, later repetitions skip it`);
           timedOut = true;
           break;
         }
@@ -146,19 +152,18 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
     // atoms); the fastest of them counts.
     const own = RENDERERS.flatMap((k) => { const m = run.renderers[k]; return m && 'fps' in m ? [{ k, fps: m.fps, coverage: m.coverage }] : []; });
     const top = Math.max(0, ...own.map((o) => o.fps));
+    if (timedOut) {
+      await page.close();
+      page = (await openOurs(ctxPages.context, base, params, c.width, c.height, c.loadCapMs)).page;
+      await ourStill(page, camera);
+    }
     if (matchCoverage !== null) {
-      if (timedOut) {
-        await page.close();
-        page = (await openOurs(ctxPages.context, base, params, c.width, c.height, c.loadCapMs)).page;
-        await ourStill(page, camera);
-      }
       for (const o of own.filter((x) => x.fps >= top / 2)) {
         await ourChange(page, 'renderer', o.k, c.loadCapMs);
         const m = await matchedSpin(ctx, page, camera, o.k, o.coverage, matchCoverage, tag);
         if (m && (!run.matched || m.fps > run.matched.fps)) run.matched = m;
       }
     }
-    if (timedOut) return run;
     // The grid built in the worker instead (Table 4.1's client-side columns); any grid renderer will do.
     if (!res.unavailable['grid-webgl1'] || !res.unavailable.grid) {
       const gridRenderer = !res.unavailable.grid ? 'grid' : 'grid-webgl1';
@@ -431,7 +436,7 @@ const suite: BenchSuite = {
       if (!ok) ctx.log(`${d.key}: ${datasetPath(d, roots)} is absent, skipped`);
       return ok;
     });
-    const results: DatasetResult[] = datasets.map((d) => ({ dataset: d, ours: [], peers: [], gridDims: null, fileBytes: statSync(datasetPath(d, roots)).size, unavailable: {} }));
+    const results: DatasetResult[] = datasets.map((d) => ({ dataset: d, ours: [], peers: [], gridDims: null, fileBytes: statSync(datasetPath(d, roots)).size, unavailable: {}, tooSlow: {} }));
     const analytic = new Map<string, { spheres: Spheres | null }>(datasets.map((d) => [d.key, { spheres: null }]));
     const images: SectionImage[] = [];
     const fileServer = await startFileServer(ctx.dataRoots);

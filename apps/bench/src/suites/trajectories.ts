@@ -20,10 +20,11 @@ import { startServer, type Running } from '../../../../e2e/server-process.ts';
 import { guardedContext, within } from '../browser.ts';
 import type { BenchContext, BenchSuite, Section } from '../suite.ts';
 import { ensureLadderSize, ladderSizes, ladderSource, trajectoryCache, WIRE_SPEED_KEY, type LadderSize } from '../trajectory-ladder.ts';
-import { coveredShare, everyFrame, type PlaybackResult, hasWireSpeed, httpCheck, NETWORKS, openTrajectoryPage, probe, setNetwork, wireSpeed, wsUrl, type TrajectoryPage } from '../trajectory-measure.ts';
+import { coveredShare, everyFrame, type PlaybackResult, hasWireSpeed, httpCheck, NETWORKS, openTrajectoryPage, probe, setNetwork, wireSpeed, wsUrl, type TrajectoryPage, type WireSpeedResult } from '../trajectory-measure.ts';
 import { buildSection } from '../trajectory-report.ts';
 import { offscreenCheck, type OffscreenRun } from '../offscreen-check.ts';
-import { socketRate } from '../trajectory-socket-rate.ts';
+import { medianBy } from '../stats.ts';
+import { socketRate, type SocketRate } from '../trajectory-socket-rate.ts';
 import { CONFIGS, DELTA_CONFIGS, isPlayback, median, mergePlaybackRuns, summarizeProbe, type ConfigId, type ProbeSummary, type RealResult, type SizeResult, WIRE_SMALL_CANVAS } from '../trajectory-results.ts';
 
 interface Listed { id: string; topology: string; trajectory: string; atoms: number; frames: number; format: string }
@@ -130,9 +131,13 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
       const w = res.wireSpeed;
       const window = w && 'window' in w && w.window !== null ? w.window : 3;
       try {
-        const r = await socketRate(base, { trajectory: entry.id, window, openCapMs, ...b.wire });
-        ctx.log(`${tag} server + socket alone (Node client, window ${window}): ${r.fps.toFixed(1)} frames/s, ${r.mbs.toFixed(0)} MB/s`);
-        res.wireSocket = r;
+        const runs: SocketRate[] = [];
+        for (let rep = 0; rep < ctx.config.repsLarge; rep++) {
+          const r = await socketRate(base, { trajectory: entry.id, window, openCapMs, ...b.wire });
+          ctx.log(`${tag} server + socket alone (Node client, window ${window}${ctx.config.repsLarge > 1 ? `, run ${rep + 1} of ${ctx.config.repsLarge}` : ''}): ${r.fps.toFixed(1)} frames/s, ${r.mbs.toFixed(0)} MB/s`);
+          runs.push(r);
+        }
+        res.wireSocket = { ...medianBy(runs, (r) => r.fps), samples: runs.map((r) => r.fps) };
       } catch (e) {
         res.wireSocket = { error: (e as Error).message };
         ctx.fail(`${tag} server + socket rate: ${(e as Error).message}`);
@@ -155,11 +160,16 @@ async function measureWireSpeed(ctx: BenchContext, context: Parameters<typeof op
       ctx.log(`${tag} wire speed: skipped, ${why}`);
       return { skipped: why };
     }
-    const r = await wireSpeed(p, { ...b.wire, ...(transport ? { transport } : {}) });
-    if ('skipped' in r) return r;
-    if (!Number.isFinite(r.receivedFps) || r.received === 0 || r.decoded === 0) ctx.fail(`${tag} wire speed: no frames received/decoded`);
-    ctx.log(`${tag} wire speed (${r.transport ?? '?'}): ${r.receivedFps.toFixed(1)} received, ${r.decodedFps.toFixed(1)} decoded, ${r.drawnFps.toFixed(1)} drawn frames/s; longest task ${r.longestTaskMs.toFixed(0)} ms`);
-    return r;
+    // Repeated windows on the same page (repsLarge: this is the ~1 M-atom system); the row is the median window.
+    const windows: Exclude<WireSpeedResult, { skipped: string }>[] = [];
+    for (let rep = 0; rep < ctx.config.repsLarge; rep++) {
+      const r = await wireSpeed(p, { ...b.wire, ...(transport ? { transport } : {}) });
+      if ('skipped' in r) return r;
+      if (!Number.isFinite(r.receivedFps) || r.received === 0 || r.decoded === 0) ctx.fail(`${tag} wire speed: no frames received/decoded`);
+      ctx.log(`${tag} wire speed (${r.transport ?? '?'}${ctx.config.repsLarge > 1 ? `, window ${rep + 1} of ${ctx.config.repsLarge}` : ''}): ${r.receivedFps.toFixed(1)} received, ${r.decodedFps.toFixed(1)} decoded, ${r.drawnFps.toFixed(1)} drawn frames/s; longest task ${r.longestTaskMs.toFixed(0)} ms`);
+      windows.push(r);
+    }
+    return { ...medianBy(windows, (w) => w.receivedFps), samples: windows.map((w) => w.receivedFps), longestTaskMs: Math.max(...windows.map((w) => w.longestTaskMs)) };
   } finally {
     await p.page.close();
   }

@@ -27,7 +27,7 @@ function brickSizes(dims: readonly number[]): number[] {
   return out.sort((a, b) => b - a);
 }
 
-/** The brick size the refinement targets are judged on (64³ + Snappy, the thesis's recommendation); its loads are repeated. */
+/** The brick size the refinement targets are judged on (64³ + Snappy, the thesis's recommendation). */
 const TARGET_BRICK = 64;
 const TARGET_VARIANT = `${TARGET_BRICK}-thesis-snappy`;
 
@@ -47,12 +47,14 @@ const voxels = (d: VolumeDataset) => d.dims![0] * d.dims![1] * d.dims![2];
 const col = (key: string, label: string, digits?: number) => (digits === undefined ? { key, label } : { key, label, digits });
 
 function transferSection(transfer: VolumeDataset, runs: TransferRun[]): { tables: Table[]; plots: LinePlot[] } {
+  const loadsPer = Math.max(...runs.map((r) => r.samples.length));
   const maxDim = Math.max(...transfer.dims!);
   const rows: Record<string, Cell>[] = runs.map((r) => ({
     network: NETWORKS.find((n) => n.id === r.network)!.label,
     brick: r.brickSize >= maxDim ? `${r.brickSize}³ (one brick)` : `${r.brickSize}³`,
     snappy: r.snappy ? 'on' : 'off', bricks: r.bricks, bytes: bytesText(r.bytes), totalMs: r.totalMs, perBrickMs: r.perBrickMs,
     idealMs: r.idealMs, ratio: r.totalMs / r.idealMs, firstImageMs: r.firstImageMs,
+    decodeMs: r.work.decodeMs, planMs: r.work.planMs, uploadMs: r.work.uploadMs,
     range: r.samples.length > 1 ? `${fmt(Math.min(...r.samples), 0)}–${fmt(Math.max(...r.samples), 0)} (${r.samples.length} loads)` : null,
   }));
   const series = (y: (r: TransferRun) => number) => NETWORKS.flatMap((n) => [false, true].map((snappy) => ({
@@ -68,8 +70,8 @@ function transferSection(transfer: VolumeDataset, runs: TransferRun[]): { tables
   return {
     tables: [{
       id: 'volume-transfer', title: `Figures 6.6 / 6.7: transfer + decompression of ${transfer.label} (${bytesText(voxels(transfer))} u8) by brick size`,
-      note: `Total = request (openVolume) to the last brick decoded in the worker and uploaded (VolumeStats.refinementMs), every level of the pyramid included, per-level scheme (no upsampling), browser cache emptied before each load, every brick encoded on the server beforehand; per brick = total ÷ bricks. Links emulated with CDP Network.emulateNetworkConditions on the page, which here throttles the page's and its brick worker's fetches (checked: total ≥ bytes ÷ rate on the slow links); latency is added per request; the worker asks for bricks in batches (one request for about 4 M voxels: 16 bricks of 64³, 128 of 32³, 2 of 128³, one of 256³ and up; the queue's last bricks shared out over the requests), 6 requests in flight, a batch leaving the window once 3/4 of its bricks are in; refinement frames paced to 1/4 of the renderer's time. Ideal = received bytes ÷ link rate. Now and then (about 1 load in 20 here) Chromium's emulation delivers only ~40 KB per response every ~0.8 s for tens of seconds at the start of a load, on LAN as on Wi-Fi: such a load is an outlier of tens of seconds; the 64³ rows, which the targets judge, are the median of repeated loads (min–max column).`,
-      columns: [col('network', 'link'), col('brick', 'brick'), col('snappy', 'Snappy'), col('bricks', 'bricks', 0), col('bytes', 'received'), col('totalMs', 'total ms', 0), col('range', 'min–max ms'), col('perBrickMs', 'ms / brick', 2), col('idealMs', 'bytes ÷ rate ms', 0), col('ratio', 'total ÷ ideal', 2), col('firstImageMs', 'first image ms', 0)],
+      note: `Total = request (openVolume) to the last brick decoded in the worker and uploaded (VolumeStats.refinementMs), every level of the pyramid included, per-level scheme (no upsampling), browser cache emptied before each load, every brick encoded on the server beforehand; per brick = total ÷ bricks. Links emulated with CDP Network.emulateNetworkConditions on the page, which here throttles the page's and its brick worker's fetches (checked: total ≥ bytes ÷ rate on the slow links); latency is added per request; the worker asks for bricks in batches (one request for about 4 M voxels: 16 bricks of 64³, 128 of 32³, 2 of 128³, one of 256³ and up; the queue's last bricks shared out over the requests), 6 requests in flight, a batch leaving the window once 3/4 of its bricks are in; refinement frames paced to 1/4 of the renderer's time. Ideal = received bytes ÷ link rate. Worker decode / plan and upload (the median load's VolumeStats.work): the client's time summed over the bricks — the brick worker's decoding (Snappy, voxel conversion) and upload planning (level map, occupancy ranges in a WebAssembly SIMD kernel), and the main thread's texture uploads. The emulation is switched on once per variant and link, followed by one unmeasured load of a small head brick, and stays on through that link's loads: a load started right after the emulation was switched off and on is now and then throttled to ~40 KB per response every ~0.8 s for seconds to minutes (seen on LAN as on Wi-Fi; 4 of 6 LAN loads when switched before each, none this way). Each row is the median of ${loadsPer} load(s) of that variant on that link (min–max column).`,
+      columns: [col('network', 'link'), col('brick', 'brick'), col('snappy', 'Snappy'), col('bricks', 'bricks', 0), col('bytes', 'received'), col('totalMs', 'total ms', 0), col('range', 'min–max ms'), col('perBrickMs', 'ms / brick', 2), col('idealMs', 'bytes ÷ rate ms', 0), col('ratio', 'total ÷ ideal', 2), col('firstImageMs', 'first image ms', 0), col('decodeMs', 'worker decode ms', 0), col('planMs', 'worker plan ms', 0), col('uploadMs', 'upload ms', 0)],
       rows,
     }],
     plots: [
@@ -112,7 +114,7 @@ async function run(ctx: BenchContext): Promise<Section> {
       const vp = await openVolumePage(context, server.url, transfer.file!, 64, 48, c.loadCapMs);
       const cdp = await cdpSession(vp.page);
       await warmPage(vp.page, server.url, transfer.file!, ['mip'], c.loadCapMs);
-      runs = await measureTransfer(vp.page, cdp, { server: server.url, id: transfer.file!, sizes: brickSizes(transfer.dims!), networks: NETWORKS, capMs: c.loadCapMs, repeat: { sizes: [TARGET_BRICK], reps: c.reps }, log: ctx.log });
+      runs = await measureTransfer(vp.page, cdp, { server: server.url, id: transfer.file!, sizes: brickSizes(transfer.dims!), networks: NETWORKS, capMs: c.loadCapMs, reps: c.reps, log: ctx.log });
       for (const r of runs) if (!Number.isFinite(r.totalMs) || r.totalMs <= 0 || r.bytes <= 0) ctx.fail(`volumes: transfer ${r.variant} on ${r.network}: no time or no bytes`);
       // A throttle that did not apply would make every link row a loopback figure.
       for (const r of runs) if (r.network !== 'lan' && r.totalMs < 0.9 * r.idealMs) ctx.fail(`volumes: ${r.variant} on ${r.network} took ${r.totalMs.toFixed(0)} ms, less than bytes ÷ rate ${r.idealMs.toFixed(0)} ms: the link emulation did not apply`);
@@ -177,7 +179,7 @@ function summarize(ctx: BenchContext, r: Results): Section {
   });
   const fpsTable: Table = {
     id: 'volume-fps', title: `Frame rates and time to first image (${r.width}×${r.height}, variant ${FRAME_VARIANT})`,
-    note: `fps: finished frames per second while spinning at ${ctx.config.spinDps}°/s, a 1-pixel read-back after each frame, over ≥ ${ctx.config.minMs / 1000} s and ≥ ${ctx.config.minFrames} frames (at most ${ctx.config.capMs / 1000} s) per window, median (min–max) of ${ctx.config.reps} window(s) one after the other; frames = all windows' frames; fully refined, thesis scheme (upsampled into one full-resolution texture; 1024³: mip scheme, whose level-0 z slabs fit where the thesis scheme's one 1 GiB texture loses WebGL for the page), step 0.5 voxel; MIP and TF with empty-space skipping and early termination on, unless "plain marching". First image: request to the first drawn image on emulated Wi-Fi (72 Mbit/s, 20 ms) with an empty browser cache and a warm server, median (min–max) of ${FIRST_IMAGE_REPS} loads after one unmeasured warm-up load per volume and scheme, per residency scheme (thesis = upsampling; mip = per-level textures + indirection, no upsampling). Refined: unthrottled load until every brick is uploaded. On SwiftShader cost follows shaded pixels: read fps next to covered %.`,
+    note: `fps: finished frames per second while spinning at ${ctx.config.spinDps}°/s, a 1-pixel read-back after each frame, over ≥ ${ctx.config.minMs / 1000} s and ≥ ${ctx.config.minFrames} frames (at most ${ctx.config.capMs / 1000} s) per window, median (min–max) of ${ctx.config.reps} window(s) one after the other; frames = all windows' frames; fully refined, thesis scheme (upsampled into one full-resolution texture; 1024³: mip scheme, whose level-0 z slabs fit where the thesis scheme's one 1 GiB texture loses WebGL for the page), step 0.5 voxel; MIP and TF with empty-space skipping and early termination on, unless "plain marching". First image: request to the first drawn image on emulated Wi-Fi (72 Mbit/s, 20 ms) with an empty browser cache and a warm server, median (min–max) of ${FIRST_IMAGE_REPS} loads after one unmeasured warm-up load per volume and scheme, the link emulated throughout (each load after a head-brick-only load that leaves the page quiet), per residency scheme (thesis = upsampling; mip = per-level textures + indirection, no upsampling). Refined: unthrottled load until every brick is uploaded. On SwiftShader cost follows shaded pixels: read fps next to covered %.`,
     columns: [col('dataset', 'volume'), col('dims', 'dims'), col('bytes', 'u8 size'), col('first', 'render'), col('firstFps', 'fps', 2), col('firstRange', 'min–max'), col('firstFrames', 'frames', 0), col('second', 'render'), col('secondFps', 'fps', 2), col('secondRange', 'min–max'), col('secondFrames', 'frames', 0), col('covered', 'covered %', 1), col('refineMs', 'refined ms', 0), col('thesisFirst', 'first image ms (thesis)', 0), col('thesisRange', 'min–max'), col('mipFirst', 'first image ms (mip)', 0), col('mipRange', 'min–max'), col('status', 'status')],
     rows: fpsRows,
   };
