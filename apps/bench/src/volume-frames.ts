@@ -1,8 +1,8 @@
 /**
- * Per volume: time to first image for each residency scheme (emulated Wi-Fi, empty browser cache,
- * warm server: one unmeasured load per scheme first, then FIRST_IMAGE_REPS measured ones, each
- * stopping at the first image and each starting on a quiet page — see quiesceVolume; median, min
- * and max reported), then the fully refined volume unthrottled: a still (blank-canvas check, report
+ * Time to first image for each volume and residency scheme (emulated Wi-Fi, empty browser cache,
+ * warm server: one unmeasured load per volume and scheme first, then FIRST_IMAGE_REPS measured
+ * ones, the volumes taken in turn; each load stops at the first image and starts on a quiet page —
+ * see quiesceVolume; median, min and max reported), then per volume the fully refined volume unthrottled: a still (blank-canvas check, report
  * thumbnail) and frame rates while spinning — MIP and transfer function, or for the molecule
  * density the transfer function with and without empty-space skipping + early termination.
  * Frames follow the report's rule (ours.ts ourSpin: 1-pixel read-back after each frame, ≥ minMs
@@ -52,48 +52,71 @@ function median(xs: number[]): number {
   return v.length ? (v.length % 2 ? v[v.length >> 1]! : (v[v.length / 2 - 1]! + v[v.length / 2]!) / 2) : NaN;
 }
 
-export async function measureFrames(page: Page, cdp: CDPSession, o: FramesOptions, images: SectionImage[]): Promise<VolumeFrames> {
-  const c = o.config;
-  // Loads of volumes above 512³ get proportionally longer (1024³: 8× the load cap).
-  const capMs = c.loadCapMs * Math.max(1, o.voxels / 512 ** 3);
-  await warmVariant(o.server, o.id, FRAME_VARIANT, false);
-  const first: FirstImage[] = [];
+/**
+ * Time to first image of every volume, per scheme, round-robin: one unmeasured warm-up load per
+ * volume, then FIRST_IMAGE_REPS rounds of one measured load per volume. Interleaved, so that the
+ * machine's state over the minutes of measuring (another process, the page's memory after a
+ * large volume) falls on every size alike: the sizes are compared with each other (the flatness
+ * target), and measured one after the other in blocks a slow spell lands on one size's five loads.
+ * A scheme that fails on a volume (a texture limit) is recorded for that volume and the rounds go
+ * on without it.
+ */
+export async function measureFirstImages(page: Page, cdp: CDPSession, sets: FramesOptions[]): Promise<Map<string, FirstImage[]>> {
+  const out = new Map<string, FirstImage[]>(sets.map((o) => [o.id, []]));
+  for (const o of sets) await warmVariant(o.server, o.id, FRAME_VARIANT, false);
   for (const scheme of ['thesis', 'mip'] as const) {
+    const samples = new Map<string, { ms: number[]; bricks: number[]; breakdown: VolumeStats['firstImage'][] }>(sets.map((o) => [o.id, { ms: [], bricks: [], breakdown: [] }]));
+    const failed = new Map<string, string>();
+    // The link stays emulated through all the loads (quiesce included: it fetches one brick).
+    // Switching the emulation off and on between loads makes Chromium throttle the next load's
+    // start far below the link rate now and then (seen as stalls of seconds at 1 Gbit/s).
+    await emulate(cdp, sets[0]!.wifi);
     try {
-      // One unmeasured load (the server encodes the head brick, the page compiles and allocates),
-      // then FIRST_IMAGE_REPS measured ones; each stops at the first image (no refinement on Wi-Fi).
-      const samples: number[] = [];
-      const bricks: number[] = [];
-      const breakdown: VolumeStats['firstImage'][] = [];
-      // The link stays emulated through all the loads (quiesce included: it fetches one brick).
-      // Switching the emulation off and on between loads makes Chromium throttle the next load's
-      // start far below the link rate now and then (seen as stalls of seconds at 1 Gbit/s).
-      await emulate(cdp, o.wifi);
-      try {
-        for (let rep = -1; rep < FIRST_IMAGE_REPS; rep++) {
-          // Nothing left streaming or drawing from the load before (quiesceVolume).
-          await quiesceVolume(page, o.id, FRAME_VARIANT, capMs);
-          await clearCache(cdp);
-          const r = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme, mode: 'mip', refine: false }, capMs);
-          if (rep < 0) continue;
-          if (r.stats.firstImageMs === null) throw new Error('no first image time');
-          samples.push(r.stats.firstImageMs);
-          breakdown.push(r.stats.firstImage);
-          if (r.stats.firstBrickMs !== null) bricks.push(r.stats.firstBrickMs);
+      for (let rep = -1; rep < FIRST_IMAGE_REPS; rep++) {
+        for (const o of sets) {
+          if (failed.has(o.id)) continue;
+          // Loads of volumes above 512³ get proportionally longer (1024³: 8× the load cap).
+          const capMs = o.config.loadCapMs * Math.max(1, o.voxels / 512 ** 3);
+          try {
+            // Nothing left streaming or drawing from the load before (quiesceVolume).
+            await quiesceVolume(page, o.id, FRAME_VARIANT, capMs);
+            await clearCache(cdp);
+            const r = await loadVolume(page, { volume: o.id, variant: FRAME_VARIANT, scheme, mode: 'mip', refine: false }, capMs);
+            if (rep < 0) continue;
+            if (r.stats.firstImageMs === null) throw new Error('no first image time');
+            const x = samples.get(o.id)!;
+            x.ms.push(r.stats.firstImageMs);
+            x.breakdown.push(r.stats.firstImage);
+            if (r.stats.firstBrickMs !== null) x.bricks.push(r.stats.firstBrickMs);
+          } catch (e) {
+            // One scheme's limit (the thesis scheme's single 1 GiB texture at 1024³) must not hide the others' figures.
+            if (o.voxels < 1024 ** 3) throw e;
+            failed.set(o.id, (e as Error).message.split('\n')[0]!);
+          }
         }
-      } finally {
-        await emulate(cdp, null);
       }
-      first.push({ scheme, firstImageMs: median(samples), firstBrickMs: bricks.length ? median(bricks) : null, samples, minMs: Math.min(...samples), maxMs: Math.max(...samples), breakdown });
-      o.log(`${o.label} ${scheme}: first image median ${median(samples).toFixed(0)} ms (${samples.map((x) => x.toFixed(0)).join(', ')}) on ${o.wifi.id}, after a warm-up load`);
-    } catch (e) {
-      // One scheme's limit (the thesis scheme's single 1 GiB texture at 1024³) must not hide the other's figure.
-      if (o.voxels < 1024 ** 3) throw e;
-      const msg = (e as Error).message.split('\n')[0]!;
-      first.push({ scheme, firstImageMs: null, firstBrickMs: null, samples: [], minMs: null, maxMs: null, breakdown: [], error: msg });
-      o.log(`${o.label} ${scheme}: not measured (${msg})`);
+    } finally {
+      await emulate(cdp, null);
+    }
+    for (const o of sets) {
+      const err = failed.get(o.id);
+      if (err !== undefined) {
+        out.get(o.id)!.push({ scheme, firstImageMs: null, firstBrickMs: null, samples: [], minMs: null, maxMs: null, breakdown: [], error: err });
+        o.log(`${o.label} ${scheme}: not measured (${err})`);
+        continue;
+      }
+      const x = samples.get(o.id)!;
+      out.get(o.id)!.push({ scheme, firstImageMs: median(x.ms), firstBrickMs: x.bricks.length ? median(x.bricks) : null, samples: x.ms, minMs: Math.min(...x.ms), maxMs: Math.max(...x.ms), breakdown: x.breakdown });
+      o.log(`${o.label} ${scheme}: first image median ${median(x.ms).toFixed(0)} ms (${x.ms.map((v) => v.toFixed(0)).join(', ')}) on ${o.wifi.id}, after a warm-up load, sizes interleaved`);
     }
   }
+  return out;
+}
+
+/** The fully refined volume: still, coverage and frame rates, with its first images (measureFirstImages) alongside. */
+export async function measureFrames(page: Page, o: FramesOptions, images: SectionImage[], first: FirstImage[]): Promise<VolumeFrames> {
+  // Loads of volumes above 512³ get proportionally longer (1024³: 8× the load cap).
+  const capMs = o.config.loadCapMs * Math.max(1, o.voxels / 512 ** 3);
   try {
     return await refinedFrames(page, o, capMs, first, images);
   } catch (e) {

@@ -14,7 +14,7 @@ import { NETWORKS, cdpSession } from '../network.ts';
 import { bytesText, fmt } from '../stats.ts';
 import type { BenchContext, BenchSuite, Cell, LinePlot, Section, SectionImage, Table } from '../suite.ts';
 import { dimsText, ensureVolumes, volumeDatasets, VOLUME_CACHE, type VolumeDataset } from '../volume-datasets.ts';
-import { FIRST_IMAGE_REPS, FRAME_VARIANT, FramesError, measureFrames, type FirstImage, type FrameRate, type VolumeFrames } from '../volume-frames.ts';
+import { FIRST_IMAGE_REPS, FRAME_VARIANT, FramesError, measureFirstImages, measureFrames, type FirstImage, type FrameRate, type FramesOptions, type VolumeFrames } from '../volume-frames.ts';
 import { loadVolume, openVolumePage } from '../volume-page.ts';
 import { warmVariant } from '../volume-server.ts';
 import { measureTransfer, type TransferRun } from '../volume-transfer.ts';
@@ -128,9 +128,16 @@ async function run(ctx: BenchContext): Promise<Section> {
       const vp = await openVolumePage(context, server.url, framesSets[0]!.file!, width, height, c.loadCapMs);
       const cdp = await cdpSession(vp.page);
       await warmPage(vp.page, server.url, framesSets[0]!.file!, ['thesis', 'mip'], c.loadCapMs);
+      const opts = (d: VolumeDataset): FramesOptions => ({ server: server.url, id: d.file!, label: d.label, molecule: d.role === 'molecule', voxels: voxels(d), wifi: NETWORKS.find((n) => n.id === 'wifi')!, config: cfg, log: ctx.log });
+      let firstImages = new Map<string, FirstImage[]>();
+      try {
+        firstImages = await measureFirstImages(vp.page, cdp, framesSets.map(opts));
+      } catch (e) {
+        ctx.fail(`volumes: time to first image: ${(e as Error).message.split('\n')[0]}`);
+      }
       for (const d of framesSets) {
         try {
-          const frames = await measureFrames(vp.page, cdp, { server: server.url, id: d.file!, label: d.label, molecule: d.role === 'molecule', voxels: voxels(d), wifi: NETWORKS.find((n) => n.id === 'wifi')!, config: cfg, log: ctx.log }, images);
+          const frames = await measureFrames(vp.page, opts(d), images, firstImages.get(d.file!) ?? []);
           for (const r of frames.rates) if (!Number.isFinite(r.fps) || r.frames === 0) ctx.fail(`volumes: ${d.label} ${r.label}: no finished frames`);
           if (frames.coverage < 0.002) ctx.fail(`volumes: ${d.label}: blank canvas (${(frames.coverage * 100).toFixed(2)} % covered)`);
           for (const f of frames.first) if (!f.error && (f.firstImageMs === null || !Number.isFinite(f.firstImageMs))) ctx.fail(`volumes: ${d.label} ${f.scheme}: no time to first image`);
@@ -179,7 +186,7 @@ function summarize(ctx: BenchContext, r: Results): Section {
   });
   const fpsTable: Table = {
     id: 'volume-fps', title: `Frame rates and time to first image (${r.width}×${r.height}, variant ${FRAME_VARIANT})`,
-    note: `fps: finished frames per second while spinning at ${ctx.config.spinDps}°/s, a 1-pixel read-back after each frame, over ≥ ${ctx.config.minMs / 1000} s and ≥ ${ctx.config.minFrames} frames (at most ${ctx.config.capMs / 1000} s) per window, median (min–max) of ${ctx.config.reps} window(s) one after the other; frames = all windows' frames; fully refined, thesis scheme (upsampled into one full-resolution texture; 1024³: mip scheme, whose level-0 z slabs fit where the thesis scheme's one 1 GiB texture loses WebGL for the page), step 0.5 voxel; MIP and TF with empty-space skipping and early termination on, unless "plain marching". First image: request to the first drawn image on emulated Wi-Fi (72 Mbit/s, 20 ms) with an empty browser cache and a warm server, median (min–max) of ${FIRST_IMAGE_REPS} loads after one unmeasured warm-up load per volume and scheme, the link emulated throughout (each load after a head-brick-only load that leaves the page quiet), per residency scheme (thesis = upsampling; mip = per-level textures + indirection, no upsampling). Refined: unthrottled load until every brick is uploaded. On SwiftShader cost follows shaded pixels: read fps next to covered %.`,
+    note: `fps: finished frames per second while spinning at ${ctx.config.spinDps}°/s, a 1-pixel read-back after each frame, over ≥ ${ctx.config.minMs / 1000} s and ≥ ${ctx.config.minFrames} frames (at most ${ctx.config.capMs / 1000} s) per window, median (min–max) of ${ctx.config.reps} window(s) one after the other; frames = all windows' frames; fully refined, thesis scheme (upsampled into one full-resolution texture; 1024³: mip scheme, whose level-0 z slabs fit where the thesis scheme's one 1 GiB texture loses WebGL for the page), step 0.5 voxel; MIP and TF with empty-space skipping and early termination on, unless "plain marching". First image: request to the first drawn image on emulated Wi-Fi (72 Mbit/s, 20 ms) with an empty browser cache and a warm server, median (min–max) of ${FIRST_IMAGE_REPS} loads after one unmeasured warm-up load per volume and scheme, the volumes taken in turn (one load of each per round, so a slow spell of the machine falls on every size alike), the link emulated throughout (each load after a head-brick-only load that leaves the page quiet), per residency scheme (thesis = upsampling; mip = per-level textures + indirection, no upsampling). Refined: unthrottled load until every brick is uploaded. On SwiftShader cost follows shaded pixels: read fps next to covered %.`,
     columns: [col('dataset', 'volume'), col('dims', 'dims'), col('bytes', 'u8 size'), col('first', 'render'), col('firstFps', 'fps', 2), col('firstRange', 'min–max'), col('firstFrames', 'frames', 0), col('second', 'render'), col('secondFps', 'fps', 2), col('secondRange', 'min–max'), col('secondFrames', 'frames', 0), col('covered', 'covered %', 1), col('refineMs', 'refined ms', 0), col('thesisFirst', 'first image ms (thesis)', 0), col('thesisRange', 'min–max'), col('mipFirst', 'first image ms (mip)', 0), col('mipRange', 'min–max'), col('status', 'status')],
     rows: fpsRows,
   };
