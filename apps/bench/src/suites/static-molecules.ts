@@ -137,7 +137,7 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
         if (isLimit(msg)) { res.unavailable[r] = msg; ctx.log(`${tag} ${r}: unavailable (${msg})`); continue; }
         if (e instanceof TimeoutError) {
           // Slow, not broken: keep what was measured. The page is still busy drawing: the
-          // matched-coverage spin below runs on a fresh page; the client-grid columns are skipped.
+          // matched-coverage spin and the client-grid columns below run on a fresh page.
           run.renderers[r] = { error: `too slow: ${msg}` };
           res.tooSlow[r] = msg;
           ctx.log(`${tag} ${r}: too slow (${msg}); the other measurements go on in a fresh page, later repetitions skip it`);
