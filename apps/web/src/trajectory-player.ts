@@ -534,7 +534,11 @@ export class TrajectoryPlayer {
     this.pumpUploads();
   }
 
-  /** Uploads queued stream frames while the GPU is idle; polls again shortly while some wait. */
+  /**
+   * Uploads queued stream frames while the GPU is idle; polls again shortly while some wait. The
+   * renderer's idle test also waits for the last upload's copy, so frames go up one per poll
+   * rather than back to back in one task (which blocked the main thread once the transfer ring was full).
+   */
   private pumpUploads(): void {
     if (this.uploadTimer !== null) clearTimeout(this.uploadTimer);
     this.uploadTimer = null;

@@ -72,6 +72,8 @@ export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer
   /** Fence of the drawn position buffer's last draw, and of the last draw of all. */
   private frontFence: WebGLSync | null = null;
   private lastDrawFence: WebGLSync | null = null;
+  /** Fence after the last `updatePositions` copy: until it passes, the copy may still hold the command buffer's transfer memory. */
+  private lastUploadFence: WebGLSync | null = null;
   private readonly background: [number, number, number, number];
   private readonly sortFrontToBack: boolean;
   private scene: SceneData | null = null;
@@ -149,13 +151,20 @@ export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer
 
   /**
    * Trajectory flow control (non-blocking): true when the last draw has finished on the GPU, so
-   * an upload now neither waits behind it in the command stream nor writes a buffer it reads.
+   * an upload now neither waits behind it in the command stream nor writes a buffer it reads, and
+   * the GPU process has also copied the last uploaded frame. A frame of ~1 M atoms is ~6 MB of
+   * transfer memory; uploading the next before the last was copied filled Chromium's command
+   * buffer transfer ring, and the main thread then blocked in WaitForToken (73 ms tasks at 959 k
+   * atoms, wire speed, traced).
    */
   get gpuIdle(): boolean {
     if (this.lastDrawFence !== null && this.passed(this.lastDrawFence)) {
       this.lastDrawFence = null;
     }
-    return this.lastDrawFence === null;
+    if (this.lastUploadFence !== null && this.passed(this.lastUploadFence)) {
+      this.lastUploadFence = null;
+    }
+    return this.lastDrawFence === null && this.lastUploadFence === null;
   }
 
   /**
@@ -185,6 +194,11 @@ export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer
     const back = slot.buffer;
     gl.bindBuffer(gl.ARRAY_BUFFER, back);
     gl.bufferSubData(gl.ARRAY_BUFFER, 0, positions, 0, 3 * n);
+    const copied = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    if (copied !== null) {
+      this.lastUploadFence = copied;
+      gl.flush();
+    }
     // the buffer drawn until now joins the ring's tail with the fence of its last draw
     this.backPositions.push({ buffer: this.buffers.position, fence: this.frontFence });
     this.frontFence = null;
@@ -303,6 +317,7 @@ export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer
     this.backPositions = [];
     this.frontFence = null;
     this.lastDrawFence = null;
+    this.lastUploadFence = null;
   }
 
   private drawSpheres(view: ViewState): DrawResult {
