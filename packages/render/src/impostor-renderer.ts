@@ -22,7 +22,7 @@ import { LitSphereRenderer } from './lit-sphere-renderer.ts';
 import { ProgramCache } from './shader-source.ts';
 import { createCanvas, createWebGL2Context, DEFAULT_BACKGROUND, type RendererOptions } from './gl-context.ts';
 import { validateColors, validatePositions, validateScene } from './scene-validate.ts';
-import { boxInstanceBounds, computeInstanceBounds, maxAtomRadius, type InstanceBounds } from './instance-bounds.ts';
+import { boxInstanceBounds, computeInstanceBounds, distanceToInstanceBox, maxAtomRadius, type InstanceBounds } from './instance-bounds.ts';
 import { frustumPlanes, sphereInFrustum } from './frustum.ts';
 import { mat4FromOperator, mat4Multiply } from './math/mat4.ts';
 
@@ -266,7 +266,11 @@ export class ImpostorRenderer extends LitSphereRenderer implements SceneRenderer
     let h: number;
     if (view.perspective) {
       const [ex, ey, ez] = view.eye;
-      const dMin = Math.hypot(s[4 * k]! - ex, s[4 * k + 1]! - ey, s[4 * k + 2]! - ez) - s[4 * k + 3]! + rMax;
+      // nearest possible atom centre: from the bounding sphere, and from the box where known (a
+      // trajectory frame's quantization box; format 1's is a cube whose sphere can reach past the eye)
+      const boxes = this.bounds!.boxes;
+      const dSphere = Math.hypot(s[4 * k]! - ex, s[4 * k + 1]! - ey, s[4 * k + 2]! - ez) - s[4 * k + 3]! + rMax;
+      const dMin = boxes ? Math.max(dSphere, distanceToInstanceBox(boxes, k, view.eye)) : dSphere;
       if (!(dMin > 1.5 * rMax) || dMin < view.near + rMax) return false;
       const tanT = rMax / (dMin - rMax);
       const tanEdge = Math.hypot(1 / Math.abs(p[0]!), 1 / Math.abs(p[5]!)) + tanT;

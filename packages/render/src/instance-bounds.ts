@@ -11,6 +11,23 @@ export interface InstanceBounds {
   group: Uint32Array;
   /** Operator index (within its group) of each instance. */
   operator: Uint32Array;
+  /**
+   * 6 floats per instance: world-space axis-aligned box (min xyz, max xyz) of the atom centres,
+   * where known (`boxInstanceBounds`). Much tighter than the sphere around a cube-shaped box: the
+   * nearest atom is at least the box's distance away.
+   */
+  boxes?: Float32Array;
+}
+
+/** Distance from `p` to the box of instance k in `boxes` (0 inside): no atom centre of k is nearer. */
+export function distanceToInstanceBox(boxes: Float32Array, k: number, p: ArrayLike<number>): number {
+  let d2 = 0;
+  for (let a = 0; a < 3; a++) {
+    const lo = boxes[6 * k + a]!, hi = boxes[6 * k + 3 + a]!, v = p[a]!;
+    const d = v < lo ? lo - v : v > hi ? v - hi : 0;
+    d2 += d * d;
+  }
+  return Math.sqrt(d2);
 }
 
 /** Bounding sphere (centre of the atoms' box, max distance + max radius) of atoms [start, start + count) in local coordinates. */
@@ -136,6 +153,7 @@ export function boxInstanceBounds(scene: SceneData, maxRadius: number): Instance
   const spheres = new Float32Array(4 * total);
   const group = new Uint32Array(total);
   const operator = new Uint32Array(total);
+  const boxes = new Float32Array(6 * total);
   const lo = scene.bboxMin, hi = scene.bboxMax;
   const cx = (lo[0] + hi[0]) / 2, cy = (lo[1] + hi[1]) / 2, cz = (lo[2] + hi[2]) / 2;
   const r = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2 + maxRadius;
@@ -149,12 +167,25 @@ export function boxInstanceBounds(scene: SceneData, maxRadius: number): Instance
       spheres[4 * k + 1] = m[4]! * cx + m[5]! * cy + m[6]! * cz + m[7]!;
       spheres[4 * k + 2] = m[8]! * cx + m[9]! * cy + m[10]! * cz + m[11]!;
       spheres[4 * k + 3] = g.count > 0 ? r * sc : 0;
+      // the box's 8 corners through the operator
+      for (let a = 0; a < 3; a++) {
+        boxes[6 * k + a] = Infinity;
+        boxes[6 * k + 3 + a] = -Infinity;
+      }
+      for (let c = 0; c < 8; c++) {
+        const x = c & 1 ? hi[0] : lo[0], y = c & 2 ? hi[1] : lo[1], z = c & 4 ? hi[2] : lo[2];
+        for (let a = 0; a < 3; a++) {
+          const w = m[4 * a]! * x + m[4 * a + 1]! * y + m[4 * a + 2]! * z + m[4 * a + 3]!;
+          if (w < boxes[6 * k + a]!) boxes[6 * k + a] = w;
+          if (w > boxes[6 * k + 3 + a]!) boxes[6 * k + 3 + a] = w;
+        }
+      }
       group[k] = gi;
       operator[k] = o;
       k++;
     }
   });
-  return { spheres, group, operator };
+  return { spheres, group, operator, boxes };
 }
 
 /** World box of the quantization box under every operator, grown by `maxRadius` (no per-atom work). */
