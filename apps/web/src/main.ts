@@ -322,6 +322,8 @@ async function start(): Promise<void> {
     if (volumeLink.tf) volumes.setPreset(volumeLink.tf);
     void volumes.open(volumeLink).catch(() => undefined);
     void refreshList().catch(() => undefined);
+    // the trajectory list too: its picker would otherwise say the server has none
+    void trajectories.refreshList().catch(() => undefined);
     return;
   }
   try {
