@@ -30,6 +30,26 @@ export function distanceToInstanceBox(boxes: Float32Array, k: number, p: ArrayLi
   return Math.sqrt(d2);
 }
 
+/**
+ * Grows the box min[minAt…minAt+3), max[maxAt…maxAt+3) by the 8 corners of box [lo, hi] under the
+ * row-major 3×4 operator at ops[o…o+12).
+ */
+function growByOperatorBox(
+  ops: ArrayLike<number>, o: number, lo: ArrayLike<number>, hi: ArrayLike<number>,
+  min: { [i: number]: number }, minAt: number, max: { [i: number]: number }, maxAt: number,
+): void {
+  for (let c = 0; c < 8; c++) {
+    const x = c & 1 ? hi[0]! : lo[0]!;
+    const y = c & 2 ? hi[1]! : lo[1]!;
+    const z = c & 4 ? hi[2]! : lo[2]!;
+    for (let a = 0; a < 3; a++) {
+      const w = ops[o + 4 * a]! * x + ops[o + 4 * a + 1]! * y + ops[o + 4 * a + 2]! * z + ops[o + 4 * a + 3]!;
+      if (w < min[minAt + a]!) min[minAt + a] = w;
+      if (w > max[maxAt + a]!) max[maxAt + a] = w;
+    }
+  }
+}
+
 /** Bounding sphere (centre of the atoms' box, max distance + max radius) of atoms [start, start + count) in local coordinates. */
 export function groupLocalSphere(scene: SceneData, start: number, count: number): [number, number, number, number] {
   const q = scene.positions;
@@ -118,18 +138,7 @@ export function sceneWorldBounds(scene: SceneData): { min: [number, number, numb
     const box = groupLocalBox(scene, g.start, g.count);
     if (!box) continue;
     const ops = g.operators;
-    for (let o = 0; o < ops.length; o += 12) {
-      for (let c = 0; c < 8; c++) {
-        const x = c & 1 ? box.max[0] : box.min[0];
-        const y = c & 2 ? box.max[1] : box.min[1];
-        const z = c & 4 ? box.max[2] : box.min[2];
-        for (let a = 0; a < 3; a++) {
-          const w = ops[o + 4 * a]! * x + ops[o + 4 * a + 1]! * y + ops[o + 4 * a + 2]! * z + ops[o + 4 * a + 3]!;
-          if (w < min[a]!) min[a] = w;
-          if (w > max[a]!) max[a] = w;
-        }
-      }
-    }
+    for (let o = 0; o < ops.length; o += 12) growByOperatorBox(ops, o, box.min, box.max, min, 0, max, 0);
   }
   if (!(min[0] <= max[0])) return { min: [...scene.bboxMin], max: [...scene.bboxMax] };
   return { min, max };
@@ -167,19 +176,9 @@ export function boxInstanceBounds(scene: SceneData, maxRadius: number): Instance
       spheres[4 * k + 1] = m[4]! * cx + m[5]! * cy + m[6]! * cz + m[7]!;
       spheres[4 * k + 2] = m[8]! * cx + m[9]! * cy + m[10]! * cz + m[11]!;
       spheres[4 * k + 3] = g.count > 0 ? r * sc : 0;
-      // the box's 8 corners through the operator
-      for (let a = 0; a < 3; a++) {
-        boxes[6 * k + a] = Infinity;
-        boxes[6 * k + 3 + a] = -Infinity;
-      }
-      for (let c = 0; c < 8; c++) {
-        const x = c & 1 ? hi[0] : lo[0], y = c & 2 ? hi[1] : lo[1], z = c & 4 ? hi[2] : lo[2];
-        for (let a = 0; a < 3; a++) {
-          const w = m[4 * a]! * x + m[4 * a + 1]! * y + m[4 * a + 2]! * z + m[4 * a + 3]!;
-          if (w < boxes[6 * k + a]!) boxes[6 * k + a] = w;
-          if (w > boxes[6 * k + 3 + a]!) boxes[6 * k + 3 + a] = w;
-        }
-      }
+      boxes.fill(Infinity, 6 * k, 6 * k + 3);
+      boxes.fill(-Infinity, 6 * k + 3, 6 * k + 6);
+      growByOperatorBox(ops, 12 * o, lo, hi, boxes, 6 * k, boxes, 6 * k + 3);
       group[k] = gi;
       operator[k] = o;
       k++;
@@ -196,18 +195,7 @@ export function boxWorldBounds(scene: SceneData, maxRadius: number): { min: [num
   for (const g of scene.groups) {
     if (g.count === 0) continue;
     const ops = g.operators;
-    for (let o = 0; o < ops.length; o += 12) {
-      for (let c = 0; c < 8; c++) {
-        const x = c & 1 ? hi[0] : lo[0];
-        const y = c & 2 ? hi[1] : lo[1];
-        const z = c & 4 ? hi[2] : lo[2];
-        for (let a = 0; a < 3; a++) {
-          const w = ops[o + 4 * a]! * x + ops[o + 4 * a + 1]! * y + ops[o + 4 * a + 2]! * z + ops[o + 4 * a + 3]!;
-          if (w < min[a]!) min[a] = w;
-          if (w > max[a]!) max[a] = w;
-        }
-      }
-    }
+    for (let o = 0; o < ops.length; o += 12) growByOperatorBox(ops, o, lo, hi, min, 0, max, 0);
   }
   if (!(min[0] <= max[0])) return { min: [...scene.bboxMin], max: [...scene.bboxMax] };
   for (let a = 0; a < 3; a++) {

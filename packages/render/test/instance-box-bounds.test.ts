@@ -30,7 +30,7 @@ describe('boxInstanceBounds boxes', () => {
   const s = scene(500, [-50, -20, -10], [70, 20, 10], ops);
   const b = boxInstanceBounds(s, 1.5);
 
-  it('holds every atom centre of every instance, and no instance is looser than its sphere', () => {
+  it('holds every atom centre of every instance', () => {
     expect(b.boxes).toBeDefined();
     for (let k = 0; k < 2; k++) {
       for (const p of worldCentres(s, k)) {
