@@ -497,7 +497,11 @@ test.describe('volumes', () => {
     await openLink(page, { volume: vol, variant: '32-thesis', vmode: 'mip' });
     expect((await stats(page)).combined).toBe(false);
     const probe = await structureId(PROBE_STRUCTURE);
-    await page.evaluate((id) => window.vizstream.load({ structure: id }), probe);
+    // The structure picker says that no structure is shown, and choosing one from it loads it.
+    const picker = page.getByTestId('structure-select');
+    await expect(picker).toHaveValue('');
+    await expect(picker.locator('option:checked')).toHaveText(/none/);
+    await picker.selectOption(probe);
     await page.waitForFunction(() => window.vizstream.volume().combined && window.vizstream.volume().firstImageMs !== null, undefined, { timeout: 30_000 });
     await refined(page);
     expect(await stats(page)).toMatchObject({ combined: true, volume: vol, bricksLoaded: 9 });

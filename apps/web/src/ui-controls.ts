@@ -121,6 +121,13 @@ export class Controls {
       sel.add(new Option(label, e.id));
     }
     if (sel.options.length === 0) sel.add(new Option('no structures on the server', ''));
+    else if (!current) {
+      // No structure in the view (a volume on its own): say so, rather than showing the first
+      // entry as if it were loaded, and so that choosing that entry is a change too.
+      const none = new Option('— none (choose a structure) —', '');
+      sel.add(none, 0);
+      sel.value = '';
+    }
     if (current) sel.value = current;
   }
 }
