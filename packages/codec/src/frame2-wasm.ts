@@ -25,19 +25,11 @@
  * (and the reference) in and the positions out into the caller's array.
  */
 import { FRAME2_WASM_BASE64 } from './frame2-wasm-bytes.ts';
+import { instantiateWasm, type WasmMemory } from './wasm-instance.ts';
 
 /** Which decoder runs chain [1,5,6]: 'auto' (WebAssembly where available), or one forced. */
 export type DecodeBackend = 'auto' | 'wasm' | 'js';
 
-/** The parts of the WebAssembly JS API used here (the package type-checks without DOM or Node types). */
-interface WasmMemory {
-  readonly buffer: ArrayBuffer;
-  grow(pages: number): number;
-}
-interface WasmApi {
-  Module: new (bytes: Uint8Array) => object;
-  Instance: new (module: object, imports: object) => { exports: unknown };
-}
 
 interface KernelExports {
   memory: WasmMemory;
@@ -75,22 +67,6 @@ export const WasmStatus = { ok: 0, outside: 1, hybridAEnds: 2, hybridBEnds: 3, /
 const TABLES_END = 16384;
 const PAD = 32;
 const align16 = (v: number): number => (v + 15) & ~15;
-
-const B64 = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/';
-
-/** Base64 (padded) -> bytes. */
-export function base64Bytes(s: string): Uint8Array {
-  const pad = s.endsWith('==') ? 2 : s.endsWith('=') ? 1 : 0;
-  const out = new Uint8Array((s.length / 4) * 3 - pad);
-  let o = 0;
-  for (let i = 0; i < s.length; i += 4) {
-    const v = (B64.indexOf(s[i]!) << 18) | (B64.indexOf(s[i + 1]!) << 12) | ((B64.indexOf(s[i + 2]!) & 63) << 6) | (B64.indexOf(s[i + 3]!) & 63);
-    if (o < out.length) out[o++] = v >>> 16;
-    if (o < out.length) out[o++] = (v >>> 8) & 255;
-    if (o < out.length) out[o++] = v & 255;
-  }
-  return out;
-}
 
 /** Per width b (1..17) and start bit s (0..7) of a group of 8 values: swizzle and multipliers of values 0..3 and 4..7. */
 function writeTables(u8: Uint8Array): void {
@@ -184,11 +160,8 @@ export function wasmKernel(): WasmKernel | null {
   if (kernel !== undefined) return kernel;
   kernel = null;
   try {
-    const wa = (globalThis as unknown as { WebAssembly?: WasmApi }).WebAssembly;
-    if (wa) {
-      const inst = new wa.Instance(new wa.Module(base64Bytes(FRAME2_WASM_BASE64)), {});
-      kernel = new WasmKernel(inst.exports as KernelExports);
-    }
+    const x = instantiateWasm<KernelExports>(FRAME2_WASM_BASE64);
+    if (x) kernel = new WasmKernel(x);
   } catch {
     kernel = null;
   }

@@ -3,6 +3,7 @@
  * frames, meshes and volume bricks. Byte layouts: docs/wire-format.md.
  */
 export { CodecError, type CodecErrorCode } from './errors.ts';
+export { interleaveAxes, type InterleavedPositions } from './interleave.ts';
 export {
   quantizePositions,
   quantizeInterleaved,
@@ -36,7 +37,8 @@ export {
   type LengthParams,
 } from './codecs.ts';
 export { type PackOptions, setDecodeBackend, resolveDecodeBackend } from './frame2-pack.ts';
-export { type DecodeBackend, base64Bytes } from './frame2-wasm.ts';
+export { type DecodeBackend } from './frame2-wasm.ts';
+export { base64Bytes } from './wasm-instance.ts';
 export { type PredictorName } from './predict.ts';
 export { ensureSnappy, setSnappy, getSnappy, type SnappyCodec } from './snappy.ts';
 export { encodeVolumeHead, decodeVolumeHead, VOLUME_HEAD_VERSION, type VolumeHead } from './volume-head.ts';

@@ -12,8 +12,13 @@
  * quantizes to 0 and decodes to `min` exactly.
  */
 
+import { positionsKernel } from './positions-wasm.ts';
+
 export type Vec3 = [number, number, number];
 type Vec3Like = ArrayLike<number>;
+
+/** Float32Array inputs of at least this many floats are quantized by the WebAssembly kernel (positions-wasm.ts). */
+const WASM_MIN_FLOATS = 3 * 4096;
 
 /** Largest u16 quantization level. */
 export const U16_LEVELS = 65535;
@@ -102,7 +107,11 @@ export function quantizeInterleaved(xyz: ArrayLike<number>, bboxMin: Vec3Like, b
   const my = bboxMin[1]!;
   const mz = bboxMin[2]!;
   if (xyz instanceof Float32Array) {
-    quantizeFloat32(xyz, mx, my, mz, sx, sy, sz, q);
+    // Large frames go through the WebAssembly kernel (same levels, bit for bit); its last 0..3
+    // atoms and small arrays (where the copies in and out cost more than they save) stay here.
+    const kernel = xyz.length >= WASM_MIN_FLOATS ? positionsKernel() : null;
+    const done = kernel ? kernel.quantize(xyz, mx, my, mz, sx, sy, sz, q) : 0;
+    quantizeFloat32(xyz, done, mx, my, mz, sx, sy, sz, q);
     return q;
   }
   for (let j = 0; j < xyz.length; j += 3) {
@@ -121,9 +130,9 @@ export function quantizeInterleaved(xyz: ArrayLike<number>, bboxMin: Vec3Like, b
  * an integer r >= 1, and r - 1 is the right level. 959 k atoms: ~14 ms instead of ~40 on this
  * machine (loaded).
  */
-function quantizeFloat32(xyz: Float32Array, mx: number, my: number, mz: number, sx: number, sy: number, sz: number, q: Uint16Array): void {
+function quantizeFloat32(xyz: Float32Array, from: number, mx: number, my: number, mz: number, sx: number, sy: number, sz: number, q: Uint16Array): void {
   const n = xyz.length;
-  for (let j = 0; j < n; j += 3) {
+  for (let j = from; j < n; j += 3) {
     q[j] = level((xyz[j]! - mx) * sx);
     q[j + 1] = level((xyz[j + 1]! - my) * sy);
     q[j + 2] = level((xyz[j + 2]! - mz) * sz);

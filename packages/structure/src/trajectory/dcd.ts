@@ -13,6 +13,7 @@
  * frame holds every atom and later frames only the free ones. Frames have a fixed size after the
  * first, so offsets are computed, never scanned.
  */
+import { interleaveAxes } from '@vizstream/codec';
 import type { ByteSource } from './byte-source.ts';
 import { SourceReader, boxFromLengthsAngles, boxFromLengthsCosines, checkIndex, dataView, positionsOut } from './binary-reader.ts';
 import { TrajectoryError, type TrajectoryFrame, type TrajectoryReader } from './types.ts';
@@ -102,15 +103,20 @@ export class DcdReader implements TrajectoryReader {
       }
       positions.set(this.fixed.subarray(0, 3 * n));
     }
-    const box = await this.decodeInto(index, positions, index > 0 ? this.free : null);
+    const { box, bounds } = await this.decodeInto(index, positions, index > 0 ? this.free : null);
     const step = this.info.firstStep + index * this.info.stepsPerFrame;
     const frame: TrajectoryFrame = { index, positions, box, step };
+    // with fixed atoms only the free ones were decoded: no bounds of the whole frame
+    if (bounds && !(this.free && index > 0)) frame.bounds = bounds;
     if (this.info.deltaPs > 0) frame.time = step * this.info.deltaPs;
     return frame;
   }
 
-  /** Decodes frame `index` into `positions` (only the free atoms when `free` is given); returns the box. */
-  private async decodeInto(index: number, positions: Float32Array, free: Int32Array | null): Promise<Float64Array | null> {
+  /**
+   * Decodes frame `index` into `positions` (only the free atoms when `free` is given); returns the
+   * box, and the bounds of what was decoded when the three blocks took the fast path.
+   */
+  private async decodeInto(index: number, positions: Float32Array, free: Int32Array | null): Promise<{ box: Float64Array | null; bounds?: TrajectoryFrame['bounds'] }> {
     const info = this.info;
     const m = info.markerBytes;
     const le = info.littleEndian;
@@ -137,26 +143,37 @@ export class DcdReader implements TrajectoryReader {
     }
     const count = free ? free.length : this.atomCount;
     const axes = ['X', 'Y', 'Z'];
+    // Blocks in host byte order and aligned are read as floats and interleaved together after the
+    // three are checked, with the frame's bounds in the same pass (codec's interleaveAxes, SIMD
+    // WebAssembly for large frames): measured at 959 k atoms, ~5 ms against ~9 for one JavaScript
+    // pass per axis plus ~5–13 for the bounds, and ~14–27 for the DataView loop.
+    const blocks: (Float32Array | undefined)[] = [undefined, undefined, undefined];
     for (let k = 0; k < 3; k++) {
       marker(4 * count, `${axes[k]} coordinates of ${count} atoms`);
       if (free) {
         for (let j = 0; j < count; j++) positions[3 * free[j]! + k] = dv.getFloat32(pos + 4 * j, le);
       } else if (le === HOST_LITTLE_ENDIAN && (bytes.byteOffset + pos) % 4 === 0) {
-        // The block is in host byte order and aligned: read it as floats, in a plain (not async)
-        // function. Measured at 959 k atoms: readFrame ~9–13 ms instead of ~14–27 (DataView loop here).
-        interleaveAxis(new Float32Array(bytes.buffer, bytes.byteOffset + pos, count), positions, k);
+        blocks[k] = new Float32Array(bytes.buffer, bytes.byteOffset + pos, count);
       } else {
         for (let j = 0; j < count; j++) positions[3 * j + k] = dv.getFloat32(pos + 4 * j, le);
       }
       pos += 4 * count;
       marker(4 * count, `end of ${axes[k]} coordinates`);
     }
+    let bounds: TrajectoryFrame['bounds'];
+    const [bx, by, bz] = blocks;
+    if (bx && by && bz) {
+      const r = interleaveAxes(bx, by, bz, positions);
+      bounds = { min: r.min, max: r.max };
+    } else {
+      blocks.forEach((b, k) => b && interleaveAxis(b, positions, k));
+    }
     if (info.has4D) {
       marker(4 * count, '4th-dimension coordinates');
       pos += 4 * count;
       marker(4 * count, 'end of 4th-dimension coordinates');
     }
-    return box;
+    return bounds ? { box, bounds } : { box };
   }
 }
 

@@ -16,6 +16,11 @@ export interface TrajectoryFrame {
   time?: number;
   /** Integration step, when the file records it. */
   step?: number;
+  /**
+   * Per-axis min and max of `positions` (NaN skipped; 0..0 for an axis with no number), when the
+   * reader got them for free while decoding (DCD's planar blocks); absent otherwise.
+   */
+  bounds?: { min: [number, number, number]; max: [number, number, number] };
 }
 
 export interface TrajectoryReader {

@@ -49,6 +49,32 @@ describe('DCD', () => {
     }
   });
 
+  it('gives the bounds of each frame it interleaves from aligned blocks (large frames through the WebAssembly kernel)', async () => {
+    const bounds = (p: Float32Array): { min: number[]; max: number[] } => {
+      const min = [0, 1, 2].map((a) => Math.min(...p.filter((_, j) => j % 3 === a && !Number.isNaN(p[j]!))));
+      const max = [0, 1, 2].map((a) => Math.max(...p.filter((_, j) => j % 3 === a && !Number.isNaN(p[j]!))));
+      return { min, max };
+    };
+    for (const natoms of [9, 5003]) {
+      const frames = randomFrames(natoms, 3, 8);
+      frames[1]![3] = NaN; // skipped in the bounds
+      frames[2]![3 * (natoms - 1) + 2] = 1e4; // the maximum in the last atom
+      const r = await open(writeDcd({ frames, littleEndian: true }));
+      for (let i = 0; i < 3; i++) {
+        const f = await r.readFrame(i);
+        expect(Array.from(f.positions)).toEqual(Array.from(frames[i]!));
+        expect(f.bounds).toEqual(bounds(frames[i]!));
+      }
+      // a DataView read (other byte order) has none: the caller computes them
+      const be = await open(writeDcd({ frames, littleEndian: false }));
+      expect((await be.readFrame(0)).bounds).toBeUndefined();
+    }
+    // with fixed atoms, later frames decode only the free ones: no bounds of the whole frame
+    const fixed = await open(writeDcd({ frames: randomFrames(6, 3, 9), fixed: [2], littleEndian: true }));
+    expect((await fixed.readFrame(0)).bounds).toBeDefined();
+    expect((await fixed.readFrame(2)).bounds).toBeUndefined();
+  });
+
   it('round-trips random files (property)', async () => {
     await fc.assert(
       fc.asyncProperty(
