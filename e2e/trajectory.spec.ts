@@ -367,6 +367,29 @@ test.describe('trajectory view: frames against the file, clients, wire speed, to
     expect(overHttp.received, 'every frame received is decoded').toBe(overHttp.decodedAll);
     await settle(page);
 
+    // Draws held (diagnostic): playback goes on, every frame decoded and uploaded, none drawn;
+    // released, the newest frame is drawn.
+    expect(await page.evaluate(() => { try { window.vizstream.holdDraws('yes' as never); return null; } catch (e) { return (e as Error).message; } })).toMatch(/holdDraws\(on\): on must be true or false, got yes/);
+    const held = await page.evaluate(async () => {
+      const v = window.vizstream;
+      v.holdDraws(true);
+      const before = v.trajectory();
+      v.play();
+      await new Promise((r) => setTimeout(r, 1500));
+      v.pause();
+      const during = v.trajectory();
+      v.holdDraws(false);
+      const t = performance.now();
+      while (v.trajectory().framesDrawn === during.framesDrawn && performance.now() - t < 5000) await new Promise((r) => setTimeout(r, 50));
+      return { before, during, after: v.trajectory() };
+    });
+    expect(held.during.drawsHeld).toBe(true);
+    expect(held.during.framesUploaded - held.before.framesUploaded, 'frames still go up while draws are held').toBeGreaterThan(3);
+    expect(held.during.framesDrawn, 'no frame drawn while held').toBe(held.before.framesDrawn);
+    expect(held.after.drawsHeld).toBe(false);
+    expect(held.after.framesDrawn, 'released: the newest frame is drawn').toBe(held.during.framesDrawn + 1);
+    await settle(page);
+
     // Seek while playing at wire speed lands on the asked frame, the file's frame.
     await page.evaluate(() => window.vizstream.play());
     await page.waitForTimeout(500);

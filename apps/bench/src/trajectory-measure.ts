@@ -207,6 +207,8 @@ interface WireSpeedApi {
   setMode(mode: 'every-frame' | 'wire-speed', opts?: { transport?: string }): unknown;
   setRate?(r: number): unknown;
   trajectory(): { frame: number; frames: number; framesReceived: number; framesDecoded: number; framesDrawn: number; bytesReceived: number; mode: string; longestTaskMs?: number; window?: number; transport?: string };
+  /** Diagnostic: hold drawing while wire-speed playback goes on (absent on older pages). */
+  holdDraws?(on: boolean): void;
   play(): void;
   pause(): void;
 }
@@ -237,7 +239,16 @@ export async function hasWireSpeed(p: TrajectoryPage): Promise<boolean> {
 }
 
 /** Wire speed: frames received, decoded and uploaded as fast as they come, over ≥ minMs. */
-export async function wireSpeed(p: TrajectoryPage, o: { warmMs: number; minMs: number; capMs: number; transport?: string }): Promise<WireSpeedResult> {
+export interface WireSpeedOptions {
+  warmMs: number;
+  minMs: number;
+  capMs: number;
+  transport?: string;
+  /** Hold the page's draws for the window (diagnostic: the pipeline without the rasterizer). */
+  holdDraws?: boolean;
+}
+
+export async function wireSpeed(p: TrajectoryPage, o: WireSpeedOptions): Promise<WireSpeedResult> {
   try {
     return await wireSpeedIn(p, o);
   } catch (e) {
@@ -246,11 +257,15 @@ export async function wireSpeed(p: TrajectoryPage, o: { warmMs: number; minMs: n
   }
 }
 
-function wireSpeedIn(p: TrajectoryPage, o: { warmMs: number; minMs: number; capMs: number; transport?: string }): Promise<WireSpeedResult> {
+function wireSpeedIn(p: TrajectoryPage, o: WireSpeedOptions): Promise<WireSpeedResult> {
   return within(o.capMs + o.warmMs + 60_000, 'wire-speed playback', p.page.evaluate(async (opts) => {
     const v = window.vizstream as unknown as WireSpeedApi;
     await v.setMode('wire-speed', opts.transport !== undefined ? { transport: opts.transport } : undefined);
     v.setRate?.(0); // no fps bound: as fast as the socket delivers (the player's default bound is 30)
+    if (opts.holdDraws) {
+      if (typeof v.holdDraws !== 'function') throw new Error('the page has no window.vizstream.holdDraws()');
+      v.holdDraws(true);
+    }
     v.play();
     try {
       await new Promise((r) => setTimeout(r, opts.warmMs));
@@ -273,6 +288,7 @@ function wireSpeedIn(p: TrajectoryPage, o: { warmMs: number; minMs: number; capM
       };
     } finally {
       v.pause();
+      if (opts.holdDraws) v.holdDraws?.(false);
       await v.setMode('every-frame');
     }
   }, o));

@@ -47,6 +47,12 @@ export interface SizeResult {
   wireSpeedSmall: WireSpeedResult | null;
   /** The default canvas again with the frames as socket requests (transport 'websocket'), for the transport comparison. */
   wireSpeedSocket: WireSpeedResult | null;
+  /**
+   * Diagnostic: the default canvas with draws held (`holdDraws(true)`): receive + decode + upload
+   * in the browser without the rasterizer, whose multi-second SwiftShader draws hold the GPU
+   * process (and every upload) for their whole length. Not the target's row.
+   */
+  wireSpeedHeld?: WireSpeedResult | null;
   /** Server + loopback socket alone (a Node WebSocket client, no browser), the page's window of requests. */
   wireSocket: SocketRate | { error: string } | null;
   /** HTTP fetch of the app bundle per network (the emulation check), first size only. */

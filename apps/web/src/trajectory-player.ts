@@ -96,6 +96,8 @@ export class TrajectoryPlayer {
   private mode: PlaybackMode = 'every-frame';
   /** Wire speed: the worker's window is running. */
   private streaming = false;
+  /** holdDraws(true): wire-speed frames keep arriving and going up, none is drawn until released. */
+  private drawsHeld = false;
   /** Wire speed: stream frames received, waiting for the GPU to upload them (oldest first). */
   private streamQueue: FrameReply[] = [];
   private uploadTimer: ReturnType<typeof setTimeout> | null = null;
@@ -170,7 +172,20 @@ export class TrajectoryPlayer {
       framesSkipped: c.framesSkipped,
       chain: c.chain,
       zeroCopy: c.zeroCopy,
+      drawsHeld: this.drawsHeld,
     };
+  }
+
+  /**
+   * Diagnostic: while held, wire-speed playback goes on (frames received, decoded, uploaded and
+   * acknowledged) but no new frame is drawn, so a benchmark can measure the transport pipeline
+   * apart from the rasterizer (a CPU rasterizer's multi-second draws hold the GPU process, and
+   * with it every upload, for their whole length). Releasing draws the newest frame. No effect on
+   * every-frame playback, which draws each frame before it asks for the next.
+   */
+  holdDraws(on: boolean): void {
+    this.drawsHeld = on;
+    if (!on) this.loopRender.request();
   }
 
   private get frames(): number {
@@ -575,6 +590,7 @@ export class TrajectoryPlayer {
     // any trajectory view: never issue a draw (or the upload before it) behind one still running
     if (!this.streaming) return !this.installed || this.host.gpuIdle;
     if (!this.gpuFree()) return false;
+    if (this.drawsHeld) return false;
     // (at most 500 ms: a CPU rasterizer's multi-second draw must not hide the newest frame for as long)
     const window = Math.min(this.lastDrawGpuMs, 500);
     const sinceDraw = performance.now() - this.drawDoneAt;

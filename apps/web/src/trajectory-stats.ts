@@ -54,6 +54,8 @@ export interface TrajectoryStats {
   chain: string;
   /** True when the last frame's positions were a view into the received message. */
   zeroCopy: boolean;
+  /** holdDraws(true) in effect: wire-speed frames arrive and go up, none is drawn. */
+  drawsHeld: boolean;
 }
 
 const RECENT = 30;

@@ -85,6 +85,12 @@ export interface VizstreamApi {
   /** The open trajectory: frame on screen, frame count, counters (received / decoded by the worker, drawn), bytes, mode, longest main-thread task... */
   trajectory(): TrajectoryStats;
   /**
+   * Diagnostic (benchmarks): hold drawing during wire-speed playback, which goes on (every frame
+   * received, decoded, uploaded) while the view keeps its last drawn frame; false releases it and
+   * draws the newest. Measures the transport pipeline apart from the rasterizer.
+   */
+  holdDraws(on: boolean): void;
+  /**
    * Benchmarks: decode these format 2 frame messages (in stream order) `passes` times in the
    * page's trajectory worker with its own FrameDecoder (copies are posted; `reuse` as the player
    * decodes: true; `backend` the chain [1,5,6] decoder, 'auto' as the player: WebAssembly where
@@ -269,6 +275,10 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
       player.setMode(mode, w, t);
     },
     trajectory: () => player.stats(),
+    holdDraws(on: boolean) {
+      if (typeof on !== 'boolean') throw new Error(`holdDraws(on): on must be true or false, got ${String(on)}`);
+      player.holdDraws(on);
+    },
     async decodeInWorker(messages: ArrayBuffer[], passes: number, opts?: { reuse?: boolean; backend?: 'auto' | 'wasm' | 'js' }) {
       if (!Array.isArray(messages) || !messages.every((m) => m instanceof ArrayBuffer)) throw new Error('decodeInWorker(messages): messages must be an array of ArrayBuffer');
       if (!(Number.isInteger(passes) && passes >= 1)) throw new Error(`decodeInWorker(messages, passes): passes must be an integer >= 1, got ${String(passes)}`);

@@ -128,6 +128,7 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
       res.wireSpeed = await measureWireSpeed(ctx, pages.context, base, entry, tag, openCapMs, ctx.config.width, ctx.config.height);
       res.wireSpeedSocket = await measureWireSpeed(ctx, pages.context, base, entry, tag, openCapMs, ctx.config.width, ctx.config.height, 'websocket');
       res.wireSpeedSmall = await measureWireSpeed(ctx, pages.context, base, entry, tag, openCapMs, WIRE_SMALL_CANVAS.width, WIRE_SMALL_CANVAS.height);
+      res.wireSpeedHeld = await measureWireSpeed(ctx, pages.context, base, entry, tag, openCapMs, ctx.config.width, ctx.config.height, undefined, true);
       const w = res.wireSpeed;
       const window = w && 'window' in w && w.window !== null ? w.window : 3;
       try {
@@ -150,9 +151,9 @@ async function measureSize(ctx: BenchContext, size: LadderSize, source: { file: 
   }
 }
 
-async function measureWireSpeed(ctx: BenchContext, context: Parameters<typeof openTrajectoryPage>[0], base: string, entry: Listed, tag: string, openCapMs: number, width: number, height: number, transport?: 'websocket'): Promise<SizeResult['wireSpeed']> {
+async function measureWireSpeed(ctx: BenchContext, context: Parameters<typeof openTrajectoryPage>[0], base: string, entry: Listed, tag: string, openCapMs: number, width: number, height: number, transport?: 'websocket', holdDraws = false): Promise<SizeResult['wireSpeed']> {
   const b = budgets(ctx);
-  tag = `${tag} ${width}×${height}${transport ? ` (${transport} transport)` : ''}`;
+  tag = `${tag} ${width}×${height}${transport ? ` (${transport} transport)` : ''}${holdDraws ? ' (draws held)' : ''}`;
   const p = await openTrajectoryPage(context, base, { trajectory: entry.id, top: entry.topology, mode: 'wire-speed', tformat: '2' }, width, height, openCapMs);
   try {
     if (!(await hasWireSpeed(p))) {
@@ -163,9 +164,10 @@ async function measureWireSpeed(ctx: BenchContext, context: Parameters<typeof op
     // Repeated windows on the same page (repsLarge: this is the ~1 M-atom system); the row is the median window.
     const windows: Exclude<WireSpeedResult, { skipped: string }>[] = [];
     for (let rep = 0; rep < ctx.config.repsLarge; rep++) {
-      const r = await wireSpeed(p, { ...b.wire, ...(transport ? { transport } : {}) });
+      const r = await wireSpeed(p, { ...b.wire, ...(transport ? { transport } : {}), holdDraws });
       if ('skipped' in r) return r;
       if (!Number.isFinite(r.receivedFps) || r.received === 0 || r.decoded === 0) ctx.fail(`${tag} wire speed: no frames received/decoded`);
+      if (holdDraws && r.drawn !== 0) ctx.fail(`${tag} wire speed: ${r.drawn} frames drawn while draws were held`);
       ctx.log(`${tag} wire speed (${r.transport ?? '?'}${ctx.config.repsLarge > 1 ? `, window ${rep + 1} of ${ctx.config.repsLarge}` : ''}): ${r.receivedFps.toFixed(1)} received, ${r.decodedFps.toFixed(1)} decoded, ${r.drawnFps.toFixed(1)} drawn frames/s; longest task ${r.longestTaskMs.toFixed(0)} ms`);
       windows.push(r);
     }
