@@ -293,6 +293,9 @@ test.describe('trajectory view: frames against the file, clients, wire speed, to
     await page.goto(`${baseUrl()}/?${new URLSearchParams({ trajectory: adk.id, top: 'adk.psf', mode: 'wire-speed' }).toString()}`);
     await page.waitForFunction(() => typeof window.vizstream !== 'undefined' && window.vizstream.trajectory().frame === 0, undefined, { timeout: 30_000 });
     expect(await page.evaluate(() => window.vizstream.lastError())).toBeNull();
+    // The page's `loaded` stands for the trajectory the link asked for: its first drawn frame.
+    const outcome = await page.evaluate(async () => { const o = await window.vizstream.loaded; return { structure: o.structure, renderer: o.renderer, atomsDrawn: o.atomsDrawn }; });
+    expect(outcome).toEqual({ structure: adk.id, renderer: 'impostor', atomsDrawn: adk.atoms });
     const t0 = await page.evaluate(() => window.vizstream.trajectory());
     expect(t0.mode).toBe('wire-speed');
     expect(t0.window).toBe(3);
@@ -460,6 +463,12 @@ test.describe('trajectory view: frames against the file, clients, wire speed, to
     await page.waitForFunction(() => typeof window.vizstream !== 'undefined' && window.vizstream.lastError() !== null, undefined, { timeout: 30_000 });
     expect(await page.evaluate(() => window.vizstream.lastError())).toMatch(/unknown topology "missing\.psf"/);
     await expect(page.locator('#banner-text')).toContainText('missing.psf');
+    // The page's `loaded` rejects with that message (the link asked for nothing else).
+    const loaded = await page.evaluate(() => Promise.race([
+      window.vizstream.loaded.then(() => 'resolved', (e: Error) => e.message),
+      new Promise<string>((r) => setTimeout(() => r('still pending'), 10_000)),
+    ]));
+    expect(loaded).toMatch(/unknown topology "missing\.psf"/);
   });
 
   test('md (GRO + XTC) at wire speed: every frame decoded, screenshot with the mode switch', async ({ page }) => {

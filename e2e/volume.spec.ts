@@ -496,6 +496,8 @@ test.describe('volumes', () => {
     const vol = await volumeId(SYNTHETIC_VOLUME);
     await openLink(page, { volume: vol, variant: '32-thesis', vmode: 'mip' });
     expect((await stats(page)).combined).toBe(false);
+    // The page's `loaded` stands for the volume the link asked for: its first image, not an error.
+    expect(await page.evaluate(async () => { const o = await window.vizstream.loaded; return o.structure; })).toBe(vol);
     const probe = await structureId(PROBE_STRUCTURE);
     // The structure picker says that no structure is shown, and choosing one from it loads it.
     const picker = page.getByTestId('structure-select');

@@ -40,6 +40,16 @@ export interface LoadOutcome {
   frameMs: number;
 }
 
+/**
+ * What takes the screen from the structure view (a trajectory, a volume on its own): its name and
+ * its first drawn frame, which the `loaded` promise then stands for.
+ */
+export interface ScreenHandover {
+  /** What is on screen: the trajectory's topology, the volume's id. */
+  structure: string;
+  drawn: Promise<FrameInfo>;
+}
+
 export interface AppEvents {
   /** The view (requested or reverted) changed: update controls and URL. */
   viewChanged(v: ViewParams): void;
@@ -333,11 +343,20 @@ export class App {
   }
 
   /**
-   * Something else (a trajectory) took over the viewer: forget the molecule on screen and any
-   * load in flight, so the next request loads its structure again. An unsettled `loaded`
-   * promise rejects.
+   * A view that was to take the screen (a trajectory link) failed before it did: `loaded`
+   * rejects with `message`, unless a structure is loading or on screen (which settles it).
    */
-  releaseScreen(reason: string): void {
+  failUnsettled(message: string): void {
+    if (this.inflight === null && this.shown === null) this.deferred.reject(new Error(message));
+  }
+
+  /**
+   * Something else (a trajectory, a volume on its own) took over the viewer: forget the molecule
+   * on screen and any load in flight, so the next request loads its structure again. With a
+   * handover, `loaded` settles with the new view's first frame (an unsettled one waits for it, a
+   * settled one is replaced); without, an unsettled `loaded` promise rejects with `reason`.
+   */
+  releaseScreen(reason: string, handover?: ScreenHandover): void {
     ++this.gen;
     if (this.inflight) this.loader.cancel(this.inflight.seq);
     this.inflight = null;
@@ -345,7 +364,24 @@ export class App {
     this.shown = null;
     this.loader.commit(-1);
     this.events.progressDone();
-    this.deferred.reject(new Error(reason));
+    if (!handover) {
+      this.deferred.reject(new Error(reason));
+      return;
+    }
+    // `loaded` now stands for what took the screen: it settles with that view's first frame.
+    const d = this.deferred.settled ? new ViewDeferred<LoadOutcome>() : this.deferred;
+    this.deferred = d;
+    handover.drawn.then(
+      (frame) => d.resolve({
+        structure: handover.structure,
+        assembly: this.view.assembly,
+        renderer: this.host.kind ?? this.view.renderer,
+        color: this.view.color,
+        atomsDrawn: frame.atomsDrawn,
+        frameMs: frame.frameMs,
+      }),
+      (e: Error) => d.reject(e),
+    );
   }
 
   /**

@@ -150,9 +150,9 @@ const volumes: VolumeMode = new VolumeMode({
   loop,
   error: (message) => app.reportError(message),
   ok: () => banner.hide(),
-  entered() {
+  entered(handover) {
     trajectories.exit();
-    app.releaseScreen('a volume replaced the structure');
+    app.releaseScreen('a volume replaced the structure', handover);
     presenter.timings(null, null);
     byId('status').textContent = '';
   },

@@ -59,10 +59,11 @@ export class TrajectoryMode {
     }));
     this.player = new TrajectoryPlayer(d.host, d.loop, client, {
       changed: (v) => this.changed(v),
-      installed: () => {
-        d.app.releaseScreen('a trajectory replaced the structure');
+      installed: (handover) => {
+        d.app.releaseScreen('a trajectory replaced the structure', handover);
         d.installed();
       },
+      openFailed: (m) => d.app.failUnsettled(m),
       error: (m) => d.error(m),
     });
     this.controls = new TrajectoryControls({

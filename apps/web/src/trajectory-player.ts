@@ -22,6 +22,7 @@ import { PlaybackCounters, type PlaybackMode, type TrajectoryStats } from './tra
 import { DEFAULT_WINDOW } from './trajectory-window.ts';
 import type { ColorScheme } from './view-state.ts';
 import type { ViewerHost } from './viewer-host.ts';
+import type { ScreenHandover } from './app.ts';
 
 export interface TrajectoryOptions {
   trajectory: string;
@@ -53,8 +54,10 @@ export interface PlayerView {
 
 export interface PlayerEvents {
   changed(v: PlayerView): void;
-  /** The trajectory's scene replaced what was on screen. */
-  installed(): void;
+  /** The trajectory's scene replaced what was on screen; `drawn` settles with its first drawn frame. */
+  installed(handover: ScreenHandover): void;
+  /** The trajectory could not be opened (shown as `error` too). */
+  openFailed(message: string): void;
   error(message: string): void;
 }
 
@@ -402,6 +405,7 @@ export class TrajectoryPlayer {
       this.openWaiter = null;
       w.reject(new Error(message));
       this.close('failed to open');
+      this.events.openFailed(message);
     } else if (this.inflight) {
       // The request failed: nothing will answer it, and the seeks waiting for it fail too.
       this.inflight = null;
@@ -421,6 +425,7 @@ export class TrajectoryPlayer {
     if (!this.options) return;
     const wasOpening = this.openWaiter !== null;
     this.close(reason);
+    if (wasOpening) this.events.openFailed(`Could not open the trajectory: ${reason}`);
     this.events.error(wasOpening ? `Could not open the trajectory: ${reason}` : `Trajectory stream ended: ${reason}`);
   }
 
@@ -509,11 +514,12 @@ export class TrajectoryPlayer {
     this.shownSeq = f.index;
     this.shownTime = f.time;
     this.host.fit();
-    this.events.installed();
+    const drawn = this.loopRender.nextFrame();
+    this.events.installed({ structure: this.options?.trajectory ?? 'trajectory', drawn });
     this.counters.drawn(performance.now(), requestedAt, f.bytes, f.decodeMs);
     const w = this.openWaiter;
     this.openWaiter = null;
-    void this.loopRender.nextFrame().then(
+    void drawn.then(
       () => {
         w?.resolve();
         this.emit();

@@ -14,6 +14,7 @@
 import { OrbitCamera, VolumeRenderer, type VolumeSetup, boxToWorldFromAffine, transferFunctionPreset, type ResidencyScheme, type SceneOverlay, type TransferFunctionPreset, type ViewState, type VolumeRenderSettings } from '@vizstream/render';
 import { ViewDeferred as Deferred } from './deferred.ts';
 import type { FrameInfo, RenderLoop } from './render-loop.ts';
+import type { ScreenHandover } from './app.ts';
 import { listVolumes, variantBase } from './volume-api.ts';
 import { VolumeClient } from './volume-client.ts';
 import { VolumeControls } from './volume-controls.ts';
@@ -42,8 +43,8 @@ export interface VolumeModeDeps {
   loop: RenderLoop;
   error(message: string): void;
   ok(): void;
-  /** The volume took over the viewport (leave structure / trajectory state). */
-  entered(): void;
+  /** The volume took over the viewport (leave structure / trajectory state); `handover` settles with its first image. */
+  entered(handover: ScreenHandover): void;
   /** The user picked "none": show structures again. */
   left(): void;
 }
@@ -126,6 +127,8 @@ export class VolumeMode {
   private scheme: ResidencyScheme = 'thesis';
   private bits: 8 | 16 = 8;
   private firstPending = false;
+  /** The first image of the volume's own view since it took the screen, for the page's `loaded` (see open). */
+  private screenFirst: Deferred<FrameInfo> | null = null;
   /** Timer of a streamed frame waiting for the GPU (0: none). */
   private frameWait = 0;
   /** Timer of the poll that sees the last frame finished on the GPU (0: none). */
@@ -248,15 +251,25 @@ export class VolumeMode {
     this.shown = null;
   }
 
-  private enter(): void {
-    if (this.active_) return;
+  /** Settles the first image of the volume's own view (see open), once. */
+  private settleScreenFirst(outcome: FrameInfo | Error): void {
+    const d = this.screenFirst;
+    if (!d) return;
+    this.screenFirst = null;
+    if (outcome instanceof Error) d.reject(outcome);
+    else d.resolve(outcome);
+  }
+
+  /** Shows the volume's own canvas in place of the molecule's; true when it was not shown yet. */
+  private enter(): boolean {
+    if (this.active_) return false;
     const r = this.rendererFor(null);
     for (const c of Array.from(this.d.container.querySelectorAll('canvas'))) if (c !== r.canvas) c.style.visibility = 'hidden';
     r.canvas.style.display = 'block';
     this.d.container.classList.add('volume-view');
     this.active_ = true;
     this.applySize();
-    this.d.entered();
+    return true;
   }
 
   /** Close the volume: stop fetching, remove it from the molecule's scene or hide its canvas (showing the molecule canvas again). */
@@ -265,6 +278,7 @@ export class VolumeMode {
     if (this.inScene) {
       this.client.close();
       if (this.request && this.request !== this.shown) this.request.first.reject(new Error('volume closed'));
+      this.settleScreenFirst(new Error('volume closed'));
       this.request = null;
       this.dropRenderer();
       this.fittedVolume = null;
@@ -294,6 +308,7 @@ export class VolumeMode {
     this.active_ = false;
     this.client.close();
     if (this.request && this.request !== this.shown) this.request.first.reject(new Error('volume view closed'));
+    this.settleScreenFirst(new Error('volume view closed'));
     this.request = null;
     if (this.renderer) this.renderer.canvas.style.display = 'none';
     for (const c of Array.from(this.d.container.querySelectorAll('canvas'))) c.style.visibility = '';
@@ -379,16 +394,24 @@ export class VolumeMode {
     if (o.bits !== undefined && o.bits !== 8 && o.bits !== 16) return Promise.reject(new Error(`bits must be 8 or 16, got "${String(o.bits)}"`));
     const ctx = this.d.molecule.overlayContext();
     let r: VolumeRenderer;
+    let entered = false;
     try {
       if (ctx) {
         this.pendingScene = null;
         r = this.rendererFor(ctx);
       } else {
-        this.enter();
+        entered = this.enter();
         r = this.rendererFor(null);
       }
     } catch (e) {
       return Promise.reject(e as Error);
+    }
+    if (entered) {
+      // The page's `loaded` now stands for this view: the first image drawn in it, whichever
+      // request (this one, or one that supersedes it) draws it.
+      const first = new Deferred<FrameInfo>();
+      this.screenFirst = first;
+      this.d.entered({ structure: o.volume, drawn: first.promise });
     }
     try {
       const s: Partial<VolumeRenderSettings> = {};
@@ -397,6 +420,7 @@ export class VolumeMode {
       r.setSettings(s);
       this.settings = { ...r.settings };
     } catch (e) {
+      this.settleScreenFirst(e as Error);
       return Promise.reject(e as Error);
     }
     if (o.scheme) this.scheme = o.scheme;
@@ -603,6 +627,7 @@ export class VolumeMode {
       req.first.reject(new Error(message));
       req.done.reject(new Error(message));
     }
+    this.settleScreenFirst(new Error(message));
     this.client.close();
     // The image on screen stays; the request is over.
     this.request = null;
@@ -651,6 +676,7 @@ export class VolumeMode {
       this.firstPending = false;
       this.stats_.firstImageMs = performance.now() - this.shown.startedAt;
       this.shown.first.resolve();
+      this.settleScreenFirst({ frameMs, atomsDrawn: 0 });
       const req = this.shown;
       // The rest once this frame is out (a task later: the first image is not held up by it).
       if (req.pending.length > 0 || req.donePending) setTimeout(() => this.flushPending(req), 0);
