@@ -45,7 +45,7 @@ export interface LoadOutcome {
  * its first drawn frame, which the `loaded` promise then stands for.
  */
 export interface ScreenHandover {
-  /** What is on screen: the trajectory's topology, the volume's id. */
+  /** What is on screen: the trajectory's id, the volume's id. */
   structure: string;
   drawn: Promise<FrameInfo>;
 }

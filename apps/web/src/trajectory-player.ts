@@ -425,8 +425,9 @@ export class TrajectoryPlayer {
     if (!this.options) return;
     const wasOpening = this.openWaiter !== null;
     this.close(reason);
-    if (wasOpening) this.events.openFailed(`Could not open the trajectory: ${reason}`);
-    this.events.error(wasOpening ? `Could not open the trajectory: ${reason}` : `Trajectory stream ended: ${reason}`);
+    const message = wasOpening ? `Could not open the trajectory: ${reason}` : `Trajectory stream ended: ${reason}`;
+    if (wasOpening) this.events.openFailed(message);
+    this.events.error(message);
   }
 
   // ---------------------------------------------------------------------------------------------
@@ -515,7 +516,7 @@ export class TrajectoryPlayer {
     this.shownTime = f.time;
     this.host.fit();
     const drawn = this.loopRender.nextFrame();
-    this.events.installed({ structure: this.options?.trajectory ?? 'trajectory', drawn });
+    this.events.installed({ structure: this.options!.trajectory, drawn }); // install follows open(), which set options
     this.counters.drawn(performance.now(), requestedAt, f.bytes, f.decodeMs);
     const w = this.openWaiter;
     this.openWaiter = null;

@@ -25,7 +25,7 @@
  * (and the reference) in and the positions out into the caller's array.
  */
 import { FRAME2_WASM_BASE64 } from './frame2-wasm-bytes.ts';
-import { instantiateWasm, type WasmMemory } from './wasm-instance.ts';
+import { lazyKernel, type WasmMemory } from './wasm-instance.ts';
 
 /** Which decoder runs chain [1,5,6]: 'auto' (WebAssembly where available), or one forced. */
 export type DecodeBackend = 'auto' | 'wasm' | 'js';
@@ -153,17 +153,5 @@ export class WasmKernel {
   }
 }
 
-let kernel: WasmKernel | null | undefined;
-
 /** The kernel (instantiated on first call), or null where WebAssembly with SIMD is unavailable. */
-export function wasmKernel(): WasmKernel | null {
-  if (kernel !== undefined) return kernel;
-  kernel = null;
-  try {
-    const x = instantiateWasm<KernelExports>(FRAME2_WASM_BASE64);
-    if (x) kernel = new WasmKernel(x);
-  } catch {
-    kernel = null;
-  }
-  return kernel;
-}
+export const wasmKernel: () => WasmKernel | null = lazyKernel(FRAME2_WASM_BASE64, (x: KernelExports) => new WasmKernel(x));

@@ -14,7 +14,7 @@
  * the caller's arrays, so nothing of a call survives it.
  */
 import { POSITIONS_WASM_BASE64 } from './positions-wasm-bytes.ts';
-import { instantiateWasm, type WasmMemory } from './wasm-instance.ts';
+import { lazyKernel, type WasmMemory } from './wasm-instance.ts';
 
 interface PositionsExports {
   memory: WasmMemory;
@@ -86,17 +86,5 @@ export class PositionsKernel {
   }
 }
 
-let kernel: PositionsKernel | null | undefined;
-
 /** The kernels (instantiated on first call), or null where WebAssembly with SIMD is unavailable. */
-export function positionsKernel(): PositionsKernel | null {
-  if (kernel !== undefined) return kernel;
-  kernel = null;
-  try {
-    const x = instantiateWasm<PositionsExports>(POSITIONS_WASM_BASE64);
-    if (x) kernel = new PositionsKernel(x);
-  } catch {
-    kernel = null;
-  }
-  return kernel;
-}
+export const positionsKernel: () => PositionsKernel | null = lazyKernel(POSITIONS_WASM_BASE64, (x: PositionsExports) => new PositionsKernel(x));

@@ -35,8 +35,27 @@ export function base64Bytes(s: string): Uint8Array {
  * The exports of the module in `base64`, or null where there is no WebAssembly. Throws where
  * WebAssembly exists but cannot compile the module (no SIMD); callers treat that as null too.
  */
-export function instantiateWasm<T>(base64: string): T | null {
+function instantiateWasm<T>(base64: string): T | null {
   const wa = (globalThis as unknown as { WebAssembly?: WasmApi }).WebAssembly;
   if (!wa) return null;
   return new wa.Instance(new wa.Module(base64Bytes(base64)), {}).exports as T;
+}
+
+/**
+ * A getter of one kernel, instantiated on its first call: `wrap` of the module's exports, or null
+ * where WebAssembly (or its SIMD) is unavailable, decided once.
+ */
+export function lazyKernel<X, K>(base64: string, wrap: (exports: X) => K): () => K | null {
+  let kernel: K | null | undefined;
+  return () => {
+    if (kernel !== undefined) return kernel;
+    kernel = null;
+    try {
+      const x = instantiateWasm<X>(base64);
+      if (x) kernel = wrap(x);
+    } catch {
+      kernel = null;
+    }
+    return kernel;
+  };
 }

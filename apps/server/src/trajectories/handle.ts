@@ -251,7 +251,8 @@ export class TrajectoryHandle {
 
 /**
  * Per-axis min and max of interleaved xyz, NaN ignored; an axis with no number (none, or only
- * NaN) gets 0..0. A plain function, not inline in the async read (see the DCD reader's interleaveAxis).
+ * NaN) gets 0..0, for readers that give no bounds of their own (TrajectoryFrame.bounds). A plain
+ * function, not inline in the async read, which V8 optimizes less.
  */
 export function positionBounds(pos: Float32Array): { min: Vec3; max: Vec3 } {
   const min: Vec3 = [0, 0, 0];

@@ -146,14 +146,16 @@ export class DcdReader implements TrajectoryReader {
     // Blocks in host byte order and aligned are read as floats and interleaved together after the
     // three are checked, with the frame's bounds in the same pass (codec's interleaveAxes, SIMD
     // WebAssembly for large frames): measured at 959 k atoms, ~5 ms against ~9 for one JavaScript
-    // pass per axis plus ~5–13 for the bounds, and ~14–27 for the DataView loop.
-    const blocks: (Float32Array | undefined)[] = [undefined, undefined, undefined];
+    // pass per axis plus ~5–13 for the bounds, and ~14–27 for the DataView loop. The three blocks
+    // are aligned alike: each starts 4·count + 2 markers (4 or 8 bytes each) after the last.
+    const floats = !free && le === HOST_LITTLE_ENDIAN && (bytes.byteOffset + pos + m) % 4 === 0;
+    const blocks: Float32Array[] = [];
     for (let k = 0; k < 3; k++) {
       marker(4 * count, `${axes[k]} coordinates of ${count} atoms`);
-      if (free) {
+      if (floats) {
+        blocks.push(new Float32Array(bytes.buffer, bytes.byteOffset + pos, count));
+      } else if (free) {
         for (let j = 0; j < count; j++) positions[3 * free[j]! + k] = dv.getFloat32(pos + 4 * j, le);
-      } else if (le === HOST_LITTLE_ENDIAN && (bytes.byteOffset + pos) % 4 === 0) {
-        blocks[k] = new Float32Array(bytes.buffer, bytes.byteOffset + pos, count);
       } else {
         for (let j = 0; j < count; j++) positions[3 * j + k] = dv.getFloat32(pos + 4 * j, le);
       }
@@ -161,12 +163,9 @@ export class DcdReader implements TrajectoryReader {
       marker(4 * count, `end of ${axes[k]} coordinates`);
     }
     let bounds: TrajectoryFrame['bounds'];
-    const [bx, by, bz] = blocks;
-    if (bx && by && bz) {
-      const r = interleaveAxes(bx, by, bz, positions);
+    if (floats) {
+      const r = interleaveAxes(blocks[0]!, blocks[1]!, blocks[2]!, positions);
       bounds = { min: r.min, max: r.max };
-    } else {
-      blocks.forEach((b, k) => b && interleaveAxis(b, positions, k));
     }
     if (info.has4D) {
       marker(4 * count, '4th-dimension coordinates');
@@ -284,9 +283,3 @@ export async function openDcd(source: ByteSource, file: string): Promise<DcdRead
 }
 
 const HOST_LITTLE_ENDIAN = new Uint8Array(new Uint16Array([1]).buffer)[0] === 1;
-
-/** positions[3j + axis] = block[j] for every j of the block. */
-function interleaveAxis(block: Float32Array, positions: Float32Array, axis: number): void {
-  const n = block.length;
-  for (let j = 0; j < n; j++) positions[3 * j + axis] = block[j]!;
-}
