@@ -66,4 +66,24 @@ test.describe('real structures', () => {
     const expected = coverageMask(await pageCamera(page, img), await serverSpheres(id, '1'));
     expect(intersectionOverUnion(foreground(img), expected)).toBeGreaterThan(0.97);
   });
+
+  test('3J6R assembly 1, grid view with its grid built in the page on two threads: covers the projection and agrees with the impostors', async ({ page }) => {
+    test.setTimeout(300_000);
+    const id = await structureId('3J6R.pdb');
+    await openView(page, { structure: id, assembly: '1', renderer: 'grid', pre: 'client', lighting: 'phong' });
+    const stats = await page.evaluate(() => window.vizstream.stats());
+    expect(stats.gridSource).toBe('client');
+    expect(stats.atomsDrawn).toBe(1_032_840);
+    const grid = await canvasImage(page);
+    const expected = coverageMask(await pageCamera(page, grid), await serverSpheres(id, '1'));
+    expect(intersectionOverUnion(foreground(grid), expected), 'grid coverage against the projected spheres').toBeGreaterThan(0.97);
+    // A slab merged wrongly (a shifted start, a lost reference) shows as wrong or missing spheres.
+    const camera = await page.evaluate(() => window.vizstream.camera());
+    await page.evaluate(() => window.vizstream.setRenderer('impostor'));
+    await page.evaluate((c) => window.vizstream.setCamera(c!), camera);
+    const impostor = await canvasImage(page);
+    const diff = imageDifference(grid, impostor);
+    expect(diff.mean, 'grid vs impostor mean difference').toBeLessThan(4);
+    expect(diff.bigShare, 'grid vs impostor share of strongly different pixels').toBeLessThan(0.02);
+  });
 });

@@ -7,7 +7,7 @@
  */
 import { decodeMolecule, dequantizePositions, quantizePositions, type MoleculeMessage } from '@vizstream/codec';
 import { colorAtoms } from '@vizstream/structure';
-import { buildGrid } from '@vizstream/grid';
+import { buildGridParallel, warmGridSlabWorker } from './grid-build-parallel.ts';
 import type { SceneData } from '@vizstream/render';
 import { errorFromBody, ApiError } from './api.ts';
 import type { ColorScheme } from './view-state.ts';
@@ -183,11 +183,18 @@ function materialize(m: MoleculeMessage, attrs: ColorAttributes): Materialized {
   let lo0 = Infinity, lo1 = Infinity, lo2 = Infinity, hi0 = -Infinity, hi1 = -Infinity, hi2 = -Infinity;
   for (const g of m.groups) {
     const ops = g.operators;
+    const from = g.start, to = g.start + g.count;
     for (let o = 0; o + 12 <= ops.length; o += 12) {
+      // The per-atom values of this copy are the group's own: block copies.
+      radii.set(m.radii.subarray(from, to), k);
+      element.set(attrs.element.subarray(from, to), k);
+      chainIndex.set(attrs.chainIndex.subarray(from, to), k);
+      residueKind.set(attrs.residueKind.subarray(from, to), k);
+      bFactor.set(attrs.bFactor.subarray(from, to), k);
       const r00 = ops[o]!, r01 = ops[o + 1]!, r02 = ops[o + 2]!, t0 = ops[o + 3]!;
       const r10 = ops[o + 4]!, r11 = ops[o + 5]!, r12 = ops[o + 6]!, t1 = ops[o + 7]!;
       const r20 = ops[o + 8]!, r21 = ops[o + 9]!, r22 = ops[o + 10]!, t2 = ops[o + 11]!;
-      for (let i = g.start, end = g.start + g.count; i < end; i++, k++) {
+      for (let i = from; i < to; i++, k++) {
         const px = xyz[3 * i]!, py = xyz[3 * i + 1]!, pz = xyz[3 * i + 2]!;
         const qx = r00 * px + r01 * py + r02 * pz + t0;
         const qy = r10 * px + r11 * py + r12 * pz + t1;
@@ -201,11 +208,6 @@ function materialize(m: MoleculeMessage, attrs: ColorAttributes): Materialized {
         if (qy > hi1) hi1 = qy;
         if (qz < lo2) lo2 = qz;
         if (qz > hi2) hi2 = qz;
-        radii[k] = m.radii[i]!;
-        element[k] = attrs.element[i]!;
-        chainIndex[k] = attrs.chainIndex[i]!;
-        residueKind[k] = attrs.residueKind[i]!;
-        bFactor[k] = attrs.bFactor[i]!;
       }
     }
   }
@@ -234,6 +236,8 @@ async function load(req: LoadRequest): Promise<void> {
   const t0 = performance.now();
   const ctrl = new AbortController();
   inFlight.set(req.seq, ctrl);
+  // A client-side grid may take the second core: start its worker while the download runs.
+  if (req.grid === 'client') warmGridSlabWorker();
   try {
     const { body, headers, ms: downloadMs } = await download(req, ctrl.signal);
     if (ctrl.signal.aborted) return;
@@ -267,7 +271,7 @@ async function load(req: LoadRequest): Promise<void> {
       progress(req.seq, 'grid', 0, 1);
       const tg = performance.now();
       const mat = materialize(m, attrs);
-      const grid = buildGrid(mat.x, mat.y, mat.z, mat.radii, {
+      const grid = await buildGridParallel(mat.x, mat.y, mat.z, mat.radii, {
         ...(req.density !== undefined ? { density: req.density } : {}),
         ...(req.assign !== undefined ? { assign: req.assign } : {}),
       });

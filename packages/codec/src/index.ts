@@ -38,7 +38,7 @@ export {
 } from './codecs.ts';
 export { type PackOptions, setDecodeBackend, resolveDecodeBackend } from './frame2-pack.ts';
 export { type DecodeBackend } from './frame2-wasm.ts';
-export { base64Bytes } from './wasm-instance.ts';
+export { base64Bytes, lazyKernel } from './wasm-instance.ts';
 export { type PredictorName } from './predict.ts';
 export { ensureSnappy, setSnappy, getSnappy, type SnappyCodec } from './snappy.ts';
 export { encodeVolumeHead, decodeVolumeHead, VOLUME_HEAD_VERSION, type VolumeHead } from './volume-head.ts';

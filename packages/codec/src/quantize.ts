@@ -12,6 +12,7 @@
  * quantizes to 0 and decodes to `min` exactly.
  */
 
+import { interleaveAxes } from './interleave.ts';
 import { positionsKernel } from './positions-wasm.ts';
 
 export type Vec3 = [number, number, number];
@@ -85,6 +86,11 @@ export function quantizePositions(
   if (y.length !== n || z.length !== n) throw new RangeError('quantizePositions: x, y, z lengths differ');
   const q = out ?? new Uint16Array(3 * n);
   if (q.length < 3 * n) throw new RangeError('quantizePositions: out is too short');
+  if (x instanceof Float32Array && y instanceof Float32Array && z instanceof Float32Array && 3 * n >= WASM_MIN_FLOATS && positionsKernel()) {
+    // Large float arrays: interleave, then quantize, both in the WebAssembly kernel (the same
+    // levels bit for bit: interleaving copies the floats, quantizeInterleaved is this formula).
+    return quantizeInterleaved(interleaveAxes(x, y, z).positions, bboxMin, bboxMax, q);
+  }
   const [sx, sy, sz] = scales(bboxMin, bboxMax);
   const mx = bboxMin[0]!;
   const my = bboxMin[1]!;

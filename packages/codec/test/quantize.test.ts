@@ -131,3 +131,22 @@ describe('quantizeInterleaved rounding', () => {
     expect(Array.from(quantizeInterleaved(new Float32Array([1, 1, 1]), [0, 0, 0], [e, e, e]))).toEqual([0, 0, 0]);
   });
 });
+
+describe('quantizePositions on large Float32Arrays (WebAssembly interleave + quantize)', () => {
+  it('gives the JavaScript levels bit for bit, out-of-box values, NaN and ±Infinity included', () => {
+    let s = 12345;
+    const rnd = () => ((s = (s * 1103515245 + 12345) >>> 0) / 4294967296);
+    for (const n of [4096, 5003, 20000]) {
+      const x = new Float32Array(n), y = new Float32Array(n), z = new Float32Array(n);
+      for (let i = 0; i < n; i++) { x[i] = rnd() * 120 - 10; y[i] = rnd() * 80 - 40; z[i] = rnd() * 60 + 5; }
+      x[7] = NaN; y[100] = Infinity; z[2000] = -Infinity; x[n - 1] = -1e9; y[n - 2] = 1e9;
+      const lo = [0, -30, 10], hi = [100, 30, 60];
+      const fast = quantizePositions(x, y, z, lo, hi);
+      const js = quantizePositions(Array.from(x), Array.from(y), Array.from(z), lo, hi);
+      expect(Array.from(fast)).toEqual(Array.from(js));
+      const into = new Uint16Array(3 * n + 5);
+      expect(quantizePositions(x, y, z, lo, hi, into)).toBe(into);
+      expect(Array.from(into.subarray(0, 3 * n))).toEqual(Array.from(js));
+    }
+  });
+});

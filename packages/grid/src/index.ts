@@ -1,12 +1,15 @@
 export {
   buildGrid,
+  gridLayout,
+  buildGridSlab,
+  mergeGridSlabs,
   gridResolution,
   GridBuildError,
   DEFAULT_DENSITY,
   DEFAULT_MAX_CELLS,
   MAX_DENSITY,
 } from './uniformGrid.ts';
-export type { GridAssign, GridOptions, GridStats, UniformGrid } from './uniformGrid.ts';
+export type { GridAssign, GridLayout, GridOptions, GridSlab, GridStats, UniformGrid } from './uniformGrid.ts';
 export {
   texture2DLayout,
   texelCoord,

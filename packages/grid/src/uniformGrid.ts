@@ -7,8 +7,10 @@
  *               cells[2 * id] = start into atomIndices, cells[2 * id + 1] = number of atoms.
  *   atomIndices Uint32Array, the concatenated per-cell atom lists, ascending atom index per cell.
  *
- * Construction is three linear passes: count references per cell, exclusive prefix sum of the
- * counts into the start offsets, fill the atom list (a cursor per cell, reusing a Uint32Array).
+ * Construction is three linear passes: find every atom's cells (counted per cell, and recorded in
+ * atom order, so the tests run once), exclusive prefix sum of the counts into the start offsets,
+ * scatter the recorded references into the atom list (a cursor per cell, reusing a Uint32Array).
+ * The cells may be built in z-slabs on several threads (gridLayout, buildGridSlab, mergeGridSlabs).
  *
  * Assignment:
  *   'bbox'   (default) an atom goes into every cell its axis-aligned bounding box touches
@@ -131,6 +133,33 @@ function validate(x: Float32Array, y: Float32Array, z: Float32Array, radii: Floa
   }
 }
 
+/**
+ * Where the cells of a grid lie, and how atoms are assigned to them: everything a build needs
+ * besides the atoms. Plain numbers, so it can be posted to another worker that builds a slab.
+ */
+export interface GridLayout {
+  dims: [number, number, number];
+  origin: [number, number, number];
+  cellSize: [number, number, number];
+  /** Added to every radius for assignment: the margin option plus a rounding guard. */
+  pad: number;
+  /** Exact sphere–box test ('sphere') or the bounding box's cells ('bbox'). */
+  exact: boolean;
+}
+
+/**
+ * The cells with z index in [k0, k1) of a grid (a slab): `cells` for those cells only (2 per
+ * cell, ids relative to the slab's first cell), starts into the slab's own `atomIndices`.
+ */
+export interface GridSlab {
+  k0: number;
+  k1: number;
+  cells: Uint32Array;
+  atomIndices: Uint32Array;
+  nonEmpty: number;
+  maxPerCell: number;
+}
+
 /** Build the compact uniform grid of the spheres (x[i], y[i], z[i], radii[i]). */
 export function buildGrid(
   x: Float32Array,
@@ -140,6 +169,21 @@ export function buildGrid(
   opts: GridOptions = {},
 ): UniformGrid {
   const t0 = clock.now();
+  const layout = gridLayout(x, y, z, radii, opts);
+  return mergeGridSlabs(layout, [buildGridSlab(layout, x, y, z, radii, 0, layout.dims[2])], t0);
+}
+
+/**
+ * The layout buildGrid uses for these spheres and options (bounds of the spheres, resolution
+ * from the density). Validates the input as buildGrid does.
+ */
+export function gridLayout(
+  x: Float32Array,
+  y: Float32Array,
+  z: Float32Array,
+  radii: Float32Array,
+  opts: GridOptions = {},
+): GridLayout {
   const density = opts.density ?? DEFAULT_DENSITY;
   const assign = opts.assign ?? 'bbox';
   const maxCells = opts.maxCells ?? DEFAULT_MAX_CELLS;
@@ -195,21 +239,53 @@ export function buildGrid(
   dims = [Math.max(1, dims[0]), Math.max(1, dims[1]), Math.max(1, dims[2])];
   const [nx, ny, nz] = dims;
   const sx = extent[0] / nx, sy = extent[1] / ny, sz = extent[2] / nz;
-  const ox = lower[0], oy = lower[1], oz = lower[2];
-  const nCells = nx * ny * nz;
-  const exact = assign === 'sphere';
-
   // Radii are grown by a millionth of a cell so that floating-point rounding at a cell face never
   // drops a cell the sphere touches (the renderer would show a cut there); at worst a cell the
   // sphere is tangent to within that tolerance gets the reference too.
+  return {
+    dims: [nx, ny, nz],
+    origin: [lower[0], lower[1], lower[2]],
+    cellSize: [sx, sy, sz],
+    pad: margin + 1e-6 * Math.max(sx, sy, sz),
+    exact: assign === 'sphere',
+  };
+}
+
+/**
+ * The slab of cells k0 ≤ iz < k1 of the grid of `layout` (the same spheres gridLayout saw):
+ * exactly those cells of the full build, with starts into the slab's own atom list. Slabs of
+ * one layout can be built on different threads and merged with mergeGridSlabs.
+ */
+export function buildGridSlab(
+  layout: GridLayout,
+  x: Float32Array,
+  y: Float32Array,
+  z: Float32Array,
+  radii: Float32Array,
+  k0: number,
+  k1: number,
+): GridSlab {
+  const [nx, ny, nz] = layout.dims;
+  if (!(Number.isInteger(k0) && Number.isInteger(k1) && 0 <= k0 && k0 < k1 && k1 <= nz)) {
+    throw new GridBuildError(`buildGridSlab: slab ${k0}..${k1} is not within the grid's 0..${nz} z cells`);
+  }
+  if (y.length !== x.length || z.length !== x.length || radii.length !== x.length) {
+    throw new GridBuildError(`buildGridSlab: array lengths differ (x ${x.length}, y ${y.length}, z ${z.length}, radii ${radii.length})`);
+  }
+  const n = x.length;
+  const [ox, oy, oz] = layout.origin;
+  const [sx, sy, sz] = layout.cellSize;
+  const nCells = nx * ny * (k1 - k0);
   const geometry: SweepGeometry = {
-    x, y, z, radii, pad: margin + 1e-6 * Math.max(sx, sy, sz), exact,
-    ox, oy, oz, sx, sy, sz, nx, ny, nz,
+    x, y, z, radii, pad: layout.pad, exact: layout.exact,
+    ox, oy, oz, sx, sy, sz, nx, ny, nz, k0, k1,
   };
 
-  // Pass 1: count references per cell (cursor doubles as the counts, then the fill positions).
+  // Pass 1: the cells of every atom, in atom order (`refs.cells`, atom a's run ending at
+  // refs.atomEnd[a]), counted per cell into `cursor`.
   const cursor = new Uint32Array(nCells);
-  const references = sweep(geometry, cursor, null);
+  const refs = sweep(geometry, cursor);
+  const references = refs.count;
 
   // Pass 2: exclusive prefix sum into the start offsets; statistics on the way.
   const cells = new Uint32Array(2 * nCells);
@@ -224,23 +300,60 @@ export function buildGrid(
     if (count > maxPerCell) maxPerCell = count;
   }
 
-  // Pass 3: fill (atoms in ascending order, so each cell's list is sorted).
+  // Pass 3: scatter the recorded references (atoms in ascending order, so each cell's list is sorted).
   const atomIndices = new Uint32Array(references);
-  sweep(geometry, cursor, atomIndices);
+  const refCells = refs.cells, atomEnd = refs.atomEnd;
+  for (let a = 0, r = 0; a < n; a++) {
+    for (const end = atomEnd[a]!; r < end; r++) atomIndices[cursor[refCells[r]!]!++] = a;
+  }
 
+  return { k0, k1, cells, atomIndices, nonEmpty, maxPerCell };
+}
+
+/**
+ * The grid of `layout` from slabs that cover its z cells in order (0..k, k..k', ..., ..nz):
+ * their cells concatenated with the starts shifted past the earlier slabs' atom lists, exactly
+ * what a single buildGrid gives. `t0`: the clock reading the build started at (stats.buildMs).
+ */
+export function mergeGridSlabs(layout: GridLayout, slabs: readonly GridSlab[], t0: number = clock.now()): UniformGrid {
+  const [nx, ny, nz] = layout.dims;
+  let k = 0, references = 0;
+  for (const s of slabs) {
+    if (s.k0 !== k || s.k1 <= s.k0 || s.cells.length !== 2 * nx * ny * (s.k1 - s.k0)) {
+      throw new GridBuildError(`mergeGridSlabs: slab ${s.k0}..${s.k1} (${s.cells.length / 2} cells) does not continue at z cell ${k} of ${nx}×${ny}×${nz}`);
+    }
+    k = s.k1;
+    references += s.atomIndices.length;
+  }
+  if (k !== nz) throw new GridBuildError(`mergeGridSlabs: the slabs end at z cell ${k}, the grid has ${nz}`);
+  let cells: Uint32Array, atomIndices: Uint32Array;
+  if (slabs.length === 1) {
+    cells = slabs[0]!.cells;
+    atomIndices = slabs[0]!.atomIndices;
+  } else {
+    cells = new Uint32Array(2 * nx * ny * nz);
+    atomIndices = new Uint32Array(references);
+    let c = 0, r = 0;
+    for (const s of slabs) {
+      cells.set(s.cells, c);
+      for (let i = c; i < c + s.cells.length; i += 2) cells[i] = cells[i]! + r;
+      atomIndices.set(s.atomIndices, r);
+      c += s.cells.length;
+      r += s.atomIndices.length;
+    }
+  }
+  let nonEmpty = 0, maxPerCell = 0;
+  for (const s of slabs) {
+    nonEmpty += s.nonEmpty;
+    if (s.maxPerCell > maxPerCell) maxPerCell = s.maxPerCell;
+  }
   return {
     dims: [nx, ny, nz],
-    origin: [ox, oy, oz],
-    cellSize: [sx, sy, sz],
+    origin: [...layout.origin],
+    cellSize: [...layout.cellSize],
     cells,
     atomIndices,
-    stats: {
-      cells: [nx, ny, nz],
-      nonEmpty,
-      maxPerCell,
-      references,
-      buildMs: clock.now() - t0,
-    },
+    stats: { cells: [nx, ny, nz], nonEmpty, maxPerCell, references, buildMs: clock.now() - t0 },
   };
 }
 
@@ -253,23 +366,28 @@ interface SweepGeometry {
   ox: number; oy: number; oz: number;
   sx: number; sy: number; sz: number;
   nx: number; ny: number; nz: number;
+  /** The slab: z cells k0 ≤ iz < k1; cell ids relative to its first cell. */
+  k0: number; k1: number;
 }
 
 /**
- * Visits, for every atom in order, the cells it is assigned to. Without `fill`, counts them into
- * `cursor`; with `fill`, writes the atom at `cursor[cell]++` of `fill`. Returns the number of
- * references. One function for both passes so they cannot disagree; everything hot is a local.
+ * Visits, for every atom in order, the cells it is assigned to: counts them into `cursor` and
+ * records them (cell ids in atom order, atom a's run ending at atomEnd[a]), so the fill pass only
+ * scatters instead of repeating the tests. Everything hot is a local.
  *
  * The sphere test is Arvo's (squared distance from the centre to the box ≤ r²), separable per
  * axis: dz² is computed once per slab, dy² once per row, so a row is cut short as soon as the
  * partial sum exceeds r².
  */
-function sweep(g: SweepGeometry, cursor: Uint32Array, fill: Uint32Array | null): number {
-  const { x, y, z, radii, pad, exact, ox, oy, oz, sx, sy, sz, nx, ny, nz } = g;
+function sweep(g: SweepGeometry, cursor: Uint32Array): { cells: Uint32Array; atomEnd: Uint32Array; count: number } {
+  const { x, y, z, radii, pad, exact, ox, oy, oz, sx, sy, sz, nx, ny, k0: slab0, k1: slab1 } = g;
   const invX = 1 / sx, invY = 1 / sy, invZ = 1 / sz;
   const nxy = nx * ny;
   const n = x.length;
   let references = 0;
+  // Grown by half when full; about 5 references per atom at the default density.
+  let rec = new Uint32Array(Math.max(1024, 8 * n));
+  const atomEnd = new Uint32Array(n);
   for (let a = 0; a < n; a++) {
     const r = radii[a]! + pad;
     const cx = x[a]!, cy = y[a]!, cz = z[a]!;
@@ -280,9 +398,16 @@ function sweep(g: SweepGeometry, cursor: Uint32Array, fill: Uint32Array | null):
     if (i1 >= nx) i1 = nx - 1;
     if (j0 < 0) j0 = 0;
     if (j1 >= ny) j1 = ny - 1;
-    if (k0 < 0) k0 = 0;
-    if (k1 >= nz) k1 = nz - 1;
+    if (k0 < slab0) k0 = slab0;
+    if (k1 >= slab1) k1 = slab1 - 1;
     const r2 = r * r;
+    // At most the bounding box's cells; make room for them before the loops.
+    const most = (i1 - i0 + 1) * (j1 - j0 + 1) * (k1 - k0 + 1);
+    if (most > 0 && references + most > rec.length) {
+      const grown = new Uint32Array(Math.max(Math.ceil(rec.length * 1.5), references + most));
+      grown.set(rec.subarray(0, references));
+      rec = grown;
+    }
     for (let k = k0; k <= k1; k++) {
       let dz2 = 0;
       if (exact) {
@@ -297,24 +422,24 @@ function sweep(g: SweepGeometry, cursor: Uint32Array, fill: Uint32Array | null):
           dyz2 += cy < lo ? (lo - cy) * (lo - cy) : cy > lo + sy ? (cy - lo - sy) * (cy - lo - sy) : 0;
           if (dyz2 > r2) continue;
         }
-        const row = nx * j + nxy * k;
+        const row = nx * j + nxy * (k - slab0);
         for (let i = i0; i <= i1; i++) {
           if (exact) {
             const lo = ox + i * sx;
             const dx2 = cx < lo ? (lo - cx) * (lo - cx) : cx > lo + sx ? (cx - lo - sx) * (cx - lo - sx) : 0;
             if (dyz2 + dx2 > r2) continue;
           }
-          if (fill) fill[cursor[row + i]!++] = a;
-          else cursor[row + i]!++;
-          references++;
+          cursor[row + i]!++;
+          rec[references++] = row + i;
         }
       }
     }
+    atomEnd[a] = references;
     if (references > MAX_REFERENCES) {
       throw new GridBuildError(
         `buildGrid: more than ${MAX_REFERENCES} atom references (cells far smaller than atoms); lower the density`,
       );
     }
   }
-  return references;
+  return { cells: rec, atomEnd, count: references };
 }

@@ -20,11 +20,12 @@
  *
  * Both: for an empty cell (count 0) the start field holds its empty-space distance: the
  * chessboard distance in cells to the nearest non-empty cell (≥ 1, see @vizstream/grid
- * emptySpaceDistance), so the shader skips empty regions without another fetch.
+ * emptySpaceDistance; computed by empty-space-wasm.ts), so the shader skips empty regions without
+ * another fetch.
  *   colors    2D RGBA8, width 2^shift, per atom
  * Index i lives at texel (i & (width - 1), i >> shift).
  */
-import { emptySpaceDistance } from '@vizstream/grid';
+import { emptySpaceDistanceFast } from './empty-space-wasm.ts';
 import type { GridData, SceneData } from './scene-renderer.ts';
 
 export interface GridTextures {
@@ -105,7 +106,7 @@ export function dequantizeAtoms(scene: SceneData, origin: readonly [number, numb
 export function cellsWithDistances(grid: GridData): Uint32Array {
   const [nx, ny, nz] = grid.dims;
   const n = nx * ny * nz;
-  const dist = emptySpaceDistance(grid.dims, grid.cells);
+  const dist = emptySpaceDistanceFast(grid.dims, grid.cells);
   const out = grid.cells.slice(0, 2 * n);
   for (let c = 0; c < n; c++) if (out[2 * c + 1] === 0) out[2 * c] = dist[c]!;
   return out;
@@ -147,7 +148,7 @@ export function packSpheres(scene: SceneData, grid: GridData, pairs = packedPair
     words[2 * i] = (q[3 * i]! | (q[3 * i + 1]! << 16)) >>> 0;
     words[2 * i + 1] = (q[3 * i + 2]! | (qr << 16)) >>> 0;
   }
-  const dist = emptySpaceDistance(grid.dims, grid.cells);
+  const dist = emptySpaceDistanceFast(grid.dims, grid.cells);
   const cells = new Uint32Array(2 * nCells);
   const spheres = new Uint32Array(4 * pairs);
   const atomList = new Uint32Array(2 * pairs);

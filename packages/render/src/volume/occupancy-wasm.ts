@@ -7,7 +7,7 @@
  * when a brick needs more. The caller lays out its arrays in it (byte offsets) and re-reads
  * `bytes()` after `reserve`, since growing replaces the buffer.
  */
-import { base64Bytes } from '@vizstream/codec';
+import { lazyKernel } from '@vizstream/codec';
 import { OCCUPANCY_WASM_BASE64 } from './occupancy-wasm-bytes.ts';
 
 interface Exports {
@@ -40,20 +40,5 @@ export class MinMaxKernel {
   }
 }
 
-let kernel: MinMaxKernel | null | undefined;
-
 /** The kernel (instantiated on first call), or null where WebAssembly with SIMD is unavailable. */
-export function minMaxKernel(): MinMaxKernel | null {
-  if (kernel !== undefined) return kernel;
-  kernel = null;
-  try {
-    if (typeof WebAssembly !== 'undefined') {
-      // A 248-byte module: compiling it synchronously is allowed on any thread.
-      const inst = new WebAssembly.Instance(new WebAssembly.Module(base64Bytes(OCCUPANCY_WASM_BASE64) as Uint8Array<ArrayBuffer>), {});
-      kernel = new MinMaxKernel(inst.exports as unknown as Exports);
-    }
-  } catch {
-    kernel = null;
-  }
-  return kernel;
-}
+export const minMaxKernel: () => MinMaxKernel | null = lazyKernel<Exports, MinMaxKernel>(OCCUPANCY_WASM_BASE64, (x) => new MinMaxKernel(x));

@@ -1,0 +1,87 @@
+/**
+ * The client-side grid build on two cores: the load worker builds the lower z-slab of the grid
+ * while a second worker (grid-slab-worker.ts) builds the upper one, then the slabs are merged;
+ * the result is exactly buildGrid's. The slabs are split where half the atom centres lie below,
+ * so both halves take about as long. Small systems, and engines without nested workers, build in
+ * one piece here; a failed or broken helper makes this build its slab too.
+ */
+import { buildGrid, buildGridSlab, gridLayout, mergeGridSlabs, type GridOptions, type UniformGrid } from '@vizstream/grid';
+import type { SlabJob, SlabReply } from './grid-slab-protocol.ts';
+
+/** Below this many atoms one thread builds the grid (the helper's start and copies cost more than they save). */
+export const PARALLEL_GRID_MIN_ATOMS = 200_000;
+
+let helper: Worker | null | undefined;
+let nextId = 1;
+const pending = new Map<number, { resolve: (r: SlabReply) => void }>();
+
+function slabWorker(): Worker | null {
+  if (helper !== undefined) return helper;
+  helper = null;
+  if (typeof Worker === 'undefined') return null;
+  try {
+    const w = new Worker(new URL('./grid-slab-worker.ts', import.meta.url), { type: 'module', name: 'vizstream-grid-slab' });
+    w.onmessage = (e: MessageEvent<SlabReply>) => {
+      const p = pending.get(e.data.id);
+      pending.delete(e.data.id);
+      p?.resolve(e.data);
+    };
+    const fail = (why: string) => {
+      // Every waiting job falls back to a local build; later builds run in one piece.
+      for (const [id, p] of pending) p.resolve({ id, error: why });
+      pending.clear();
+      helper = null;
+      w.terminate();
+    };
+    w.onerror = (e) => { e.preventDefault(); fail(`grid slab worker failed: ${e.message}`); };
+    w.onmessageerror = () => fail('grid slab worker: a message could not be read');
+    helper = w;
+  } catch {
+    helper = null;
+  }
+  return helper;
+}
+
+/** Starts the helper ahead of the first large build, so its start-up is not on that build's clock. */
+export function warmGridSlabWorker(): void {
+  slabWorker();
+}
+
+/** The z cell below which half the atom centres lie (at least 1, at most nz - 1). */
+function medianSlab(z: Float32Array, originZ: number, cellZ: number, nz: number): number {
+  const hist = new Uint32Array(nz);
+  for (let i = 0; i < z.length; i++) {
+    const k = Math.floor((z[i]! - originZ) / cellZ);
+    hist[k < 0 ? 0 : k >= nz ? nz - 1 : k]!++;
+  }
+  let below = 0;
+  for (let k = 0; k < nz; k++) {
+    below += hist[k]!;
+    if (2 * below >= z.length) return Math.min(Math.max(k + 1, 1), nz - 1);
+  }
+  return nz >> 1;
+}
+
+/** buildGrid(x, y, z, radii, opts), on two threads when that pays. */
+export async function buildGridParallel(x: Float32Array, y: Float32Array, z: Float32Array, radii: Float32Array, opts: GridOptions): Promise<UniformGrid> {
+  const t0 = performance.now();
+  const w = x.length >= PARALLEL_GRID_MIN_ATOMS ? slabWorker() : null;
+  if (!w) return buildGrid(x, y, z, radii, opts);
+  const layout = gridLayout(x, y, z, radii, opts);
+  const nz = layout.dims[2];
+  if (nz < 2) return mergeGridSlabs(layout, [buildGridSlab(layout, x, y, z, radii, 0, nz)], t0);
+  const split = medianSlab(z, layout.origin[2], layout.cellSize[2], nz);
+  const id = nextId++;
+  const job: SlabJob = { id, layout, x, y, z, radii, k0: split, k1: nz };
+  const upper = new Promise<SlabReply>((resolve) => pending.set(id, { resolve }));
+  try {
+    w.postMessage(job); // copies the arrays: this worker reads them for its own slab meanwhile
+  } catch {
+    pending.delete(id);
+    return mergeGridSlabs(layout, [buildGridSlab(layout, x, y, z, radii, 0, nz)], t0);
+  }
+  const lower = buildGridSlab(layout, x, y, z, radii, 0, split);
+  const reply = await upper;
+  const top = 'slab' in reply ? reply.slab : buildGridSlab(layout, x, y, z, radii, split, nz);
+  return mergeGridSlabs(layout, [lower, top], t0);
+}

@@ -1,0 +1,71 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { buildGrid, emptySpaceDistance } from '@vizstream/grid';
+import { chamferKernelAvailable, emptySpaceDistanceFast } from '../src/empty-space-wasm.ts';
+
+function rng(seed: number): () => number {
+  let s = seed >>> 0 || 1;
+  return () => ((s = (s * 1664525 + 1013904223) >>> 0) / 4294967296);
+}
+
+function randomCells(dims: [number, number, number], fill: number, seed: number): Uint32Array {
+  const next = rng(seed);
+  const n = dims[0] * dims[1] * dims[2];
+  const cells = new Uint32Array(2 * n);
+  for (let c = 0; c < n; c++) cells[2 * c + 1] = next() < fill ? 1 + Math.floor(next() * 3) : 0;
+  return cells;
+}
+
+describe('emptySpaceDistanceFast (WebAssembly chamfer)', () => {
+  it('runs the WebAssembly kernel here (Node has SIMD)', () => {
+    expect(chamferKernelAvailable()).toBe(true);
+  });
+
+  it('equals the JavaScript transform on random grids, shapes and caps', () => {
+    // nx from the kernel's minimum (16) up, odd sizes so the last chunk overlaps the one before.
+    const shapes: [number, number, number][] = [[16, 1, 1], [16, 5, 3], [17, 2, 9], [31, 7, 4], [33, 33, 33], [64, 3, 40], [100, 21, 2]];
+    let seed = 1;
+    for (const dims of shapes) {
+      for (const fill of [0, 0.001, 0.01, 0.1, 0.6, 1]) {
+        for (const cap of [1, 2, 5, 254, 255]) {
+          const cells = randomCells(dims, fill, seed++);
+          const fast = emptySpaceDistanceFast(dims, cells, cap);
+          const js = emptySpaceDistance(dims, cells, cap);
+          expect(fast).toBeInstanceOf(Uint8Array);
+          let first = -1;
+          for (let c = 0; c < js.length && first < 0; c++) if (fast[c] !== js[c]) first = c;
+          expect(first, `${dims.join('x')} fill ${fill} cap ${cap}: first difference at cell ${first}`).toBe(-1);
+        }
+      }
+    }
+  });
+
+  it('equals it on a real grid (spheres in a box, density 20)', () => {
+    const next = rng(9);
+    const n = 3000;
+    const x = new Float32Array(n), y = new Float32Array(n), z = new Float32Array(n), r = new Float32Array(n);
+    for (let i = 0; i < n; i++) { x[i] = next() * 60; y[i] = next() * 25; z[i] = next() * 40; r[i] = 1 + next(); }
+    const g = buildGrid(x, y, z, r, { density: 20 });
+    expect(g.dims[0]).toBeGreaterThanOrEqual(16);
+    expect(Array.from(emptySpaceDistanceFast(g.dims, g.cells))).toEqual(Array.from(emptySpaceDistance(g.dims, g.cells)));
+  });
+
+  it('falls back to JavaScript where the kernel does not apply, with the same results and errors', () => {
+    const narrow: [number, number, number] = [15, 6, 6];
+    const cells = randomCells(narrow, 0.05, 4);
+    expect(Array.from(emptySpaceDistanceFast(narrow, cells))).toEqual(Array.from(emptySpaceDistance(narrow, cells)));
+    const wide: [number, number, number] = [20, 4, 4];
+    const wideCells = randomCells(wide, 0.01, 5);
+    const big = emptySpaceDistanceFast(wide, wideCells, 1000);
+    expect(big).toBeInstanceOf(Uint16Array);
+    expect(Array.from(big)).toEqual(Array.from(emptySpaceDistance(wide, wideCells, 1000)));
+    expect(Array.from(emptySpaceDistanceFast(wide, wideCells, 255, true))).toEqual(Array.from(emptySpaceDistance(wide, wideCells)));
+    expect(() => emptySpaceDistanceFast([0, 1, 1], new Uint32Array(0))).toThrow(RangeError);
+    expect(() => emptySpaceDistanceFast([20, 2, 2], new Uint32Array(10))).toThrow(RangeError);
+  });
+
+  it('the committed kernel is what scripts/gen-wasm.ts writes from the .wat file', async () => {
+    const { generateWasmModule, WASM_MODULES } = await import('../scripts/gen-wasm.ts');
+    expect(readFileSync(new URL('../src/chamfer-wasm-bytes.ts', import.meta.url), 'utf8')).toBe(await generateWasmModule(WASM_MODULES.chamfer));
+  });
+});

@@ -1,0 +1,110 @@
+;; Chessboard distance transform of a u8 grid, in place: the two raster passes of the
+;; 26-neighbourhood chamfer of @vizstream/grid emptySpaceDistance (unit weights), 16 cells per SIMD
+;; instruction along x.
+;;
+;; Memory layout (the caller's): at `base`, a padded volume of (nx + 2) × (ny + 2) × (nz + 2)
+;; bytes, x fastest, whose border cells hold 255 (they never lower a distance: 255 + 1 saturates)
+;; and whose interior holds 0 for a non-empty cell and the cap (≤ 255) for an empty one. nx ≥ 16.
+;;
+;; Per pass and row, the vector step takes the minimum over the 12 neighbours in the previous row
+;; and the previous slab (x - 1 .. x + 1; the next ones in the backward pass), which are final
+;; already, plus one; then a scalar scan along the row adds the neighbour at x - 1 (x + 1), whose
+;; value depends on the cell before it. Together that is exactly the sequential recurrence of the
+;; JavaScript chamfer. A row's last 16-cell chunk is aligned to its end and may overlap the one
+;; before it: the step is idempotent, so recomputing those cells changes nothing.
+(module
+  (memory (export "memory") 1)
+
+  ;; cell[c..c+15] = min(cell, 1 + min of the 3 cells around c + r and the 9 around c + s).
+  (func $step (param $c i32) (param $r i32) (param $s i32) (param $px i32)
+    (local $b i32) (local $m v128)
+    (local.set $b (i32.add (local.get $c) (local.get $r)))
+    (local.set $m
+      (i8x16.min_u
+        (v128.load (i32.sub (local.get $b) (i32.const 1)))
+        (i8x16.min_u (v128.load (local.get $b)) (v128.load (i32.add (local.get $b) (i32.const 1))))))
+    (local.set $b (i32.sub (i32.add (local.get $c) (local.get $s)) (local.get $px)))
+    (local.set $m (i8x16.min_u (local.get $m)
+      (i8x16.min_u
+        (v128.load (i32.sub (local.get $b) (i32.const 1)))
+        (i8x16.min_u (v128.load (local.get $b)) (v128.load (i32.add (local.get $b) (i32.const 1)))))))
+    (local.set $b (i32.add (local.get $b) (local.get $px)))
+    (local.set $m (i8x16.min_u (local.get $m)
+      (i8x16.min_u
+        (v128.load (i32.sub (local.get $b) (i32.const 1)))
+        (i8x16.min_u (v128.load (local.get $b)) (v128.load (i32.add (local.get $b) (i32.const 1)))))))
+    (local.set $b (i32.add (local.get $b) (local.get $px)))
+    (local.set $m (i8x16.min_u (local.get $m)
+      (i8x16.min_u
+        (v128.load (i32.sub (local.get $b) (i32.const 1)))
+        (i8x16.min_u (v128.load (local.get $b)) (v128.load (i32.add (local.get $b) (i32.const 1)))))))
+    (v128.store (local.get $c)
+      (i8x16.min_u
+        (v128.load (local.get $c))
+        (i8x16.add_sat_u (local.get $m) (v128.const i8x16 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1)))))
+
+  ;; The vector steps of one row (cells row + 1 .. row + nx), neighbours at r (row) and s (slab).
+  (func $row (param $row i32) (param $nx i32) (param $r i32) (param $s i32) (param $px i32)
+    (local $x i32) (local $last i32)
+    (local.set $last (i32.sub (local.get $nx) (i32.const 15)))
+    (local.set $x (i32.const 1))
+    (loop $chunks
+      (call $step
+        (i32.add (local.get $row)
+          (select (local.get $x) (local.get $last) (i32.lt_s (local.get $x) (local.get $last))))
+        (local.get $r) (local.get $s) (local.get $px))
+      (local.set $x (i32.add (local.get $x) (i32.const 16)))
+      (br_if $chunks (i32.le_s (local.get $x) (local.get $nx)))))
+
+  (func (export "chamfer") (param $base i32) (param $nx i32) (param $ny i32) (param $nz i32)
+    (local $px i32) (local $sz i32) (local $j i32) (local $k i32) (local $x i32)
+    (local $row i32) (local $c i32) (local $d i32) (local $prev i32)
+    (local.set $px (i32.add (local.get $nx) (i32.const 2)))
+    (local.set $sz (i32.mul (local.get $px) (i32.add (local.get $ny) (i32.const 2))))
+
+    ;; Forward pass: slabs k = 1 .. nz, rows j = 1 .. ny, then the scan x = 2 .. nx.
+    (local.set $k (i32.const 1))
+    (loop $slabs
+      (local.set $j (i32.const 1))
+      (loop $rows
+        (local.set $row (i32.add (local.get $base)
+          (i32.add (i32.mul (local.get $k) (local.get $sz)) (i32.mul (local.get $j) (local.get $px)))))
+        (call $row (local.get $row) (local.get $nx)
+          (i32.sub (i32.const 0) (local.get $px)) (i32.sub (i32.const 0) (local.get $sz)) (local.get $px))
+        (local.set $prev (i32.load8_u (i32.add (local.get $row) (i32.const 1))))
+        (local.set $x (i32.const 2))
+        (loop $scan
+          (local.set $c (i32.add (local.get $row) (local.get $x)))
+          (local.set $d (i32.load8_u (local.get $c)))
+          (local.set $prev (i32.add (local.get $prev) (i32.const 1)))
+          (local.set $prev (select (local.get $d) (local.get $prev) (i32.lt_u (local.get $d) (local.get $prev))))
+          (i32.store8 (local.get $c) (local.get $prev))
+          (local.set $x (i32.add (local.get $x) (i32.const 1)))
+          (br_if $scan (i32.le_s (local.get $x) (local.get $nx))))
+        (local.set $j (i32.add (local.get $j) (i32.const 1)))
+        (br_if $rows (i32.le_s (local.get $j) (local.get $ny))))
+      (local.set $k (i32.add (local.get $k) (i32.const 1)))
+      (br_if $slabs (i32.le_s (local.get $k) (local.get $nz))))
+
+    ;; Backward pass: slabs k = nz .. 1, rows j = ny .. 1, then the scan x = nx - 1 .. 1.
+    (local.set $k (local.get $nz))
+    (loop $slabs
+      (local.set $j (local.get $ny))
+      (loop $rows
+        (local.set $row (i32.add (local.get $base)
+          (i32.add (i32.mul (local.get $k) (local.get $sz)) (i32.mul (local.get $j) (local.get $px)))))
+        (call $row (local.get $row) (local.get $nx) (local.get $px) (local.get $sz) (local.get $px))
+        (local.set $prev (i32.load8_u (i32.add (local.get $row) (local.get $nx))))
+        (local.set $x (i32.sub (local.get $nx) (i32.const 1)))
+        (loop $scan
+          (local.set $c (i32.add (local.get $row) (local.get $x)))
+          (local.set $d (i32.load8_u (local.get $c)))
+          (local.set $prev (i32.add (local.get $prev) (i32.const 1)))
+          (local.set $prev (select (local.get $d) (local.get $prev) (i32.lt_u (local.get $d) (local.get $prev))))
+          (i32.store8 (local.get $c) (local.get $prev))
+          (local.set $x (i32.sub (local.get $x) (i32.const 1)))
+          (br_if $scan (i32.ge_s (local.get $x) (i32.const 1))))
+        (local.set $j (i32.sub (local.get $j) (i32.const 1)))
+        (br_if $rows (i32.ge_s (local.get $j) (i32.const 1))))
+      (local.set $k (i32.sub (local.get $k) (i32.const 1)))
+      (br_if $slabs (i32.ge_s (local.get $k) (i32.const 1))))))
