@@ -79,6 +79,20 @@ bool outside(ivec3 cell) {
 }
 
 #ifdef PACKED_SPHERES
+// hitT for a packed sphere (two words, see unpackSphere), with qo = uQuantOffset - o precomputed
+// per ray: the centre relative to the ray origin is q·scale + qo, one multiply-add per axis, and
+// the 16-bit fields convert through int (cheaper than uint on SwiftShader). The loop's hot path:
+// ~20 % of a million-atom frame against unpackSphere + hitT.
+float hitPacked(uvec2 w, vec3 qo, vec3 d) {
+  ivec2 iw = ivec2(w & uvec2(0xffffu));
+  vec3 oc = vec3(float(iw.x), float(int(w.x >> 16)), float(iw.y)) * uQuantScale + qo;
+  float r = float(int(w.y >> 16)) * uRadiusScale;
+  float tc = dot(oc, d);
+  vec3 perp = oc - tc * d; // not |oc|² - tc²: both are ~distance², their difference loses the radius
+  float h2 = r * r - dot(perp, perp);
+  return mix(-1.0, tc - sqrt(max(h2, 0.0)), h2 >= 0.0);
+}
+
 vec4 unpackSphere(uvec2 w) {
   vec3 q = vec3(uvec3(w.x & 0xffffu, w.x >> 16, w.y & 0xffffu));
   return vec4(uQuantOffset + q * uQuantScale, float(w.y >> 16) * uRadiusScale);
@@ -115,13 +129,22 @@ void main() {
   vec3 upper = vec3(greaterThan(stp, ivec3(0))); // 1 where the ray leaves a cell through its upper face
 
   float bestT = 1e30;
+#ifdef PACKED_SPHERES
+  vec3 qo = uQuantOffset - o;
+#endif
+  // Per ray: a cell's exit t per axis is vec3(cell) * faceScale + faceBias, and the cell of the
+  // point at t is floor(oCell + dCell * t): one multiply-add per axis in the loop.
+  vec3 faceScale = uCellSize * inv;
+  vec3 faceBias = (upper * uCellSize - o) * inv;
+  vec3 oCell = o * uInvCellSize;
+  vec3 dCell = d * uInvCellSize;
   uint bestEntry = 0u; // PACKED_SPHERES: sphere-list entry; otherwise atom index
   for (int i = 0; i < uMaxSteps; ++i) {
     uvec2 sc = texelFetch(uCells, cell, 0).rg;
     // The ray leaves the cube of cells cell - k .. cell + k at tJump: k = 0 for a non-empty
     // cell (the cell itself: one DDA step), k = distance - 1 for an empty one (all empty).
     int k = sc.y == 0u ? max(int(sc.x) - 1, 0) : 0;
-    vec3 tFace = ((vec3(cell + stp * k) + upper) * uCellSize - o) * inv;
+    vec3 tFace = vec3(cell + stp * k) * faceScale + faceBias;
     float tJump = min(min(tFace.x, tFace.y), tFace.z);
     if (sc.y > 0u) {
       float tEnd = min(tJump, tExit);
@@ -132,8 +155,8 @@ void main() {
       for (uint j = 0u; j < pairs; ++j) {
         uint e = sc.x + j;
         uvec4 w = texelFetch(uSpheres, texAddr(e), 0);
-        float t0 = hitT(o, d, unpackSphere(w.xy));
-        float t1 = hitT(o, d, unpackSphere(w.zw));
+        float t0 = hitPacked(w.xy, qo, d);
+        float t1 = hitPacked(w.zw, qo, d);
         bool take0 = all(bvec3(t0 >= tCell, t0 <= tEnd, t0 < bestT));
         bestT = mix(bestT, t0, take0);
         bestEntry = select(bestEntry, 2u * e, take0);
@@ -151,7 +174,7 @@ void main() {
       }
 #endif
     }
-    ivec3 next = clamp(ivec3(floor((o + d * tJump) * uInvCellSize)), cell - k, cell + k);
+    ivec3 next = clamp(ivec3(floor(oCell + dCell * tJump)), cell - k, cell + k);
     cell = next + ivec3(firstAxis(tFace)) * (cell + stp * (k + 1) - next);
     // Done: a hit in this cell, or the ray leaves the grid.
     if (any(bvec3(bestT < 1e29, tJump >= tExit, outside(cell)))) break;
