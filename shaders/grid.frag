@@ -82,7 +82,7 @@ bool outside(ivec3 cell) {
 // hitT for a packed sphere (two words, see unpackSphere), with qo = uQuantOffset - o precomputed
 // per ray: the centre relative to the ray origin is q·scale + qo, one multiply-add per axis, and
 // the 16-bit fields convert through int (cheaper than uint on SwiftShader). The loop's hot path:
-// ~20 % of a million-atom frame against unpackSphere + hitT.
+// with the per-ray DDA constants below, ~10 % of a million-atom frame against unpackSphere + hitT.
 float hitPacked(uvec2 w, vec3 qo, vec3 d) {
   ivec2 iw = ivec2(w & uvec2(0xffffu));
   vec3 oc = vec3(float(iw.x), float(int(w.x >> 16)), float(iw.y)) * uQuantScale + qo;
@@ -124,20 +124,20 @@ void main() {
 #endif
   if (tCell >= tExit) discard;
 
-  ivec3 cell = clamp(ivec3(floor((o + d * tCell) * uInvCellSize)), ivec3(0), uDims - 1);
+  // Per ray: the cell of the point at t is floor(oCell + dCell * t), and a cell's exit t per axis
+  // is vec3(cell) * faceScale + faceBias: one multiply-add per axis in the loop.
+  vec3 oCell = o * uInvCellSize;
+  vec3 dCell = d * uInvCellSize;
+  ivec3 cell = clamp(ivec3(floor(oCell + dCell * tCell)), ivec3(0), uDims - 1);
   ivec3 stp = ivec3(greaterThanEqual(dSafe, vec3(0.0))) * 2 - 1;
   vec3 upper = vec3(greaterThan(stp, ivec3(0))); // 1 where the ray leaves a cell through its upper face
+  vec3 faceScale = uCellSize * inv;
+  vec3 faceBias = (upper * uCellSize - o) * inv;
 
   float bestT = 1e30;
 #ifdef PACKED_SPHERES
   vec3 qo = uQuantOffset - o;
 #endif
-  // Per ray: a cell's exit t per axis is vec3(cell) * faceScale + faceBias, and the cell of the
-  // point at t is floor(oCell + dCell * t): one multiply-add per axis in the loop.
-  vec3 faceScale = uCellSize * inv;
-  vec3 faceBias = (upper * uCellSize - o) * inv;
-  vec3 oCell = o * uInvCellSize;
-  vec3 dCell = d * uInvCellSize;
   uint bestEntry = 0u; // PACKED_SPHERES: sphere-list entry; otherwise atom index
   for (int i = 0; i < uMaxSteps; ++i) {
     uvec2 sc = texelFetch(uCells, cell, 0).rg;

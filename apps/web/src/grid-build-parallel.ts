@@ -13,7 +13,8 @@ export const PARALLEL_GRID_MIN_ATOMS = 200_000;
 
 let helper: Worker | null | undefined;
 let nextId = 1;
-const pending = new Map<number, { resolve: (r: SlabReply) => void }>();
+/** The waiting builds, by job id: the resolver of each one's reply. */
+const pending = new Map<number, (r: SlabReply) => void>();
 
 function slabWorker(): Worker | null {
   if (helper !== undefined) return helper;
@@ -22,13 +23,13 @@ function slabWorker(): Worker | null {
   try {
     const w = new Worker(new URL('./grid-slab-worker.ts', import.meta.url), { type: 'module', name: 'vizstream-grid-slab' });
     w.onmessage = (e: MessageEvent<SlabReply>) => {
-      const p = pending.get(e.data.id);
+      const resolve = pending.get(e.data.id);
       pending.delete(e.data.id);
-      p?.resolve(e.data);
+      resolve?.(e.data);
     };
     const fail = (why: string) => {
       // Every waiting job falls back to a local build; later builds run in one piece.
-      for (const [id, p] of pending) p.resolve({ id, error: why });
+      for (const [id, resolve] of pending) resolve({ id, error: why });
       pending.clear();
       helper = null;
       w.terminate();
@@ -73,7 +74,7 @@ export async function buildGridParallel(x: Float32Array, y: Float32Array, z: Flo
   const split = medianSlab(z, layout.origin[2], layout.cellSize[2], nz);
   const id = nextId++;
   const job: SlabJob = { id, layout, x, y, z, radii, k0: split, k1: nz };
-  const upper = new Promise<SlabReply>((resolve) => pending.set(id, { resolve }));
+  const upper = new Promise<SlabReply>((resolve) => pending.set(id, resolve));
   try {
     w.postMessage(job); // copies the arrays: this worker reads them for its own slab meanwhile
   } catch {

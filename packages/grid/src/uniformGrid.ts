@@ -278,7 +278,7 @@ export function buildGridSlab(
   const nCells = nx * ny * (k1 - k0);
   const geometry: SweepGeometry = {
     x, y, z, radii, pad: layout.pad, exact: layout.exact,
-    ox, oy, oz, sx, sy, sz, nx, ny, nz, k0, k1,
+    ox, oy, oz, sx, sy, sz, nx, ny, k0, k1,
   };
 
   // Pass 1: the cells of every atom, in atom order (`refs.cells`, atom a's run ending at
@@ -365,7 +365,7 @@ interface SweepGeometry {
   exact: boolean;
   ox: number; oy: number; oz: number;
   sx: number; sy: number; sz: number;
-  nx: number; ny: number; nz: number;
+  nx: number; ny: number;
   /** The slab: z cells k0 ≤ iz < k1; cell ids relative to its first cell. */
   k0: number; k1: number;
 }

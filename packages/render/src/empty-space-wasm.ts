@@ -53,13 +53,12 @@ export function emptySpaceDistanceFast(
       for (let x = 0; x < nx; x++) mem[dst + x] = cells[2 * (src + x) + 1]! > 0 ? 0 : cap;
     }
   }
-  k.chamfer(0, nx, ny, nz);
+  k.chamfer(0, nx, ny, nz); // grows no memory: `mem` stays valid
   const out = new Uint8Array(nx * ny * nz);
-  const view = new Uint8Array(k.memory.buffer, 0, padded);
   for (let z = 0; z < nz; z++) {
     for (let y = 0; y < ny; y++) {
       const dst = px * (y + 1 + py * (z + 1)) + 1;
-      out.set(view.subarray(dst, dst + nx), nx * (y + ny * z));
+      out.set(mem.subarray(dst, dst + nx), nx * (y + ny * z));
     }
   }
   return out;
