@@ -25,6 +25,30 @@ test('the default page shows the shipped protein as ray-cast spheres', async ({ 
   expect(fg).toBeLessThan(0.95);
 });
 
+/** Until the grid renderer has put the octant distances into its cell texture (a task after the first frame). */
+async function octantSkipping(page: import('@playwright/test').Page): Promise<void> {
+  await page.waitForFunction(async () => { await window.vizstream.frame(); return window.vizstream.stats().gridSkip === 'octant'; }, undefined, { timeout: 60_000, polling: 200 });
+}
+
+test('grid ray casting of the shipped protein: first frame with chessboard skipping, later frames with octant skipping, both the projected spheres and the impostor image', async ({ page }) => {
+  await openView(page, { renderer: 'impostor', lighting: 'phong' });
+  const id = (await page.evaluate(() => window.vizstream.stats())).structure!;
+  const impostor = await canvasImage(page);
+  const camera = await page.evaluate(() => window.vizstream.camera());
+  const expected = coverageMask(await pageCamera(page, impostor), await serverSpheres(id, '0'));
+  await page.evaluate(() => window.vizstream.setRenderer('grid'));
+  // The frame that answered the switch skipped empty cells by chessboard distances.
+  expect((await page.evaluate(() => window.vizstream.stats())).gridSkip).toBe('chessboard');
+  await octantSkipping(page);
+  await page.evaluate((c) => window.vizstream.setCamera(c!), camera);
+  const grid = await canvasImage(page);
+  expect((await page.evaluate(() => window.vizstream.stats())).gridSkip).toBe('octant');
+  expect(intersectionOverUnion(foreground(grid), expected), 'grid (octant skipping) coverage').toBeGreaterThan(0.97);
+  const diff = imageDifference(grid, impostor);
+  expect(diff.mean, 'grid (octant skipping) vs impostor mean difference').toBeLessThan(4);
+  expect(diff.bigShare, 'grid (octant skipping) vs impostor share of strongly different pixels').toBeLessThan(0.02);
+});
+
 test.describe('real structures', () => {
   test.skip(!hasSharedData, '../shared/data is absent: real-structure frame checks skipped');
 
@@ -41,6 +65,7 @@ test.describe('real structures', () => {
     const camera = await page.evaluate(() => window.vizstream.camera());
     for (const kind of ['grid', 'grid-webgl1'] as const) {
       await page.evaluate((k) => window.vizstream.setRenderer(k), kind);
+      if (kind === 'grid') await octantSkipping(page);
       await page.evaluate((c) => window.vizstream.setCamera(c!), camera);
       const img = await canvasImage(page);
       expect(intersectionOverUnion(foreground(img), expected), `${kind} coverage`).toBeGreaterThan(0.97);
@@ -74,6 +99,7 @@ test.describe('real structures', () => {
     const stats = await page.evaluate(() => window.vizstream.stats());
     expect(stats.gridSource).toBe('client');
     expect(stats.atomsDrawn).toBe(1_032_840);
+    await octantSkipping(page);
     const grid = await canvasImage(page);
     const expected = coverageMask(await pageCamera(page, grid), await serverSpheres(id, '1'));
     expect(intersectionOverUnion(foreground(grid), expected), 'grid coverage against the projected spheres').toBeGreaterThan(0.97);

@@ -1,12 +1,17 @@
 #version 300 es
 // Ray casting through a uniform grid (Amanatides-Woo traversal) with ray-sphere tests in each
-// non-empty cell. A hit is accepted only when its t lies in the current cell's t-range (a sphere
-// reaching into later cells must not hide a nearer sphere there); the first cell with an accepted
-// hit ends the ray. Lighting as the impostor renderer (world space here, view space there).
+// non-empty cell. The ray keeps the nearest hit t of every sphere it has tested (after its start)
+// and ends in the first cell whose exit lies at or beyond that t: any sphere hit nearer has its
+// hit point in a cell already visited, and is listed there. The loop tracks only t; the sphere is
+// found again afterwards among the pairs of the cell that gave it (the same test, so the same t),
+// which is cheaper on SwiftShader than carrying the argmin through every test. Lighting as the
+// impostor renderer (world space here, view space there).
 //
-// Empty-space skipping: an empty cell (count 0) carries in its start field the chessboard
-// distance k to the nearest non-empty cell, so the (2k-1)^3 cells centred on it are all empty
-// and the ray jumps straight to where it leaves that cube (then the DDA restarts there).
+// Empty-space skipping: an empty cell (count 0) carries in its start field eight 4-bit codes, one
+// per octant of the ray direction (grid-textures.ts): the edge k of a cube of empty cells that
+// starts at this cell and grows the way the ray goes, so the ray jumps straight to where it
+// leaves that cube (then the DDA restarts there). The same jump serves the direction-free
+// chessboard distance the textures start with.
 //
 // Everything is in grid-local coordinates (world minus the grid origin), so the numbers stay
 // small and float rounding low however far the structure lies from the world origin.
@@ -53,14 +58,17 @@ ivec2 texAddr(uint i) {
   return ivec2(int(i & ((1u << TEX_SHIFT) - 1u)), int(i >> TEX_SHIFT));
 }
 
-// Near root of the ray o + t·d with the sphere s (xyz, radius), or -1.0 on a miss; as
-// raySphere (ray-sphere.glsl) but without branches, which cost more than arithmetic on SwiftShader.
-float hitT(vec3 o, vec3 d, vec4 s) {
+// Near root t of the ray o + t·d with the sphere s (xyz, radius), or 1e30 on a miss or when
+// t < tStart; as raySphere (ray-sphere.glsl) but without branches: on SwiftShader both sides of
+// a branch are executed for every pixel of a quad, so a branch only adds work. A grazing ray
+// (h2 = 0) counts as a miss, which also makes a radius-0 padding sphere one.
+float hitT(vec3 o, vec3 d, vec4 s, float tStart) {
   vec3 oc = s.xyz - o;
   float tc = dot(oc, d);
   vec3 perp = oc - tc * d;
   float h2 = s.w * s.w - dot(perp, perp);
-  return mix(-1.0, tc - sqrt(max(h2, 0.0)), h2 >= 0.0);
+  float t = tc - sqrt(max(h2, 0.0));
+  return min(h2, t - tStart) > 0.0 ? t : 1e30;
 }
 
 uint select(uint a, uint b, bool takeB) {
@@ -83,14 +91,15 @@ bool outside(ivec3 cell) {
 // per ray: the centre relative to the ray origin is q·scale + qo, one multiply-add per axis, and
 // the 16-bit fields convert through int (cheaper than uint on SwiftShader). The loop's hot path:
 // with the per-ray DDA constants below, ~10 % of a million-atom frame against unpackSphere + hitT.
-float hitPacked(uvec2 w, vec3 qo, vec3 d) {
+float hitPacked(uvec2 w, vec3 qo, vec3 d, float tStart) {
   ivec2 iw = ivec2(w & uvec2(0xffffu));
   vec3 oc = vec3(float(iw.x), float(int(w.x >> 16)), float(iw.y)) * uQuantScale + qo;
   float r = float(int(w.y >> 16)) * uRadiusScale;
   float tc = dot(oc, d);
   vec3 perp = oc - tc * d; // not |oc|² - tc²: both are ~distance², their difference loses the radius
   float h2 = r * r - dot(perp, perp);
-  return mix(-1.0, tc - sqrt(max(h2, 0.0)), h2 >= 0.0);
+  float t = tc - sqrt(max(h2, 0.0));
+  return min(h2, t - tStart) > 0.0 ? t : 1e30;
 }
 
 vec4 unpackSphere(uvec2 w) {
@@ -134,53 +143,71 @@ void main() {
   vec3 faceScale = uCellSize * inv;
   vec3 faceBias = (upper * uCellSize - o) * inv;
 
-  float bestT = 1e30;
+  // This ray's nibble of the empty cells' distance codes.
+  uint octantShift = (uint(dSafe.x < 0.0) + 2u * uint(dSafe.y < 0.0) + 4u * uint(dSafe.z < 0.0)) * 4u;
 #ifdef PACKED_SPHERES
   vec3 qo = uQuantOffset - o;
 #endif
-  uint bestEntry = 0u; // PACKED_SPHERES: sphere-list entry; otherwise atom index
+  float tStart = tCell;
+  float bestT = 1e30;
+  uint bestFirst = 0u, bestEnd = 0u; // the entries (pairs when packed) of the cell that gave bestT
   for (int i = 0; i < uMaxSteps; ++i) {
     uvec2 sc = texelFetch(uCells, cell, 0).rg;
-    // The ray leaves the cube of cells cell - k .. cell + k at tJump: k = 0 for a non-empty
-    // cell (the cell itself: one DDA step), k = distance - 1 for an empty one (all empty).
-    int k = sc.y == 0u ? max(int(sc.x) - 1, 0) : 0;
+    // The ray leaves the cube of cells cell .. cell + stp * k at tJump: k = 0 for a non-empty cell
+    // (the cell itself: one DDA step), k = its decoded distance - 1 for an empty one.
+    uint code = (sc.x >> octantShift) & 15u;
+    uint dist = code < 8u ? code : (2u + (code & 1u)) << ((code >> 1) - 2u);
+    int k = sc.y == 0u ? max(int(dist) - 1, 0) : 0;
     vec3 tFace = vec3(cell + stp * k) * faceScale + faceBias;
     float tJump = min(min(tFace.x, tFace.y), tFace.z);
-    if (sc.y > 0u) {
-      float tEnd = min(tJump, tExit);
 #ifdef PACKED_SPHERES
-      // sc.x: first texel of this cell's sphere pairs; the second sphere of the last pair is
-      // padding when the count is odd.
-      uint pairs = (sc.y + 1u) >> 1;
-      for (uint j = 0u; j < pairs; ++j) {
-        uint e = sc.x + j;
-        uvec4 w = texelFetch(uSpheres, texAddr(e), 0);
-        float t0 = hitPacked(w.xy, qo, d);
-        float t1 = hitPacked(w.zw, qo, d);
-        bool take0 = all(bvec3(t0 >= tCell, t0 <= tEnd, t0 < bestT));
-        bestT = mix(bestT, t0, take0);
-        bestEntry = select(bestEntry, 2u * e, take0);
-        bool take1 = all(bvec4(t1 >= tCell, t1 <= tEnd, t1 < bestT, 2u * j + 1u < sc.y));
-        bestT = mix(bestT, t1, take1);
-        bestEntry = select(bestEntry, 2u * e + 1u, take1);
-      }
-#else
-      for (uint j = 0u; j < sc.y; ++j) {
-        uint a = texelFetch(uAtomList, texAddr(sc.x + j), 0).r;
-        float t = hitT(o, d, texelFetch(uSpheres, texAddr(a), 0));
-        bool take = all(bvec3(t >= tCell, t <= tEnd, t < bestT));
-        bestT = mix(bestT, t, take);
-        bestEntry = select(bestEntry, a, take);
-      }
-#endif
+    // sc.x: first texel of this cell's sphere pairs (0 of them when empty); the second sphere of the
+    // last pair is padding (radius 0: never hit) when the count is odd.
+    uint end = sc.x + (sc.y > 0u ? (sc.y + 1u) >> 1 : 0u);
+    float cellT = 1e30;
+    for (uint e = sc.x; e < end; ++e) {
+      uvec4 w = texelFetch(uSpheres, texAddr(e), 0);
+      cellT = min(cellT, min(hitPacked(w.xy, qo, d, tStart), hitPacked(w.zw, qo, d, tStart)));
     }
+#else
+    uint end = sc.x + sc.y;
+    float cellT = 1e30;
+    for (uint e = sc.x; e < end; ++e) {
+      uint a = texelFetch(uAtomList, texAddr(e), 0).r;
+      cellT = min(cellT, hitT(o, d, texelFetch(uSpheres, texAddr(a), 0), tStart));
+    }
+#endif
+    bool nearer = cellT < bestT;
+    bestT = min(bestT, cellT);
+    bestFirst = select(bestFirst, sc.x, nearer);
+    bestEnd = select(bestEnd, end, nearer);
     ivec3 next = clamp(ivec3(floor(oCell + dCell * tJump)), cell - k, cell + k);
     cell = next + ivec3(firstAxis(tFace)) * (cell + stp * (k + 1) - next);
-    // Done: a hit in this cell, or the ray leaves the grid.
-    if (any(bvec3(bestT < 1e29, tJump >= tExit, outside(cell)))) break;
-    tCell = tJump;
+    // Done: no nearer hit can follow, or the ray leaves the grid.
+    if (any(bvec3(bestT <= min(tJump, tExit), tJump >= tExit, outside(cell)))) break;
   }
   if (bestT >= 1e29) discard;
+
+  // The nearest sphere among the entries that gave bestT, with its t.
+  uint bestEntry = 0u; // PACKED_SPHERES: sphere-list entry; otherwise atom index
+  bestT = 1e30;
+  for (uint e = bestFirst; e < bestEnd; ++e) {
+#ifdef PACKED_SPHERES
+    uvec4 w = texelFetch(uSpheres, texAddr(e), 0);
+    float t0 = hitPacked(w.xy, qo, d, tStart);
+    float t1 = hitPacked(w.zw, qo, d, tStart);
+    bestEntry = select(bestEntry, 2u * e, t0 < bestT);
+    bestT = min(bestT, t0);
+    bestEntry = select(bestEntry, 2u * e + 1u, t1 < bestT);
+    bestT = min(bestT, t1);
+#else
+    uint a = texelFetch(uAtomList, texAddr(e), 0).r;
+    float t = hitT(o, d, texelFetch(uSpheres, texAddr(a), 0), tStart);
+    bestEntry = select(bestEntry, a, t < bestT);
+    bestT = min(bestT, t);
+#endif
+  }
+  if (bestT >= 1e29) discard; // not reached: the same tests found it above
 
 #ifdef PACKED_SPHERES
   uvec4 w = texelFetch(uSpheres, texAddr(bestEntry >> 1), 0);

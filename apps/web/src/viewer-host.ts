@@ -35,6 +35,7 @@ export class ViewerHost {
   /** World points of the scene for a tight fit (recomputed when the positions array changes). */
   private fitCache: { positions: Uint16Array; pts: FitPoints } | null = null;
   private lastPassMs: Record<string, number> = {};
+  private lastSkip: 'chessboard' | 'octant' | null = null;
   /** World box of the overlay (a volume in the same scene): fit and the clip planes cover it too. */
   private overlayBounds: { min: [number, number, number]; max: [number, number, number] } | null = null;
 
@@ -78,6 +79,11 @@ export class ViewerHost {
   /** Milliseconds per pass of the last drawn frame. */
   get passMs(): Record<string, number> {
     return { ...this.lastPassMs };
+  }
+
+  /** The grid renderer's empty-space skipping in the last drawn frame (null for other renderers). */
+  get emptySpaceSkip(): 'chessboard' | 'octant' | null {
+    return this.lastSkip;
   }
 
   get ready(): boolean {
@@ -217,6 +223,7 @@ export class ViewerHost {
     if (!this.viewer || !this.viewer.currentScene) return null;
     const r = this.viewer.render({ sync });
     this.lastPassMs = r.passMs;
+    this.lastSkip = r.emptySpaceSkip;
     return { frameMs: r.frameMs, atomsDrawn: r.atomsDrawn };
   }
 

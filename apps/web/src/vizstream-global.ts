@@ -47,6 +47,8 @@ export interface VizstreamStats {
   /** Lighting as set, and the mode actually drawn (phong on renderers without lighting passes). */
   lighting: LightingSettings;
   lightingMode: LightingMode;
+  /** Grid renderer, last frame: empty cells skipped by chessboard distances (right after a load) or by the larger octant distances (computed after the first frame); null for other renderers. */
+  gridSkip: 'chessboard' | 'octant' | null;
 }
 
 export interface VizstreamApi {
@@ -195,6 +197,7 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
         passMs: host.passMs,
         lighting: host.lighting,
         lightingMode: host.effectiveLightingMode,
+        gridSkip: host.emptySpaceSkip,
       };
     },
     spin(dps: number) {

@@ -25,3 +25,4 @@ export type { Texture2DLayout, PackedTexture } from './gridPacking.ts';
 export { castRay, raySphere, rayBox } from './gridTraversal.ts';
 export type { GridGeometry, RayHit } from './gridTraversal.ts';
 export { emptySpaceDistance, DEFAULT_MAX_EMPTY_DISTANCE } from './emptySpace.ts';
+export { emptySpaceOctantDistance, DEFAULT_MAX_OCTANT_DISTANCE } from './emptySpaceOctant.ts';

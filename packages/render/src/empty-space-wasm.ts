@@ -9,12 +9,14 @@
  * bytes with 255 on the border (see the .wat file).
  */
 import { lazyKernel } from '@vizstream/codec';
-import { DEFAULT_MAX_EMPTY_DISTANCE, emptySpaceDistance } from '@vizstream/grid';
+import { DEFAULT_MAX_EMPTY_DISTANCE, emptySpaceDistance, emptySpaceOctantDistance } from '@vizstream/grid';
 import { CHAMFER_WASM_BASE64 } from './chamfer-wasm-bytes.ts';
 
 interface Exports {
   memory: { readonly buffer: ArrayBuffer; grow(pages: number): number };
   chamfer(base: number, nx: number, ny: number, nz: number): void;
+  octant(base: number, nx: number, ny: number, nz: number, sx: number, sy: number, sz: number): void;
+  codes(base: number, outBase: number, nx: number, ny: number, nz: number, shift: number): void;
 }
 
 const chamferKernel = lazyKernel<Exports, Exports>(CHAMFER_WASM_BASE64, (x) => x);
@@ -40,21 +42,11 @@ export function emptySpaceDistanceFast(
   const valid = [nx, ny, nz].every((v) => Number.isInteger(v) && v >= 1) && cells.length >= 2 * nx * ny * nz;
   if (k === null || !valid || cap > 255 || nx < 16) return emptySpaceDistance(dims, cells, maxDistance);
 
-  const px = nx + 2, py = ny + 2;
-  const padded = px * py * (nz + 2);
-  const have = k.memory.buffer.byteLength;
-  if (padded > have) k.memory.grow(Math.ceil((padded - have) / 65536));
-  const mem = new Uint8Array(k.memory.buffer, 0, padded);
-  mem.fill(255);
-  for (let z = 0; z < nz; z++) {
-    for (let y = 0; y < ny; y++) {
-      const src = nx * (y + ny * z);
-      const dst = px * (y + 1 + py * (z + 1)) + 1;
-      for (let x = 0; x < nx; x++) mem[dst + x] = cells[2 * (src + x) + 1]! > 0 ? 0 : cap;
-    }
-  }
+  const padded = (nx + 2) * (ny + 2) * (nz + 2);
+  const mem = paddedOccupancy(k, dims, cells, cap, 0, padded);
   k.chamfer(0, nx, ny, nz); // grows no memory: `mem` stays valid
   const out = new Uint8Array(nx * ny * nz);
+  const px = nx + 2, py = ny + 2;
   for (let z = 0; z < nz; z++) {
     for (let y = 0; y < ny; y++) {
       const dst = px * (y + 1 + py * (z + 1)) + 1;
@@ -62,4 +54,89 @@ export function emptySpaceDistanceFast(
     }
   }
   return out;
+}
+
+/** Grows the kernel's memory to `bytes` and returns its bytes (valid until the next growth). */
+function kernelBytes(k: Exports, bytes: number): Uint8Array {
+  const have = k.memory.buffer.byteLength;
+  if (bytes > have) k.memory.grow(Math.ceil((bytes - have) / 65536));
+  return new Uint8Array(k.memory.buffer);
+}
+
+/** Writes the padded u8 volume of the .wat file at `at`: 255 border, 0 non-empty, cap empty. */
+function paddedOccupancy(k: Exports, dims: readonly [number, number, number], cells: Uint32Array, cap: number, at: number, total: number): Uint8Array {
+  const [nx, ny, nz] = dims;
+  const px = nx + 2, py = ny + 2;
+  const mem = kernelBytes(k, total);
+  const vol = mem.subarray(at, at + px * py * (nz + 2));
+  vol.fill(255);
+  for (let z = 0; z < nz; z++) {
+    for (let y = 0; y < ny; y++) {
+      const src = nx * (y + ny * z);
+      const dst = px * (y + 1 + py * (z + 1)) + 1;
+      for (let x = 0; x < nx; x++) vol[dst + x] = cells[2 * (src + x) + 1]! > 0 ? 0 : cap;
+    }
+  }
+  return mem;
+}
+
+/**
+ * 4-bit codes of empty-space distances, eight per u32 (one per ray-direction octant, octant o in
+ * bits 4o .. 4o + 3; octant numbering as @vizstream/grid emptySpaceOctantDistance). Code c stands
+ * for the distance OCTANT_CODE_DISTANCES[c]: 0 .. 7 exactly, then 8, 12, 16, 24, 32, 48, 64, 96
+ * (c < 8 ? c : (2 + (c & 1)) << ((c >> 1) - 2), as grid.frag decodes it). A distance is stored as
+ * the largest code that does not exceed it, so a decoded distance never overstates the empty cube.
+ */
+export const OCTANT_CODE_DISTANCES: readonly number[] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 24, 32, 48, 64, 96];
+
+/** The code of distance d (≥ 0): the largest c with OCTANT_CODE_DISTANCES[c] ≤ d. */
+export function octantCode(d: number): number {
+  let c = 0;
+  while (c < 15 && OCTANT_CODE_DISTANCES[c + 1]! <= d) c++;
+  return c;
+}
+
+const CODE_OF = Uint8Array.from({ length: 256 }, (_, d) => octantCode(d));
+
+/**
+ * The same code in all eight octants, from direction-free distances (emptySpaceDistance: an empty
+ * chessboard ball of radius d - 1 holds every octant's cube of edge d). Serves until the octant
+ * distances are computed (octantDistanceCodes); distances above 255 saturate.
+ */
+export function replicatedCodes(dist: Uint8Array | Uint16Array): Uint32Array {
+  const out = new Uint32Array(dist.length);
+  for (let c = 0; c < dist.length; c++) out[c] = Math.imul(CODE_OF[Math.min(dist[c]!, 255)]!, 0x11111111) >>> 0;
+  return out;
+}
+
+/**
+ * Per cell, the codes of its eight octant distances (emptySpaceOctantDistance, cap 255; 0 for
+ * non-empty cells), through the WebAssembly kernel when it can run (grids at least 16 cells wide;
+ * ~8 × 5 ms on 173³ cells), otherwise in JavaScript (~0.5 s there). `js` forces JavaScript.
+ */
+export function octantDistanceCodes(dims: readonly [number, number, number], cells: Uint32Array, js = false): Uint32Array {
+  const [nx, ny, nz] = dims;
+  const n = nx * ny * nz;
+  const k = js ? null : chamferKernel();
+  const valid = [nx, ny, nz].every((v) => Number.isInteger(v) && v >= 1) && cells.length >= 2 * n;
+  if (k === null || !valid || nx < 16) {
+    const out = new Uint32Array(n);
+    const d = new Uint8Array(n);
+    for (let o = 0; o < 8; o++) {
+      emptySpaceOctantDistance(dims, cells, o, 255, d);
+      for (let c = 0; c < n; c++) out[c] = (out[c]! | (CODE_OF[d[c]!]! << (4 * o))) >>> 0;
+    }
+    return out;
+  }
+  // Memory: work volume | pristine copy | codes (u32, 4-aligned).
+  const padded = (nx + 2) * (ny + 2) * (nz + 2);
+  const codesAt = (2 * padded + 3) & ~3;
+  const mem = paddedOccupancy(k, dims, cells, 255, padded, codesAt + 4 * n);
+  mem.fill(0, codesAt, codesAt + 4 * n);
+  for (let o = 0; o < 8; o++) {
+    mem.copyWithin(0, padded, 2 * padded);
+    k.octant(0, nx, ny, nz, o & 1 ? -1 : 1, o & 2 ? -1 : 1, o & 4 ? -1 : 1);
+    k.codes(0, codesAt, nx, ny, nz, 4 * o);
+  }
+  return new Uint32Array(mem.buffer.slice(codesAt, codesAt + 4 * n));
 }

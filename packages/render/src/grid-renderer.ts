@@ -13,7 +13,7 @@ import { LitSphereRenderer } from './lit-sphere-renderer.ts';
 import { ProgramCache } from './shader-source.ts';
 import { createCanvas, createWebGL2Context, DEFAULT_BACKGROUND, type RendererOptions } from './gl-context.ts';
 import { validateColors, validateScene } from './scene-validate.ts';
-import { createGridTextures, deleteGridTextures, textureShift, uploadColors, type GridTextures } from './grid-textures.ts';
+import { createGridTextures, deleteGridTextures, textureShift, upgradeToOctantDistances, uploadColors, type GridTextures } from './grid-textures.ts';
 import { mat4Multiply } from './math/mat4.ts';
 import { normalize3 } from './math/vec3.ts';
 
@@ -51,6 +51,7 @@ export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
   private scene: SceneData | null = null;
   private grid: GridData | null = null;
   private textures: GridTextures | null = null;
+  private upgradeTimer: ReturnType<typeof setTimeout> | null = null;
   protected readonly frame: LitFrame;
 
   constructor(opts: RendererOptions = {}) {
@@ -94,6 +95,7 @@ export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
     }
     const gl = this.gl;
     const textures = createGridTextures(gl, scene, grid, this.shift); // throws before anything is replaced
+    this.cancelUpgrade();
     if (this.textures) deleteGridTextures(gl, this.textures);
     this.textures = textures;
     this.scene = scene;
@@ -112,7 +114,41 @@ export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
     this.frame.begin(this.canvas.width, this.canvas.height, opts.sync ?? false);
     const result = this.drawSpheres(view);
     this.frame.end(view);
+    this.scheduleUpgrade();
     return result;
+  }
+
+  /**
+   * How empty cells are skipped: 'chessboard' (direction-free distances, as the textures are made)
+   * until the octant distances are in the cell texture, then 'octant'. The same image either way.
+   */
+  get emptySpaceSkip(): 'chessboard' | 'octant' | undefined {
+    return this.textures ? (this.textures.octantDistances ? 'octant' : 'chessboard') : undefined;
+  }
+
+  /**
+   * After a scene's first frame, once: compute its octant distances (~120 ms for a million atoms)
+   * in a task of its own, so that the first frame does not wait for them; later frames take fewer
+   * DDA steps. On failure the chessboard distances stay, which are correct, only slower.
+   */
+  private scheduleUpgrade(): void {
+    const tex = this.textures, grid = this.grid;
+    if (!tex || !grid || tex.octantDistances || tex.cellWords === null || this.upgradeTimer !== null) return;
+    this.upgradeTimer = setTimeout(() => {
+      this.upgradeTimer = null;
+      if (this.textures !== tex || this.gl.isContextLost()) return;
+      try {
+        upgradeToOctantDistances(this.gl, tex, grid);
+      } catch (e) {
+        tex.cellWords = null; // do not try again
+        console.warn(`${WHO}: octant distances not computed, chessboard distances kept: ${(e as Error).message}`);
+      }
+    }, 0);
+  }
+
+  private cancelUpgrade(): void {
+    if (this.upgradeTimer !== null) clearTimeout(this.upgradeTimer);
+    this.upgradeTimer = null;
   }
 
   private drawSpheres(view: ViewState): DrawResult {
@@ -187,6 +223,7 @@ export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
 
   dispose(): void {
     const gl = this.gl;
+    this.cancelUpgrade();
     if (this.textures) deleteGridTextures(gl, this.textures);
     this.textures = null;
     this.frame.dispose();

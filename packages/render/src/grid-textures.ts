@@ -18,14 +18,19 @@
  *   atomList  2D R32UI, width 2^shift: grid.atomIndices
  *   spheres   2D RGBA32F, width 2^shift: per atom, xyz relative to the grid origin + radius
  *
- * Both: for an empty cell (count 0) the start field holds its empty-space distance: the
- * chessboard distance in cells to the nearest non-empty cell (≥ 1, see @vizstream/grid
- * emptySpaceDistance; computed by empty-space-wasm.ts), so the shader skips empty regions without
- * another fetch.
+ * Both: for an empty cell (count 0) the start field holds its empty-space distances, eight 4-bit
+ * codes, one per ray-direction octant (bits 4o .. 4o + 3 for octant o = (dx < 0) | (dy < 0) << 1 |
+ * (dz < 0) << 2; code c stands for OCTANT_CODE_DISTANCES[c] in empty-space-wasm.ts: 0 .. 7, then
+ * 8, 12, 16, 24, 32, 48, 64, 96 cells, rounded down): the edge of an empty cube of cells that
+ * starts at the cell and grows in the octant's direction, so the shader skips empty regions
+ * without another fetch. The textures are first made with the chessboard distance in all eight
+ * (@vizstream/grid emptySpaceDistance, ~45 ms on 173³ cells: no delay to the first frame worth
+ * speaking of); upgradeToOctantDistances later writes the directional distances
+ * (emptySpaceOctantDistance, ~120 ms), which are larger near the molecule's surface.
  *   colors    2D RGBA8, width 2^shift, per atom
  * Index i lives at texel (i & (width - 1), i >> shift).
  */
-import { emptySpaceDistanceFast } from './empty-space-wasm.ts';
+import { emptySpaceDistanceFast, octantDistanceCodes, replicatedCodes } from './empty-space-wasm.ts';
 import type { GridData, SceneData } from './scene-renderer.ts';
 
 export interface GridTextures {
@@ -37,6 +42,10 @@ export interface GridTextures {
   packed: boolean;
   /** packed: radius = stored u16 × radiusScale. */
   radiusScale: number;
+  /** The cell texture's words (kept until upgradeToOctantDistances has run; then null). */
+  cellWords: Uint32Array | null;
+  /** Whether the empty cells hold the octant distances yet (otherwise the chessboard distance). */
+  octantDistances: boolean;
 }
 
 /** log2 of the 2D texture width: a power of two, at most 4096 and at most MAX_TEXTURE_SIZE. */
@@ -102,13 +111,13 @@ export function dequantizeAtoms(scene: SceneData, origin: readonly [number, numb
   return out;
 }
 
-/** grid.cells with each empty cell's start replaced by its empty-space distance (the indirect layout). */
+/** grid.cells with each empty cell's start replaced by its chessboard distance codes (the indirect layout). */
 export function cellsWithDistances(grid: GridData): Uint32Array {
   const [nx, ny, nz] = grid.dims;
   const n = nx * ny * nz;
-  const dist = emptySpaceDistanceFast(grid.dims, grid.cells);
+  const codes = replicatedCodes(emptySpaceDistanceFast(grid.dims, grid.cells));
   const out = grid.cells.slice(0, 2 * n);
-  for (let c = 0; c < n; c++) if (out[2 * c + 1] === 0) out[2 * c] = dist[c]!;
+  for (let c = 0; c < n; c++) if (out[2 * c + 1] === 0) out[2 * c] = codes[c]!;
   return out;
 }
 
@@ -121,7 +130,7 @@ export function packedPairCount(grid: GridData): number {
 }
 
 export interface PackedSpheres {
-  /** 2 per cell: non-empty: first pair (texel) in `spheres`, count; empty: distance, 0. */
+  /** 2 per cell: non-empty: first pair (texel) in `spheres`, count; empty: distance codes (chessboard), 0. */
   cells: Uint32Array;
   /** 4 words per pair (two spheres of two words each). */
   spheres: Uint32Array;
@@ -148,7 +157,7 @@ export function packSpheres(scene: SceneData, grid: GridData, pairs = packedPair
     words[2 * i] = (q[3 * i]! | (q[3 * i + 1]! << 16)) >>> 0;
     words[2 * i + 1] = (q[3 * i + 2]! | (qr << 16)) >>> 0;
   }
-  const dist = emptySpaceDistanceFast(grid.dims, grid.cells);
+  const codes = replicatedCodes(emptySpaceDistanceFast(grid.dims, grid.cells));
   const cells = new Uint32Array(2 * nCells);
   const spheres = new Uint32Array(4 * pairs);
   const atomList = new Uint32Array(2 * pairs);
@@ -157,7 +166,7 @@ export function packSpheres(scene: SceneData, grid: GridData, pairs = packedPair
   for (let c = 0; c < nCells; c++) {
     const count = src[2 * c + 1]!;
     if (count === 0) {
-      cells[2 * c] = dist[c]!;
+      cells[2 * c] = codes[c]!;
       continue;
     }
     const start = src[2 * c]!;
@@ -192,28 +201,49 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
   const atomList = newTexture(gl, gl.TEXTURE_2D);
   const spheres = newTexture(gl, gl.TEXTURE_2D);
   let radiusScale = 0;
+  let cellWords: Uint32Array;
   if (packed) {
     const p = packSpheres(scene, grid, pairs);
     radiusScale = p.radiusScale;
+    cellWords = p.cells;
     gl.bindTexture(gl.TEXTURE_3D, cells);
-    gl.texImage3D(gl.TEXTURE_3D, 0, gl.RG32UI, nx, ny, nz, 0, gl.RG_INTEGER, gl.UNSIGNED_INT, p.cells);
+    gl.texImage3D(gl.TEXTURE_3D, 0, gl.RG32UI, nx, ny, nz, 0, gl.RG_INTEGER, gl.UNSIGNED_INT, cellWords);
     upload2D(gl, atomList, shift, rowCount(2 * pairs, shift), gl.R32UI, gl.RED_INTEGER, gl.UNSIGNED_INT, p.atomList, 1, 2 * pairs);
     upload2D(gl, spheres, shift, rowCount(pairs, shift), gl.RGBA32UI, gl.RGBA_INTEGER, gl.UNSIGNED_INT, p.spheres, 4, pairs);
   } else {
     const listRows = rowsFor(gl, grid.atomIndices.length, shift, 'the atom index list');
+    cellWords = cellsWithDistances(grid);
     gl.bindTexture(gl.TEXTURE_3D, cells);
-    gl.texImage3D(gl.TEXTURE_3D, 0, gl.RG32UI, nx, ny, nz, 0, gl.RG_INTEGER, gl.UNSIGNED_INT, cellsWithDistances(grid));
+    gl.texImage3D(gl.TEXTURE_3D, 0, gl.RG32UI, nx, ny, nz, 0, gl.RG_INTEGER, gl.UNSIGNED_INT, cellWords);
     upload2D(gl, atomList, shift, listRows, gl.R32UI, gl.RED_INTEGER, gl.UNSIGNED_INT, grid.atomIndices, 1, grid.atomIndices.length);
     upload2D(gl, spheres, shift, atomRows, gl.RGBA32F, gl.RGBA, gl.FLOAT, dequantizeAtoms(scene, grid.origin), 4, n);
   }
 
   const colors = newTexture(gl, gl.TEXTURE_2D);
   gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, 1 << shift, atomRows);
-  const tex: GridTextures = { cells, atomList, spheres, colors, packed, radiusScale };
+  const tex: GridTextures = { cells, atomList, spheres, colors, packed, radiusScale, cellWords, octantDistances: false };
   uploadColors(gl, tex, shift, scene.colors, n);
   gl.bindTexture(gl.TEXTURE_2D, null);
   gl.bindTexture(gl.TEXTURE_3D, null);
   return tex;
+}
+
+/**
+ * Replaces the chessboard distance codes of the empty cells by their octant distances
+ * (octantDistanceCodes) and uploads the cell texture again; a no-op once done.
+ */
+export function upgradeToOctantDistances(gl: WebGL2RenderingContext, tex: GridTextures, grid: GridData): void {
+  const words = tex.cellWords;
+  if (tex.octantDistances || words === null) return;
+  const [nx, ny, nz] = grid.dims;
+  const codes = octantDistanceCodes(grid.dims, grid.cells);
+  for (let c = 0; c < codes.length; c++) if (words[2 * c + 1] === 0) words[2 * c] = codes[c]!;
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+  gl.bindTexture(gl.TEXTURE_3D, tex.cells);
+  gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, 0, nx, ny, nz, gl.RG_INTEGER, gl.UNSIGNED_INT, words);
+  gl.bindTexture(gl.TEXTURE_3D, null);
+  tex.cellWords = null;
+  tex.octantDistances = true;
 }
 
 export function uploadColors(gl: WebGL2RenderingContext, tex: GridTextures, shift: number, colors: Uint8Array, n: number): void {

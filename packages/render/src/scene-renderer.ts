@@ -111,6 +111,8 @@ export interface SceneRenderer {
   setMeshes?(meshes: readonly MeshMessage[]): void;
   /** Milliseconds per pass of the last measured frame (spheres, meshes, ssao, blurX, blurY, edges, composite: those that ran). */
   readonly passMs?: Record<string, number>;
+  /** Optional (grid): how empty cells are skipped now (grid-renderer.ts); the image is the same. */
+  readonly emptySpaceSkip?: 'chessboard' | 'octant';
   /** Resize the drawing buffer (CSS pixels × devicePixelRatio handled by the Viewer). */
   resize(width: number, height: number): void;
   dispose(): void;

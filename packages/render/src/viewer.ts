@@ -35,6 +35,8 @@ export interface RenderStats {
   atomsDrawn: number;
   /** Milliseconds per pass of the last measured frame (renderers with lighting passes; {} otherwise). */
   passMs: Record<string, number>;
+  /** The grid renderer's empty-space skipping when it drew (null for other renderers). */
+  emptySpaceSkip: 'chessboard' | 'octant' | null;
 }
 
 export class Viewer extends EventTarget {
@@ -239,13 +241,14 @@ export class Viewer extends EventTarget {
 
   /** Draw one frame with the current camera. Does not wait for the GPU unless `sync` is set. */
   render(opts: { sync?: boolean } = {}): RenderStats {
-    if (this.contextLost || this.disposed) return { frameMs: 0, atomsDrawn: 0, passMs: {} };
+    if (this.contextLost || this.disposed) return { frameMs: 0, atomsDrawn: 0, passMs: {}, emptySpaceSkip: null };
     const [w, h] = this.bufferSize();
     const view = this.camera.viewState(w, h);
     const t0 = performance.now();
+    const skip = this.renderer.emptySpaceSkip ?? null; // as the draw below uses it (it may upgrade afterwards)
     const { atomsDrawn } = this.renderer.draw(view, { sync: opts.sync ?? false });
     if (opts.sync) this.readPixel(0, 0);
-    return { frameMs: performance.now() - t0, atomsDrawn, passMs: this.renderer.passMs ?? {} };
+    return { frameMs: performance.now() - t0, atomsDrawn, passMs: this.renderer.passMs ?? {}, emptySpaceSkip: skip };
   }
 
   /**

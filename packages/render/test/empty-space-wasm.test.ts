@@ -1,7 +1,9 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { buildGrid, emptySpaceDistance } from '@vizstream/grid';
-import { chamferKernelAvailable, emptySpaceDistanceFast } from '../src/empty-space-wasm.ts';
+import { buildGrid, emptySpaceDistance, emptySpaceOctantDistance } from '@vizstream/grid';
+import {
+  chamferKernelAvailable, emptySpaceDistanceFast, OCTANT_CODE_DISTANCES, octantCode, octantDistanceCodes, replicatedCodes,
+} from '../src/empty-space-wasm.ts';
 
 function rng(seed: number): () => number {
   let s = seed >>> 0 || 1;
@@ -67,5 +69,47 @@ describe('emptySpaceDistanceFast (WebAssembly chamfer)', () => {
   it('the committed kernel is what scripts/gen-wasm.ts writes from the .wat file', async () => {
     const { generateWasmModule, WASM_MODULES } = await import('../scripts/gen-wasm.ts');
     expect(readFileSync(new URL('../src/chamfer-wasm-bytes.ts', import.meta.url), 'utf8')).toBe(await generateWasmModule(WASM_MODULES.chamfer));
+  });
+});
+
+describe('octant distance codes (grid renderer, eight 4-bit codes per empty cell)', () => {
+  it('the WebAssembly kernel gives the JavaScript codes on random grids and shapes', () => {
+    const shapes: [number, number, number][] = [[16, 1, 1], [16, 5, 3], [17, 2, 9], [31, 7, 4], [33, 33, 33], [100, 21, 2]];
+    let seed = 11;
+    for (const dims of shapes) {
+      for (const fill of [0, 0.001, 0.01, 0.2, 1]) {
+        const cells = randomCells(dims, fill, seed++);
+        const fast = octantDistanceCodes(dims, cells);
+        const js = octantDistanceCodes(dims, cells, true);
+        let first = -1;
+        for (let c = 0; c < js.length && first < 0; c++) if (fast[c] !== js[c]) first = c;
+        expect(first, `${dims.join('x')} fill ${fill}: first difference at cell ${first}`).toBe(-1);
+      }
+    }
+  });
+
+  it('each nibble is the rounded-down code of that octant\'s distance; non-empty cells are 0', () => {
+    const dims: [number, number, number] = [20, 9, 13];
+    const cells = randomCells(dims, 0.005, 77);
+    const codes = octantDistanceCodes(dims, cells);
+    for (let o = 0; o < 8; o++) {
+      const d = emptySpaceOctantDistance(dims, cells, o);
+      for (let c = 0; c < d.length; c++) {
+        const code = (codes[c]! >>> (4 * o)) & 15;
+        if (cells[2 * c + 1]! > 0) expect(code).toBe(0);
+        expect(OCTANT_CODE_DISTANCES[code]!).toBeLessThanOrEqual(d[c]!);
+        if (code < 15) expect(OCTANT_CODE_DISTANCES[code + 1]!).toBeGreaterThan(d[c]!);
+      }
+    }
+  });
+
+  it('the table is what grid.frag decodes, and replicated codes repeat one code eight times', () => {
+    const decode = (c: number) => (c < 8 ? c : (2 + (c & 1)) << ((c >> 1) - 2));
+    expect(OCTANT_CODE_DISTANCES.map((_, c) => decode(c))).toEqual([...OCTANT_CODE_DISTANCES]);
+    const frag = readFileSync(new URL('../../../shaders/grid.frag', import.meta.url), 'utf8');
+    expect(frag).toContain('code < 8u ? code : (2u + (code & 1u)) << ((code >> 1) - 2u)');
+    for (const d of [0, 1, 7, 8, 11, 12, 95, 96, 255]) expect(OCTANT_CODE_DISTANCES[octantCode(d)]!).toBeLessThanOrEqual(d);
+    const rep = replicatedCodes(Uint8Array.from([0, 1, 9, 200]));
+    expect(Array.from(rep)).toEqual([0, 0x11111111, 0x88888888, 0xffffffff].map((v) => v >>> 0));
   });
 });

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { buildGrid, emptySpaceDistance } from '@vizstream/grid';
 import { cellsWithDistances, dequantizeAtoms, packedPairCount, packSpheres } from '../src/grid-textures.ts';
+import { replicatedCodes } from '../src/empty-space-wasm.ts';
 import type { SceneData } from '../src/scene-renderer.ts';
 
 function scene(n: number, seed: number): SceneData {
@@ -33,7 +34,7 @@ describe('grid textures: packed sphere lists', () => {
       const p = packSpheres(sc, grid);
       expect(p.pairs).toBe(packedPairCount(grid));
       const local = dequantizeAtoms(sc, grid.origin);
-      const dist = emptySpaceDistance(grid.dims, grid.cells);
+      const codes = replicatedCodes(emptySpaceDistance(grid.dims, grid.cells));
       const off = [0, 1, 2].map((a) => sc.bboxMin[a]! - grid.origin[a]!);
       const scale = [0, 1, 2].map((a) => (sc.bboxMax[a]! - sc.bboxMin[a]!) / 65535);
       const nCells = grid.dims[0] * grid.dims[1] * grid.dims[2];
@@ -42,7 +43,7 @@ describe('grid textures: packed sphere lists', () => {
         const count = grid.cells[2 * c + 1]!;
         expect(p.cells[2 * c + 1]).toBe(count);
         if (count === 0) {
-          expect(p.cells[2 * c]).toBe(dist[c]);
+          expect(p.cells[2 * c]).toBe(codes[c]);
           continue;
         }
         expect(p.cells[2 * c]).toBe(pairs);
@@ -61,11 +62,11 @@ describe('grid textures: packed sphere lists', () => {
     });
   }
 
-  it('indirect layout: empty cells carry the distance, non-empty cells are unchanged', () => {
+  it('indirect layout: empty cells carry the distance codes, non-empty cells are unchanged', () => {
     const sc = withGrid(scene(120, 5), 8);
     const grid = sc.grid!;
     const cells = cellsWithDistances(grid);
-    const dist = emptySpaceDistance(grid.dims, grid.cells);
+    const dist = replicatedCodes(emptySpaceDistance(grid.dims, grid.cells));
     for (let c = 0; c < cells.length / 2; c++) {
       expect(cells[2 * c + 1]).toBe(grid.cells[2 * c + 1]);
       expect(cells[2 * c]).toBe(grid.cells[2 * c + 1]! > 0 ? grid.cells[2 * c] : dist[c]);

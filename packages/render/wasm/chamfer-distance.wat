@@ -12,6 +12,13 @@
 ;; value depends on the cell before it. Together that is exactly the sequential recurrence of the
 ;; JavaScript chamfer. A row's last 16-cell chunk is aligned to its end and may overlap the one
 ;; before it: the step is idempotent, so recomputing those cells changes nothing.
+;;
+;; `octant` runs the directional transform of @vizstream/grid emptySpaceOctantDistance on the same
+;; padded layout (border 255 = beyond the grid, which counts as empty): one pass towards -s, where
+;; s = (sx, sy, sz) = (±1, ±1, ±1) is the octant's direction; per row the vector step takes the
+;; minimum over the 6 forward neighbours in other rows (c + r, c + q, c + r + q and the same
+;; shifted by sx), then the scalar scan adds the neighbour at x + sx. `codes` then ORs the 4-bit
+;; code of every interior cell's distance into a u32 per cell (unpadded, x fastest).
 (module
   (memory (export "memory") 1)
 
@@ -107,4 +114,120 @@
         (local.set $j (i32.sub (local.get $j) (i32.const 1)))
         (br_if $rows (i32.ge_s (local.get $j) (i32.const 1))))
       (local.set $k (i32.sub (local.get $k) (i32.const 1)))
-      (br_if $slabs (i32.ge_s (local.get $k) (i32.const 1))))))
+      (br_if $slabs (i32.ge_s (local.get $k) (i32.const 1)))))
+
+  ;; cell[c..c+15] = min(cell, 1 + min of the 6 cells at c + r, c + q, c + r + q and those + sx).
+  (func $ostep (param $c i32) (param $r i32) (param $q i32) (param $sx i32)
+    (local $m v128) (local $b i32)
+    (local.set $b (i32.add (local.get $c) (local.get $r)))
+    (local.set $m (i8x16.min_u (v128.load (local.get $b)) (v128.load (i32.add (local.get $b) (local.get $sx)))))
+    (local.set $b (i32.add (local.get $c) (local.get $q)))
+    (local.set $m (i8x16.min_u (local.get $m)
+      (i8x16.min_u (v128.load (local.get $b)) (v128.load (i32.add (local.get $b) (local.get $sx))))))
+    (local.set $b (i32.add (local.get $b) (local.get $r)))
+    (local.set $m (i8x16.min_u (local.get $m)
+      (i8x16.min_u (v128.load (local.get $b)) (v128.load (i32.add (local.get $b) (local.get $sx))))))
+    (v128.store (local.get $c)
+      (i8x16.min_u
+        (v128.load (local.get $c))
+        (i8x16.add_sat_u (local.get $m) (v128.const i8x16 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1)))))
+
+  ;; One octant pass over the padded volume at base; sx, sy, sz are +1 or -1.
+  (func (export "octant") (param $base i32) (param $nx i32) (param $ny i32) (param $nz i32)
+    (param $sx i32) (param $sy i32) (param $sz i32)
+    (local $px i32) (local $pz i32) (local $r i32) (local $q i32) (local $j i32) (local $k i32)
+    (local $x i32) (local $last i32) (local $row i32) (local $c i32) (local $d i32) (local $prev i32)
+    (local $n i32)
+    (local.set $px (i32.add (local.get $nx) (i32.const 2)))
+    (local.set $pz (i32.mul (local.get $px) (i32.add (local.get $ny) (i32.const 2))))
+    (local.set $r (i32.mul (local.get $sy) (local.get $px)))
+    (local.set $q (i32.mul (local.get $sz) (local.get $pz)))
+    (local.set $last (i32.sub (local.get $nx) (i32.const 15)))
+    ;; slabs and rows from the far side: k = nz .. 1 when sz = +1, 1 .. nz when sz = -1
+    (local.set $k (select (local.get $nz) (i32.const 1) (i32.gt_s (local.get $sz) (i32.const 0))))
+    (loop $slabs
+      (local.set $j (select (local.get $ny) (i32.const 1) (i32.gt_s (local.get $sy) (i32.const 0))))
+      (loop $rows
+        (local.set $row (i32.add (local.get $base)
+          (i32.add (i32.mul (local.get $k) (local.get $pz)) (i32.mul (local.get $j) (local.get $px)))))
+        (local.set $x (i32.const 1))
+        (loop $chunks
+          (call $ostep
+            (i32.add (local.get $row)
+              (select (local.get $x) (local.get $last) (i32.lt_s (local.get $x) (local.get $last))))
+            (local.get $r) (local.get $q) (local.get $sx))
+          (local.set $x (i32.add (local.get $x) (i32.const 16)))
+          (br_if $chunks (i32.le_s (local.get $x) (local.get $nx))))
+        ;; scan towards -sx from the row's far end (x = nx when sx = +1, x = 1 when sx = -1)
+        (local.set $x (select (local.get $nx) (i32.const 1) (i32.gt_s (local.get $sx) (i32.const 0))))
+        (local.set $prev (i32.load8_u (i32.add (local.get $row) (local.get $x))))
+        (local.set $n (i32.sub (local.get $nx) (i32.const 1)))
+        (block $done
+          (br_if $done (i32.eqz (local.get $n)))
+          (loop $scan
+            (local.set $x (i32.sub (local.get $x) (local.get $sx)))
+            (local.set $c (i32.add (local.get $row) (local.get $x)))
+            (local.set $d (i32.load8_u (local.get $c)))
+            (local.set $prev (i32.add (local.get $prev) (i32.const 1)))
+            (local.set $prev (select (local.get $d) (local.get $prev) (i32.lt_u (local.get $d) (local.get $prev))))
+            (i32.store8 (local.get $c) (local.get $prev))
+            (local.set $n (i32.sub (local.get $n) (i32.const 1)))
+            (br_if $scan (i32.gt_s (local.get $n) (i32.const 0)))))
+        (local.set $j (i32.sub (local.get $j) (local.get $sy)))
+        (br_if $rows (i32.and (i32.ge_s (local.get $j) (i32.const 1)) (i32.le_s (local.get $j) (local.get $ny)))))
+      (local.set $k (i32.sub (local.get $k) (local.get $sz)))
+      (br_if $slabs (i32.and (i32.ge_s (local.get $k) (i32.const 1)) (i32.le_s (local.get $k) (local.get $nz))))))
+
+;; out[c] |= code(d) << shift for every interior cell (out: u32 per cell, x fastest, at outBase),
+  ;; code(d) = min(d, 7) + #{t in 8 12 16 24 32 48 64 96 : d >= t}: the largest 4-bit code whose
+  ;; distance (see empty-space-wasm.ts) does not exceed d. 16 cells per step; a row's last chunk is
+  ;; aligned to its end and may overlap the one before it (OR-ing a code twice changes nothing).
+  (func $codes16 (param $src i32) (param $dst i32) (param $shift i32)
+    (local $d v128) (local $c v128) (local $h v128)
+    (local.set $d (v128.load (local.get $src)))
+    (local.set $c (i8x16.min_u (local.get $d) (v128.const i8x16 7 7 7 7 7 7 7 7 7 7 7 7 7 7 7 7)))
+    (local.set $c (i8x16.sub (local.get $c) (i8x16.ge_u (local.get $d) (v128.const i8x16 8 8 8 8 8 8 8 8 8 8 8 8 8 8 8 8))))
+    (local.set $c (i8x16.sub (local.get $c) (i8x16.ge_u (local.get $d) (v128.const i8x16 12 12 12 12 12 12 12 12 12 12 12 12 12 12 12 12))))
+    (local.set $c (i8x16.sub (local.get $c) (i8x16.ge_u (local.get $d) (v128.const i8x16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16 16))))
+    (local.set $c (i8x16.sub (local.get $c) (i8x16.ge_u (local.get $d) (v128.const i8x16 24 24 24 24 24 24 24 24 24 24 24 24 24 24 24 24))))
+    (local.set $c (i8x16.sub (local.get $c) (i8x16.ge_u (local.get $d) (v128.const i8x16 32 32 32 32 32 32 32 32 32 32 32 32 32 32 32 32))))
+    (local.set $c (i8x16.sub (local.get $c) (i8x16.ge_u (local.get $d) (v128.const i8x16 48 48 48 48 48 48 48 48 48 48 48 48 48 48 48 48))))
+    (local.set $c (i8x16.sub (local.get $c) (i8x16.ge_u (local.get $d) (v128.const i8x16 64 64 64 64 64 64 64 64 64 64 64 64 64 64 64 64))))
+    (local.set $c (i8x16.sub (local.get $c) (i8x16.ge_u (local.get $d) (v128.const i8x16 96 96 96 96 96 96 96 96 96 96 96 96 96 96 96 96))))
+    (local.set $h (i16x8.extend_low_i8x16_u (local.get $c)))
+    (v128.store (local.get $dst) (v128.or (v128.load (local.get $dst))
+      (i32x4.shl (i32x4.extend_low_i16x8_u (local.get $h)) (local.get $shift))))
+    (v128.store offset=16 (local.get $dst) (v128.or (v128.load offset=16 (local.get $dst))
+      (i32x4.shl (i32x4.extend_high_i16x8_u (local.get $h)) (local.get $shift))))
+    (local.set $h (i16x8.extend_high_i8x16_u (local.get $c)))
+    (v128.store offset=32 (local.get $dst) (v128.or (v128.load offset=32 (local.get $dst))
+      (i32x4.shl (i32x4.extend_low_i16x8_u (local.get $h)) (local.get $shift))))
+    (v128.store offset=48 (local.get $dst) (v128.or (v128.load offset=48 (local.get $dst))
+      (i32x4.shl (i32x4.extend_high_i16x8_u (local.get $h)) (local.get $shift)))))
+
+  (func (export "codes") (param $base i32) (param $outBase i32) (param $nx i32) (param $ny i32) (param $nz i32)
+    (param $shift i32)
+    (local $px i32) (local $pz i32) (local $j i32) (local $k i32) (local $x i32) (local $src i32)
+    (local $dst i32) (local $last i32) (local $at i32)
+    (local.set $px (i32.add (local.get $nx) (i32.const 2)))
+    (local.set $pz (i32.mul (local.get $px) (i32.add (local.get $ny) (i32.const 2))))
+    (local.set $last (i32.sub (local.get $nx) (i32.const 16)))
+    (local.set $dst (local.get $outBase))
+    (local.set $k (i32.const 1))
+    (loop $slabs
+      (local.set $j (i32.const 1))
+      (loop $rows
+        (local.set $src (i32.add (local.get $base)
+          (i32.add (i32.mul (local.get $k) (local.get $pz)) (i32.add (i32.mul (local.get $j) (local.get $px)) (i32.const 1)))))
+        (local.set $x (i32.const 0))
+        (loop $chunks
+          (local.set $at (select (local.get $x) (local.get $last) (i32.lt_s (local.get $x) (local.get $last))))
+          (call $codes16 (i32.add (local.get $src) (local.get $at))
+            (i32.add (local.get $dst) (i32.shl (local.get $at) (i32.const 2))) (local.get $shift))
+          (local.set $x (i32.add (local.get $x) (i32.const 16)))
+          (br_if $chunks (i32.lt_s (local.get $x) (local.get $nx))))
+        (local.set $dst (i32.add (local.get $dst) (i32.shl (local.get $nx) (i32.const 2))))
+        (local.set $j (i32.add (local.get $j) (i32.const 1)))
+        (br_if $rows (i32.le_s (local.get $j) (local.get $ny))))
+      (local.set $k (i32.add (local.get $k) (i32.const 1)))
+      (br_if $slabs (i32.le_s (local.get $k) (local.get $nz))))))
