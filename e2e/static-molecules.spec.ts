@@ -5,7 +5,7 @@
  * default SSAO darkens deep creases to near the background colour, which a pixel-coverage test
  * cannot tell from background (lighting.spec.ts checks the AO image itself).
  */
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { coverageMask } from './analytic.ts';
 import { hasSharedData } from './server-process.ts';
 import {
@@ -26,7 +26,7 @@ test('the default page shows the shipped protein as ray-cast spheres', async ({ 
 });
 
 /** Until the grid renderer has put the octant distances into its cell texture (a task after the first frame). */
-async function octantSkipping(page: import('@playwright/test').Page): Promise<void> {
+async function octantSkipping(page: Page): Promise<void> {
   await page.waitForFunction(async () => { await window.vizstream.frame(); return window.vizstream.stats().gridSkip === 'octant'; }, undefined, { timeout: 60_000, polling: 200 });
 }
 

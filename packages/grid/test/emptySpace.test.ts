@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { buildGrid, emptySpaceDistance } from '../src/index.ts';
-import { randomAtoms, rng } from './helpers.ts';
+import { randomAtoms, randomCells, rng } from './helpers.ts';
 
 /** Brute-force chessboard distance to the nearest non-empty cell, capped. */
 function bruteForce(dims: readonly [number, number, number], cells: Uint32Array, cap: number): number[] {
@@ -17,14 +17,6 @@ function bruteForce(dims: readonly [number, number, number], cells: Uint32Array,
     out.push(d);
   }
   return out;
-}
-
-function randomCells(dims: [number, number, number], fill: number, seed: number): Uint32Array {
-  const next = rng(seed);
-  const n = dims[0] * dims[1] * dims[2];
-  const cells = new Uint32Array(2 * n);
-  for (let c = 0; c < n; c++) cells[2 * c + 1] = next() < fill ? 1 + Math.floor(next() * 3) : 0;
-  return cells;
 }
 
 describe('emptySpaceDistance', () => {

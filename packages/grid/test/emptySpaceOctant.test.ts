@@ -1,18 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { emptySpaceDistance, emptySpaceOctantDistance } from '../src/index.ts';
 
-function rng(seed: number): () => number {
-  let s = seed >>> 0 || 1;
-  return () => ((s = (s * 1664525 + 1013904223) >>> 0) / 4294967296);
-}
-
-function randomCells(dims: [number, number, number], fill: number, seed: number): Uint32Array {
-  const next = rng(seed);
-  const n = dims[0] * dims[1] * dims[2];
-  const cells = new Uint32Array(2 * n);
-  for (let c = 0; c < n; c++) cells[2 * c + 1] = next() < fill ? 1 : 0;
-  return cells;
-}
+import { randomCells } from './helpers.ts';
 
 /** The definition: the largest k ≤ cap such that the k³ cube c + s·[0, k)³ holds no atom (beyond the grid: empty). */
 function bruteForce(dims: [number, number, number], cells: Uint32Array, octant: number, cap: number): Uint8Array {

@@ -12,6 +12,15 @@ export function rng(seed: number): () => number {
   };
 }
 
+/** Grid cells (start, count pairs) with a share `fill` of non-empty cells holding 1..3 atoms. */
+export function randomCells(dims: [number, number, number], fill: number, seed: number): Uint32Array {
+  const next = rng(seed);
+  const n = dims[0] * dims[1] * dims[2];
+  const cells = new Uint32Array(2 * n);
+  for (let c = 0; c < n; c++) cells[2 * c + 1] = next() < fill ? 1 + Math.floor(next() * 3) : 0;
+  return cells;
+}
+
 export interface Atoms {
   x: Float32Array;
   y: Float32Array;

@@ -97,16 +97,20 @@ export function octantCode(d: number): number {
 }
 
 const CODE_OF = Uint8Array.from({ length: 256 }, (_, d) => octantCode(d));
+const REPLICATED = Uint32Array.from(CODE_OF, (c) => Math.imul(c, 0x11111111) >>> 0);
 
 /**
- * The same code in all eight octants, from direction-free distances (emptySpaceDistance: an empty
- * chessboard ball of radius d - 1 holds every octant's cube of edge d). Serves until the octant
- * distances are computed (octantDistanceCodes); distances above 255 saturate.
+ * The same code in all eight octants, from a direction-free distance (emptySpaceDistance: an
+ * empty chessboard ball of radius d - 1 holds every octant's cube of edge d). Serves until the
+ * octant distances are computed (octantDistanceCodes); distances above 255 saturate.
  */
+export function replicatedCode(d: number): number {
+  return REPLICATED[d < 255 ? d : 255]!;
+}
+
+/** replicatedCode of every distance. */
 export function replicatedCodes(dist: Uint8Array | Uint16Array): Uint32Array {
-  const out = new Uint32Array(dist.length);
-  for (let c = 0; c < dist.length; c++) out[c] = Math.imul(CODE_OF[Math.min(dist[c]!, 255)]!, 0x11111111) >>> 0;
-  return out;
+  return Uint32Array.from(dist, replicatedCode);
 }
 
 /**

@@ -30,7 +30,7 @@
  *   colors    2D RGBA8, width 2^shift, per atom
  * Index i lives at texel (i & (width - 1), i >> shift).
  */
-import { emptySpaceDistanceFast, octantDistanceCodes, replicatedCodes } from './empty-space-wasm.ts';
+import { emptySpaceDistanceFast, octantDistanceCodes, replicatedCode } from './empty-space-wasm.ts';
 import type { GridData, SceneData } from './scene-renderer.ts';
 
 export interface GridTextures {
@@ -115,9 +115,9 @@ export function dequantizeAtoms(scene: SceneData, origin: readonly [number, numb
 export function cellsWithDistances(grid: GridData): Uint32Array {
   const [nx, ny, nz] = grid.dims;
   const n = nx * ny * nz;
-  const codes = replicatedCodes(emptySpaceDistanceFast(grid.dims, grid.cells));
+  const dist = emptySpaceDistanceFast(grid.dims, grid.cells);
   const out = grid.cells.slice(0, 2 * n);
-  for (let c = 0; c < n; c++) if (out[2 * c + 1] === 0) out[2 * c] = codes[c]!;
+  for (let c = 0; c < n; c++) if (out[2 * c + 1] === 0) out[2 * c] = replicatedCode(dist[c]!);
   return out;
 }
 
@@ -157,7 +157,7 @@ export function packSpheres(scene: SceneData, grid: GridData, pairs = packedPair
     words[2 * i] = (q[3 * i]! | (q[3 * i + 1]! << 16)) >>> 0;
     words[2 * i + 1] = (q[3 * i + 2]! | (qr << 16)) >>> 0;
   }
-  const codes = replicatedCodes(emptySpaceDistanceFast(grid.dims, grid.cells));
+  const dist = emptySpaceDistanceFast(grid.dims, grid.cells);
   const cells = new Uint32Array(2 * nCells);
   const spheres = new Uint32Array(4 * pairs);
   const atomList = new Uint32Array(2 * pairs);
@@ -166,7 +166,7 @@ export function packSpheres(scene: SceneData, grid: GridData, pairs = packedPair
   for (let c = 0; c < nCells; c++) {
     const count = src[2 * c + 1]!;
     if (count === 0) {
-      cells[2 * c] = codes[c]!;
+      cells[2 * c] = replicatedCode(dist[c]!);
       continue;
     }
     const start = src[2 * c]!;
