@@ -30,7 +30,7 @@ async function octantSkipping(page: Page): Promise<void> {
   await page.waitForFunction(async () => { await window.vizstream.frame(); return window.vizstream.stats().gridSkip === 'octant'; }, undefined, { timeout: 60_000, polling: 200 });
 }
 
-test('grid ray casting of the shipped protein: first frame with chessboard skipping, later frames with octant skipping, both the projected spheres and the impostor image', async ({ page }) => {
+test('grid ray casting of the shipped protein: first frame with chessboard skipping, later frames with octant skipping, both the projected spheres and the impostor image; the worker-packed grid the same from its first frame', async ({ page }) => {
   await openView(page, { renderer: 'impostor', lighting: 'phong' });
   const id = (await page.evaluate(() => window.vizstream.stats())).structure!;
   const impostor = await canvasImage(page);
@@ -47,6 +47,17 @@ test('grid ray casting of the shipped protein: first frame with chessboard skipp
   const diff = imageDifference(grid, impostor);
   expect(diff.mean, 'grid (octant skipping) vs impostor mean difference').toBeLessThan(4);
   expect(diff.bigShare, 'grid (octant skipping) vs impostor share of strongly different pixels').toBeLessThan(0.02);
+
+  // The grid built in the page's worker comes with its textures packed there and the octant
+  // distances already in: the first frame of that view skips by octant, and shows the same image.
+  await page.evaluate(() => window.vizstream.setPreprocess('client'));
+  const client = await page.evaluate(() => window.vizstream.stats());
+  expect(client.gridSource).toBe('client');
+  expect(client.gridSkip).toBe('octant');
+  await page.evaluate((c) => window.vizstream.setCamera(c!), camera);
+  const clientDiff = imageDifference(await canvasImage(page), grid);
+  expect(clientDiff.mean, 'grid from the worker-packed textures vs the page-packed ones').toBeLessThan(1);
+  expect(clientDiff.bigShare).toBeLessThan(0.002);
 });
 
 test.describe('real structures', () => {
@@ -92,14 +103,15 @@ test.describe('real structures', () => {
     expect(intersectionOverUnion(foreground(img), expected)).toBeGreaterThan(0.97);
   });
 
-  test('3J6R assembly 1, grid view with its grid built in the page on two threads: covers the projection and agrees with the impostors', async ({ page }) => {
+  test('3J6R assembly 1, grid view with its grid built and packed in the page on two threads: octant skipping from the first frame, covers the projection and agrees with the impostors', async ({ page }) => {
     test.setTimeout(300_000);
     const id = await structureId('3J6R.pdb');
     await openView(page, { structure: id, assembly: '1', renderer: 'grid', pre: 'client', lighting: 'phong' });
     const stats = await page.evaluate(() => window.vizstream.stats());
     expect(stats.gridSource).toBe('client');
     expect(stats.atomsDrawn).toBe(1_032_840);
-    await octantSkipping(page);
+    // Packed in the workers with the octant distances: the first frame already skips by octant.
+    expect(stats.gridSkip).toBe('octant');
     const grid = await canvasImage(page);
     const expected = coverageMask(await pageCamera(page, grid), await serverSpheres(id, '1'));
     expect(intersectionOverUnion(foreground(grid), expected), 'grid coverage against the projected spheres').toBeGreaterThan(0.97);

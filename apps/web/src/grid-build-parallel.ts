@@ -3,10 +3,19 @@
  * while a second worker (grid-slab-worker.ts) builds the upper one, then the slabs are merged;
  * the result is exactly buildGrid's. The slabs are split where half the atom centres lie below,
  * so both halves take about as long. Small systems, and engines without nested workers, build in
- * one piece here; a failed or broken helper makes this build its slab too.
+ * one piece here; a failed or broken helper makes this build its slab too. Given the atoms'
+ * packed words, each thread also packs its slab for the grid renderer (packCells), so the page
+ * uploads the slabs as they are instead of packing a million atoms on its own thread.
  */
 import { buildGrid, buildGridSlab, gridLayout, mergeGridSlabs, type GridOptions, type UniformGrid } from '@vizstream/grid';
+import { packSlab, type SlabPack } from './grid-slab-pack.ts';
 import type { SlabJob, SlabReply } from './grid-slab-protocol.ts';
+
+export interface ParallelGrid {
+  grid: UniformGrid;
+  /** The slabs packed for the grid renderer, in z order; null when no words were given. */
+  packed: SlabPack[] | null;
+}
 
 /** Below this many atoms one thread builds the grid (the helper's start and copies cost more than they save). */
 export const PARALLEL_GRID_MIN_ATOMS = 200_000;
@@ -63,26 +72,37 @@ function medianSlab(z: Float32Array, originZ: number, cellZ: number, nz: number)
   return nz >> 1;
 }
 
-/** buildGrid(x, y, z, radii, opts), on two threads when that pays. */
-export async function buildGridParallel(x: Float32Array, y: Float32Array, z: Float32Array, radii: Float32Array, opts: GridOptions): Promise<UniformGrid> {
+/**
+ * buildGrid(x, y, z, radii, opts), on two threads when that pays; with `words` (sphereWords of
+ * the same atoms) also the grid renderer's packed slabs.
+ */
+export async function buildGridParallel(x: Float32Array, y: Float32Array, z: Float32Array, radii: Float32Array, opts: GridOptions, words: Uint32Array | null = null): Promise<ParallelGrid> {
   const t0 = performance.now();
+  const whole = (grid: UniformGrid): ParallelGrid => ({
+    grid,
+    packed: words ? [packSlab({ k0: 0, k1: grid.dims[2], cells: grid.cells, atomIndices: grid.atomIndices }, grid.dims[0] * grid.dims[1], words)] : null,
+  });
   const w = x.length >= PARALLEL_GRID_MIN_ATOMS ? slabWorker() : null;
-  if (!w) return buildGrid(x, y, z, radii, opts);
+  if (!w) return whole(buildGrid(x, y, z, radii, opts));
   const layout = gridLayout(x, y, z, radii, opts);
-  const nz = layout.dims[2];
-  if (nz < 2) return mergeGridSlabs(layout, [buildGridSlab(layout, x, y, z, radii, 0, nz)], t0);
+  const [nx, ny, nz] = layout.dims;
+  if (nz < 2) return whole(mergeGridSlabs(layout, [buildGridSlab(layout, x, y, z, radii, 0, nz)], t0));
   const split = medianSlab(z, layout.origin[2], layout.cellSize[2], nz);
   const id = nextId++;
-  const job: SlabJob = { id, layout, x, y, z, radii, k0: split, k1: nz };
+  const job: SlabJob = { id, layout, x, y, z, radii, k0: split, k1: nz, words };
   const upper = new Promise<SlabReply>((resolve) => pending.set(id, resolve));
   try {
     w.postMessage(job); // copies the arrays: this worker reads them for its own slab meanwhile
   } catch {
     pending.delete(id);
-    return mergeGridSlabs(layout, [buildGridSlab(layout, x, y, z, radii, 0, nz)], t0);
+    return whole(mergeGridSlabs(layout, [buildGridSlab(layout, x, y, z, radii, 0, nz)], t0));
   }
   const lower = buildGridSlab(layout, x, y, z, radii, 0, split);
+  const lowerPack = words ? packSlab(lower, nx * ny, words) : null;
   const reply = await upper;
   const top = 'slab' in reply ? reply.slab : buildGridSlab(layout, x, y, z, radii, split, nz);
-  return mergeGridSlabs(layout, [lower, top], t0);
+  let topPack: SlabPack | null = null;
+  if (words) topPack = 'slab' in reply && reply.packed ? reply.packed : packSlab(top, nx * ny, words);
+  const grid = mergeGridSlabs(layout, [lower, top], t0);
+  return { grid, packed: lowerPack && topPack ? [lowerPack, topPack] : null };
 }

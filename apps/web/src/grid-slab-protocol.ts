@@ -1,5 +1,6 @@
 /** Messages between the load worker and its grid-slab worker (grid-build-parallel.ts). */
 import type { GridLayout, GridSlab } from '@vizstream/grid';
+import type { SlabPack } from './grid-slab-pack.ts';
 
 export interface SlabJob {
   id: number;
@@ -10,6 +11,8 @@ export interface SlabJob {
   radii: Float32Array;
   k0: number;
   k1: number;
+  /** The atoms' packed words (sphereWords): pack the slab too; null: the grid slab only. */
+  words: Uint32Array | null;
 }
 
-export type SlabReply = { id: number; slab: GridSlab } | { id: number; error: string };
+export type SlabReply = { id: number; slab: GridSlab; packed: SlabPack | null } | { id: number; error: string };

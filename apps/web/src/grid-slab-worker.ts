@@ -2,10 +2,12 @@
 /**
  * Module worker started by the load worker (grid-build-parallel.ts): builds one z-slab of a
  * uniform grid (@vizstream/grid buildGridSlab) while the load worker builds the other, so a
- * million-atom grid takes both cores. Jobs are answered in order, each with its id; the slab's
- * arrays are transferred back.
+ * million-atom grid takes both cores; given the atoms' packed words it packs the slab for the grid
+ * renderer as well (grid-slab-pack.ts). Jobs are answered in order, each with its id; the arrays
+ * are transferred back.
  */
 import { buildGridSlab } from '@vizstream/grid';
+import { packSlab } from './grid-slab-pack.ts';
 import type { SlabJob, SlabReply } from './grid-slab-protocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -16,8 +18,10 @@ self.onmessage = (e: MessageEvent<SlabJob>) => {
   let transfer: Transferable[] = [];
   try {
     const slab = buildGridSlab(job.layout, job.x, job.y, job.z, job.radii, job.k0, job.k1);
-    reply = { id: job.id, slab };
+    const packed = job.words ? packSlab(slab, job.layout.dims[0] * job.layout.dims[1], job.words) : null;
+    reply = { id: job.id, slab, packed };
     transfer = [slab.cells.buffer, slab.atomIndices.buffer];
+    if (packed) transfer.push(packed.cells.buffer, packed.spheres.buffer, packed.atomList.buffer);
   } catch (err) {
     reply = { id: job.id, error: (err as Error).message ?? String(err) };
   }

@@ -9,6 +9,7 @@ import { decodeMolecule, dequantizePositions, quantizePositions, type MoleculeMe
 import { colorAtoms } from '@vizstream/structure';
 import { buildGridParallel, warmGridSlabWorker } from './grid-build-parallel.ts';
 import type { SceneData } from '@vizstream/render';
+import { assemblePrepacked, octantDistanceCodes, sphereWords, type PrepackedGrid } from '@vizstream/render/grid-packing';
 import { errorFromBody, ApiError } from './api.ts';
 import type { ColorScheme } from './view-state.ts';
 import type {
@@ -263,6 +264,7 @@ async function load(req: LoadRequest): Promise<void> {
     let scene: SceneData;
     let expanded = false;
     let clientGridMs: number | null = null;
+    let codesMs: number | null = null;
     let gridBuildMs: number | null = null;
     let gridSummary: GridSummary | null = null;
     let colorMs = 0;
@@ -271,10 +273,21 @@ async function load(req: LoadRequest): Promise<void> {
       progress(req.seq, 'grid', 0, 1);
       const tg = performance.now();
       const mat = materialize(m, attrs);
-      const grid = await buildGridParallel(mat.x, mat.y, mat.z, mat.radii, {
+      // The grid renderer's textures are packed here too, slab by slab beside the build, with
+      // the octant empty-space codes: the page only uploads them, and its first frame already
+      // skips empty space by direction.
+      const words = sphereWords(mat.positions ?? m.positions, mat.radii);
+      const built = await buildGridParallel(mat.x, mat.y, mat.z, mat.radii, {
         ...(req.density !== undefined ? { density: req.density } : {}),
         ...(req.assign !== undefined ? { assign: req.assign } : {}),
-      });
+      }, words.words);
+      const grid = built.grid;
+      let prepacked: PrepackedGrid | undefined;
+      if (built.packed) {
+        const tp = performance.now();
+        prepacked = assemblePrepacked(grid.dims, built.packed, octantDistanceCodes(grid.dims, grid.cells), words.radiusScale, true);
+        codesMs = performance.now() - tp;
+      }
       clientGridMs = performance.now() - tg;
       gridBuildMs = grid.stats?.buildMs ?? null;
       gridSummary = {
@@ -299,7 +312,7 @@ async function load(req: LoadRequest): Promise<void> {
         groups: expanded
           ? [{ start: 0, count: mat.count, operators: new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0]) }]
           : m.groups,
-        grid: { dims: grid.dims, origin: grid.origin, cellSize: grid.cellSize, cells: grid.cells, atomIndices: grid.atomIndices },
+        grid: { dims: grid.dims, origin: grid.origin, cellSize: grid.cellSize, cells: grid.cells, atomIndices: grid.atomIndices, prepacked },
       };
     } else {
       progress(req.seq, 'color', 0, 1);
@@ -332,6 +345,7 @@ async function load(req: LoadRequest): Promise<void> {
       colorMs,
       clientGridMs,
       gridBuildMs,
+      codesMs,
       workerMs: performance.now() - t0,
     };
     kept.set(req.seq, attrs);
@@ -365,6 +379,11 @@ function transferablesOf(scene: SceneData): Transferable[] {
   if (scene.grid) {
     add(scene.grid.cells);
     add(scene.grid.atomIndices);
+    for (const p of scene.grid.prepacked?.slabs ?? []) {
+      add(p.cells);
+      add(p.spheres);
+      add(p.atomList);
+    }
   }
   return [...set];
 }

@@ -64,10 +64,12 @@ export interface LoadTimings {
   preprocessMs: number | null;
   decodeMs: number;
   colorMs: number;
-  /** Client-side grid: dequantize (+ assembly expansion) + buildGrid, ms; null when not built here. */
+  /** Client-side grid: dequantize (+ assembly expansion) + buildGrid + the grid renderer's packed textures, ms; null when not built here. */
   clientGridMs: number | null;
   /** buildGrid's own stats.buildMs for a client build. */
   gridBuildMs: number | null;
+  /** Client build: the octant empty-space codes of the packed textures, ms (within clientGridMs). */
+  codesMs: number | null;
   /** Total worker time for the load. */
   workerMs: number;
 }

@@ -31,6 +31,7 @@
  * Index i lives at texel (i & (width - 1), i >> shift).
  */
 import { emptySpaceDistanceFast, octantDistanceCodes, replicatedCode } from './empty-space-wasm.ts';
+import { packCells, pairCount, prepackedPairSpan, sphereWords, validatePrepacked, type PrepackedGrid } from './packed-grid.ts';
 import type { GridData, SceneData } from './scene-renderer.ts';
 
 export interface GridTextures {
@@ -76,19 +77,24 @@ function rowsFor(gl: WebGL2RenderingContext, count: number, shift: number, what:
   return rows;
 }
 
+/** Fill `count` texels row by row from row `row0` of the bound 2D texture (the tail of the last row stays as it is). */
+function subRows(gl: WebGL2RenderingContext, w: number, row0: number, format: number, type: number, data: ArrayBufferView, comps: number, count: number): void {
+  const full = Math.floor(count / w);
+  const typed = data as unknown as Uint8Array; // any typed array; subarray keeps the element type
+  if (full > 0) gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, row0, w, full, format, type, typed.subarray(0, full * w * comps));
+  const rest = count - full * w;
+  if (rest > 0) gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, row0 + full, rest, 1, format, type, typed.subarray(full * w * comps, count * comps));
+}
+
 /** Allocate width × rows and fill `count` texels row by row (the tail of the last row stays undefined). */
 function upload2D(
   gl: WebGL2RenderingContext, tex: WebGLTexture, shift: number, rows: number,
-  internal: number, format: number, type: number, data: ArrayBufferView & ArrayLike<number>, comps: number, count: number,
+  internal: number, format: number, type: number, data: ArrayBufferView, comps: number, count: number,
 ): void {
   const w = 1 << shift;
   gl.bindTexture(gl.TEXTURE_2D, tex);
   gl.texStorage2D(gl.TEXTURE_2D, 1, internal, w, rows);
-  const full = Math.floor(count / w);
-  const typed = data as unknown as Uint8Array; // any typed array; subarray keeps the element type
-  if (full > 0) gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, w, full, format, type, typed.subarray(0, full * w * comps));
-  const rest = count - full * w;
-  if (rest > 0) gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, full, rest, 1, format, type, typed.subarray(full * w * comps, count * comps));
+  subRows(gl, w, 0, format, type, data, comps, count);
 }
 
 /**
@@ -123,10 +129,7 @@ export function cellsWithDistances(grid: GridData): Uint32Array {
 
 /** Number of texels (sphere pairs) of the packed layout: Σ over non-empty cells of ⌈count / 2⌉. */
 export function packedPairCount(grid: GridData): number {
-  const n = grid.dims[0] * grid.dims[1] * grid.dims[2];
-  let pairs = 0;
-  for (let c = 0; c < n; c++) pairs += (grid.cells[2 * c + 1]! + 1) >>> 1;
-  return pairs;
+  return pairCount(grid.cells, grid.dims[0] * grid.dims[1] * grid.dims[2]);
 }
 
 export interface PackedSpheres {
@@ -141,47 +144,34 @@ export interface PackedSpheres {
   radiusScale: number;
 }
 
-/** The packed layout's data (see the file comment). */
+/** The packed layout's data (see the file comment), all of it on this thread. */
 export function packSpheres(scene: SceneData, grid: GridData, pairs = packedPairCount(grid)): PackedSpheres {
-  const [nx, ny, nz] = grid.dims;
-  const nCells = nx * ny * nz;
-  const n = scene.atomCount;
-  const radii = scene.radii, q = scene.positions;
-  let maxR = 0;
-  for (let i = 0; i < n; i++) if (radii[i]! > maxR) maxR = radii[i]!;
-  const radiusScale = maxR > 0 ? maxR / 65535 : 0;
-  // Per atom, its two words (qx | qy << 16, qz | qr << 16), built once and copied per entry.
-  const words = new Uint32Array(2 * n);
-  for (let i = 0; i < n; i++) {
-    const qr = maxR > 0 ? Math.round((radii[i]! / maxR) * 65535) : 0;
-    words[2 * i] = (q[3 * i]! | (q[3 * i + 1]! << 16)) >>> 0;
-    words[2 * i + 1] = (q[3 * i + 2]! | (qr << 16)) >>> 0;
-  }
+  const nCells = grid.dims[0] * grid.dims[1] * grid.dims[2];
+  const { words, radiusScale } = sphereWords(scene.positions, scene.radii);
+  const p = packCells(grid.cells, grid.atomIndices, nCells, words, pairs);
   const dist = emptySpaceDistanceFast(grid.dims, grid.cells);
-  const cells = new Uint32Array(2 * nCells);
-  const spheres = new Uint32Array(4 * pairs);
-  const atomList = new Uint32Array(2 * pairs);
-  const src = grid.cells, indices = grid.atomIndices;
-  let pair = 0;
-  for (let c = 0; c < nCells; c++) {
-    const count = src[2 * c + 1]!;
-    if (count === 0) {
-      cells[2 * c] = replicatedCode(dist[c]!);
-      continue;
-    }
-    const start = src[2 * c]!;
-    cells[2 * c] = pair;
-    cells[2 * c + 1] = count;
-    const e0 = 2 * pair;
-    for (let k = 0; k < count; k++) {
-      const a = indices[start + k]!;
-      atomList[e0 + k] = a;
-      spheres[2 * (e0 + k)] = words[2 * a]!;
-      spheres[2 * (e0 + k) + 1] = words[2 * a + 1]!;
-    }
-    pair += (count + 1) >>> 1;
-  }
-  return { cells, spheres, atomList, pairs, radiusScale };
+  const cells = p.cells;
+  for (let c = 0; c < nCells; c++) if (cells[2 * c + 1] === 0) cells[2 * c] = replicatedCode(dist[c]!);
+  return { cells, spheres: p.spheres, atomList: p.atomList, pairs, radiusScale };
+}
+
+/** Uploads a prepacked grid's slabs side by side (packed-grid.ts); false when its pairs do not fit the textures. */
+function uploadPrepacked(gl: WebGL2RenderingContext, t: { cells: WebGLTexture; atomList: WebGLTexture; spheres: WebGLTexture }, p: PrepackedGrid, dims: readonly [number, number, number], shift: number): boolean {
+  const [nx, ny, nz] = dims;
+  const span = prepackedPairSpan(p);
+  const maxRows = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
+  if (rowCount(2 * span, shift) > maxRows) return false;
+  const w = 1 << shift;
+  gl.bindTexture(gl.TEXTURE_3D, t.cells);
+  gl.texStorage3D(gl.TEXTURE_3D, 1, gl.RG32UI, nx, ny, nz);
+  for (const s of p.slabs) gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, s.k0, nx, ny, s.k1 - s.k0, gl.RG_INTEGER, gl.UNSIGNED_INT, s.cells);
+  gl.bindTexture(gl.TEXTURE_2D, t.atomList);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.R32UI, w, rowCount(2 * span, shift));
+  for (const s of p.slabs) subRows(gl, w, (2 * s.pairBase) / w, gl.RED_INTEGER, gl.UNSIGNED_INT, s.atomList, 1, 2 * s.pairs);
+  gl.bindTexture(gl.TEXTURE_2D, t.spheres);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32UI, w, rowCount(span, shift));
+  for (const s of p.slabs) subRows(gl, w, s.pairBase / w, gl.RGBA_INTEGER, gl.UNSIGNED_INT, s.spheres, 4, s.pairs);
+  return true;
 }
 
 export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData, grid: GridData, shift: number): GridTextures {
@@ -192,8 +182,6 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
   const n = scene.atomCount;
   const maxRows = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
   const atomRows = rowsFor(gl, n, shift, 'the atom data');
-  const pairs = packedPairCount(grid);
-  const packed = rowCount(2 * pairs, shift) <= maxRows;
 
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
   const cells = newTexture(gl, gl.TEXTURE_3D);
@@ -201,9 +189,19 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
   const atomList = newTexture(gl, gl.TEXTURE_2D);
   const spheres = newTexture(gl, gl.TEXTURE_2D);
   let radiusScale = 0;
-  let cellWords: Uint32Array;
-  if (packed) {
-    const p = packSpheres(scene, grid, pairs);
+  let cellWords: Uint32Array | null;
+  let octant = false;
+  let packed = true;
+  const pre = grid.prepacked;
+  if (pre) validatePrepacked(pre, grid.dims, 'grid renderer'); // throws before any texture is filled
+  if (pre && uploadPrepacked(gl, { cells, atomList, spheres }, pre, grid.dims, shift)) {
+    radiusScale = pre.radiusScale;
+    cellWords = null; // nothing to upgrade: the worker wrote the final codes (or none will come)
+    octant = pre.octant;
+    grid.prepacked = undefined; // consumed: a later setScene of this scene packs here
+  } else if (rowCount(2 * packedPairCount(grid), shift) <= maxRows) {
+    const p = packSpheres(scene, grid);
+    const pairs = p.pairs;
     radiusScale = p.radiusScale;
     cellWords = p.cells;
     gl.bindTexture(gl.TEXTURE_3D, cells);
@@ -211,6 +209,7 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
     upload2D(gl, atomList, shift, rowCount(2 * pairs, shift), gl.R32UI, gl.RED_INTEGER, gl.UNSIGNED_INT, p.atomList, 1, 2 * pairs);
     upload2D(gl, spheres, shift, rowCount(pairs, shift), gl.RGBA32UI, gl.RGBA_INTEGER, gl.UNSIGNED_INT, p.spheres, 4, pairs);
   } else {
+    packed = false;
     const listRows = rowsFor(gl, grid.atomIndices.length, shift, 'the atom index list');
     cellWords = cellsWithDistances(grid);
     gl.bindTexture(gl.TEXTURE_3D, cells);
@@ -221,7 +220,7 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
 
   const colors = newTexture(gl, gl.TEXTURE_2D);
   gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, 1 << shift, atomRows);
-  const tex: GridTextures = { cells, atomList, spheres, colors, packed, radiusScale, cellWords, octantDistances: false };
+  const tex: GridTextures = { cells, atomList, spheres, colors, packed, radiusScale, cellWords, octantDistances: octant };
   uploadColors(gl, tex, shift, scene.colors, n);
   gl.bindTexture(gl.TEXTURE_2D, null);
   gl.bindTexture(gl.TEXTURE_3D, null);

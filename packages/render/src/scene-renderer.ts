@@ -5,6 +5,7 @@
  */
 import type { MeshMessage } from '@vizstream/codec';
 import type { LightingMode, LightingSettings } from './lighting/lighting-settings.ts';
+import type { PrepackedGrid } from './packed-grid.ts';
 export type RendererKind = 'impostor' | 'grid' | 'grid-webgl1' | 'polygon';
 
 export interface InstanceGroupData {
@@ -23,6 +24,11 @@ export interface GridData {
   /** Two u32 per cell (x fastest, then y, then z): start into atomIndices, count. */
   cells: Uint32Array;
   atomIndices: Uint32Array;
+  /**
+   * The grid renderer's packed textures, already made (packed-grid.ts; a worker makes them beside
+   * the grid build): used instead of packing on this thread, and released once uploaded.
+   */
+  prepacked?: PrepackedGrid | undefined;
 }
 
 export interface SceneData {

@@ -94,9 +94,10 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
   const A = await openOurs(ctxPages.context, base, params, c.width, c.height, c.loadCapMs);
   const s0 = A.stats;
   await A.page.close();
-  const B = await openOurs(ctxPages.context, base, params, c.width, c.height, c.loadCapMs);
   // The view a user opens for the fastest first frame of a large structure: the grid renderer,
-  // its grid built in the page's worker from the small payload (no 80 MB server grid).
+  // its grid built in the page's worker from the small payload (no 80 MB server grid). Opened
+  // while no other page of ours is open (as every first frame here and the peers' are timed),
+  // so that a loaded million-atom page does not share the cores and the renderer process.
   let gridClientLoadMs: number | null = null;
   const gridErrors: string[] = [];
   if (!res.unavailable.grid) {
@@ -109,6 +110,7 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
       ctx.log(`${tag}: grid view with a client-side grid did not load (${(e as Error).message})`);
     }
   }
+  const B = await openOurs(ctxPages.context, base, params, c.width, c.height, c.loadCapMs);
   let page: Page = B.page;
   try {
     const run: OurRun = {
