@@ -4,17 +4,17 @@
  * the result is exactly buildGrid's. The slabs are split where half the atom centres lie below,
  * so both halves take about as long. Small systems, and engines without nested workers, build in
  * one piece here; a failed or broken helper makes this build its slab too. Given the atoms'
- * packed words, each thread also packs its slab for the grid renderer (packCells), so the page
+ * packed words, each thread also packs its slab for the grid renderer (packSlab), so the page
  * uploads the slabs as they are instead of packing a million atoms on its own thread.
  */
 import { buildGrid, buildGridSlab, gridLayout, mergeGridSlabs, type GridOptions, type UniformGrid } from '@vizstream/grid';
-import { packSlab, type SlabPack } from './grid-slab-pack.ts';
+import { packSlab, type SlabCells } from '@vizstream/render/grid-packing';
 import type { SlabJob, SlabReply } from './grid-slab-protocol.ts';
 
 export interface ParallelGrid {
   grid: UniformGrid;
   /** The slabs packed for the grid renderer, in z order; null when no words were given. */
-  packed: SlabPack[] | null;
+  packed: SlabCells[] | null;
 }
 
 /** Below this many atoms one thread builds the grid (the helper's start and copies cost more than they save). */
@@ -101,7 +101,7 @@ export async function buildGridParallel(x: Float32Array, y: Float32Array, z: Flo
   const lowerPack = words ? packSlab(lower, nx * ny, words) : null;
   const reply = await upper;
   const top = 'slab' in reply ? reply.slab : buildGridSlab(layout, x, y, z, radii, split, nz);
-  let topPack: SlabPack | null = null;
+  let topPack: SlabCells | null = null;
   if (words) topPack = 'slab' in reply && reply.packed ? reply.packed : packSlab(top, nx * ny, words);
   const grid = mergeGridSlabs(layout, [lower, top], t0);
   return { grid, packed: lowerPack && topPack ? [lowerPack, topPack] : null };

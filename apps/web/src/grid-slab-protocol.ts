@@ -1,6 +1,6 @@
 /** Messages between the load worker and its grid-slab worker (grid-build-parallel.ts). */
 import type { GridLayout, GridSlab } from '@vizstream/grid';
-import type { SlabPack } from './grid-slab-pack.ts';
+import type { SlabCells } from '@vizstream/render/grid-packing';
 
 export interface SlabJob {
   id: number;
@@ -15,4 +15,4 @@ export interface SlabJob {
   words: Uint32Array | null;
 }
 
-export type SlabReply = { id: number; slab: GridSlab; packed: SlabPack | null } | { id: number; error: string };
+export type SlabReply = { id: number; slab: GridSlab; packed: SlabCells | null } | { id: number; error: string };

@@ -3,11 +3,11 @@
  * Module worker started by the load worker (grid-build-parallel.ts): builds one z-slab of a
  * uniform grid (@vizstream/grid buildGridSlab) while the load worker builds the other, so a
  * million-atom grid takes both cores; given the atoms' packed words it packs the slab for the grid
- * renderer as well (grid-slab-pack.ts). Jobs are answered in order, each with its id; the arrays
+ * renderer as well (@vizstream/render/grid-packing packSlab). Jobs are answered in order, each with its id; the arrays
  * are transferred back.
  */
 import { buildGridSlab } from '@vizstream/grid';
-import { packSlab } from './grid-slab-pack.ts';
+import { packSlab } from '@vizstream/render/grid-packing';
 import type { SlabJob, SlabReply } from './grid-slab-protocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;

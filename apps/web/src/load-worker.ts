@@ -264,7 +264,6 @@ async function load(req: LoadRequest): Promise<void> {
     let scene: SceneData;
     let expanded = false;
     let clientGridMs: number | null = null;
-    let codesMs: number | null = null;
     let gridBuildMs: number | null = null;
     let gridSummary: GridSummary | null = null;
     let colorMs = 0;
@@ -282,12 +281,9 @@ async function load(req: LoadRequest): Promise<void> {
         ...(req.assign !== undefined ? { assign: req.assign } : {}),
       }, words.words);
       const grid = built.grid;
-      let prepacked: PrepackedGrid | undefined;
-      if (built.packed) {
-        const tp = performance.now();
-        prepacked = assemblePrepacked(grid.dims, built.packed, octantDistanceCodes(grid.dims, grid.cells), words.radiusScale, true);
-        codesMs = performance.now() - tp;
-      }
+      const prepacked: PrepackedGrid | undefined = built.packed
+        ? assemblePrepacked(grid.dims, built.packed, octantDistanceCodes(grid.dims, grid.cells), words.radiusScale, true)
+        : undefined;
       clientGridMs = performance.now() - tg;
       gridBuildMs = grid.stats?.buildMs ?? null;
       gridSummary = {
@@ -345,7 +341,6 @@ async function load(req: LoadRequest): Promise<void> {
       colorMs,
       clientGridMs,
       gridBuildMs,
-      codesMs,
       workerMs: performance.now() - t0,
     };
     kept.set(req.seq, attrs);

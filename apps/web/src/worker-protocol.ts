@@ -68,8 +68,6 @@ export interface LoadTimings {
   clientGridMs: number | null;
   /** buildGrid's own stats.buildMs for a client build. */
   gridBuildMs: number | null;
-  /** Client build: the octant empty-space codes of the packed textures, ms (within clientGridMs). */
-  codesMs: number | null;
   /** Total worker time for the load. */
   workerMs: number;
 }

@@ -192,6 +192,7 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
   let cellWords: Uint32Array | null;
   let octant = false;
   let packed = true;
+  let pairs: number | undefined;
   const pre = grid.prepacked;
   if (pre) validatePrepacked(pre, grid.dims, 'grid renderer'); // throws before any texture is filled
   if (pre && uploadPrepacked(gl, { cells, atomList, spheres }, pre, grid.dims, shift)) {
@@ -199,9 +200,8 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
     cellWords = null; // nothing to upgrade: the worker wrote the final codes (or none will come)
     octant = pre.octant;
     grid.prepacked = undefined; // consumed: a later setScene of this scene packs here
-  } else if (rowCount(2 * packedPairCount(grid), shift) <= maxRows) {
-    const p = packSpheres(scene, grid);
-    const pairs = p.pairs;
+  } else if (rowCount(2 * (pairs ??= packedPairCount(grid)), shift) <= maxRows) {
+    const p = packSpheres(scene, grid, pairs);
     radiusScale = p.radiusScale;
     cellWords = p.cells;
     gl.bindTexture(gl.TEXTURE_3D, cells);

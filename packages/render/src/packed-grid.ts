@@ -37,10 +37,13 @@ export interface PackedCells {
   pairs: number;
 }
 
-export interface PackedSlab extends PackedCells {
-  /** z cells k0 ≤ iz < k1 of the grid. */
+/** A packed z-slab of the grid (cells k0 ≤ iz < k1), pairs counted from the slab's start. */
+export interface SlabCells extends PackedCells {
   k0: number;
   k1: number;
+}
+
+export interface PackedSlab extends SlabCells {
   /** First pair of this slab in the textures (a multiple of PAIR_BASE_ALIGN). */
   pairBase: number;
 }
@@ -109,11 +112,19 @@ export function packCells(cells: Uint32Array, atomIndices: Uint32Array, nCells: 
 }
 
 /**
+ * packCells of one grid slab (z cells k0 ≤ iz < k1, its cells against its own atom list, as
+ * @vizstream/grid buildGridSlab gives them); `layer` = nx · ny.
+ */
+export function packSlab(slab: { k0: number; k1: number; cells: Uint32Array; atomIndices: Uint32Array }, layer: number, words: Uint32Array): SlabCells {
+  return { ...packCells(slab.cells, slab.atomIndices, layer * (slab.k1 - slab.k0), words), k0: slab.k0, k1: slab.k1 };
+}
+
+/**
  * Places packed slabs (z order, covering 0..nz) at aligned pair bases, makes their first pairs
  * global and writes each empty cell's distance codes from `codes` (one u32 per cell of the whole
  * grid, x fastest). The slabs' cell arrays are changed in place.
  */
-export function assemblePrepacked(dims: readonly [number, number, number], slabs: (PackedCells & { k0: number; k1: number })[], codes: Uint32Array, radiusScale: number, octant: boolean): PrepackedGrid {
+export function assemblePrepacked(dims: readonly [number, number, number], slabs: SlabCells[], codes: Uint32Array, radiusScale: number, octant: boolean): PrepackedGrid {
   const [nx, ny, nz] = dims;
   const layer = nx * ny;
   if (codes.length < layer * nz) throw new Error(`assemblePrepacked: ${codes.length} codes for ${layer * nz} cells`);

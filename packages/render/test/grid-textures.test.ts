@@ -3,18 +3,10 @@ import { buildGrid, emptySpaceDistance } from '@vizstream/grid';
 import { cellsWithDistances, dequantizeAtoms, packedPairCount, packSpheres } from '../src/grid-textures.ts';
 import { replicatedCodes } from '../src/empty-space-wasm.ts';
 import type { SceneData } from '../src/scene-renderer.ts';
+import { randomScene } from './random-scene.ts';
 
 function scene(n: number, seed: number): SceneData {
-  let s = seed;
-  const next = () => ((s = (s * 1103515245 + 12345) >>> 0) / 2 ** 32);
-  const positions = new Uint16Array(3 * n);
-  for (let i = 0; i < 3 * n; i++) positions[i] = Math.floor(next() * 65536);
-  const radii = new Float32Array(n);
-  for (let i = 0; i < n; i++) radii[i] = [1.2, 1.55, 1.7, 1.8, 1.52][i % 5]!;
-  return {
-    atomCount: n, bboxMin: [-12, 3, 100], bboxMax: [14, 20, 130], positions, radii,
-    colors: new Uint8Array(4 * n), groups: [{ start: 0, count: n, operators: new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0]) }],
-  };
+  return randomScene(n, seed, [-12, 3, 100], [14, 20, 130]);
 }
 
 function withGrid(sc: SceneData, density: number): SceneData {

@@ -2,20 +2,12 @@ import { describe, expect, it } from 'vitest';
 import { buildGridSlab, gridLayout } from '@vizstream/grid';
 import { packSpheres, dequantizeAtoms } from '../src/grid-textures.ts';
 import { octantDistanceCodes } from '../src/empty-space-wasm.ts';
-import { assemblePrepacked, packCells, PAIR_BASE_ALIGN, prepackedPairSpan, sphereWords, validatePrepacked, type PrepackedGrid } from '../src/packed-grid.ts';
+import { assemblePrepacked, packCells, packSlab, PAIR_BASE_ALIGN, prepackedPairSpan, sphereWords, validatePrepacked, type PrepackedGrid } from '../src/packed-grid.ts';
 import type { SceneData } from '../src/scene-renderer.ts';
+import { randomScene } from './random-scene.ts';
 
 function scene(n: number, seed: number): SceneData {
-  let s = seed;
-  const next = () => ((s = (s * 1103515245 + 12345) >>> 0) / 2 ** 32);
-  const positions = new Uint16Array(3 * n);
-  for (let i = 0; i < 3 * n; i++) positions[i] = Math.floor(next() * 65536);
-  const radii = new Float32Array(n);
-  for (let i = 0; i < n; i++) radii[i] = [1.2, 1.55, 1.7, 1.8, 1.52][i % 5]!;
-  return {
-    atomCount: n, bboxMin: [-30, 3, 100], bboxMax: [34, 60, 170], positions, radii,
-    colors: new Uint8Array(4 * n), groups: [{ start: 0, count: n, operators: new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0]) }],
-  };
+  return randomScene(n, seed, [-30, 3, 100], [34, 60, 170]);
 }
 
 /** The scene's grid built in z-slabs split at `splits`, each slab packed, then assembled. */
@@ -32,7 +24,7 @@ function slabbed(sc: SceneData, density: number, splits: number[]) {
   const whole = buildGridSlab(layout, x, y, z, sc.radii, 0, nz);
   const grid = { dims: layout.dims, origin: layout.origin, cellSize: layout.cellSize, cells: whole.cells, atomIndices: whole.atomIndices };
   const codes = octantDistanceCodes(layout.dims, whole.cells);
-  const packed = slabs.map((s) => ({ ...packCells(s.cells, s.atomIndices, nx * ny * (s.k1 - s.k0), words.words), k0: s.k0, k1: s.k1 }));
+  const packed = slabs.map((s) => packSlab(s, nx * ny, words.words));
   return { grid, codes, pre: assemblePrepacked(layout.dims, packed, codes, words.radiusScale, true) };
 }
 
