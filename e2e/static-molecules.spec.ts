@@ -38,7 +38,9 @@ test('grid ray casting of the shipped protein: first frame with chessboard skipp
   const expected = coverageMask(await pageCamera(page, impostor), await serverSpheres(id, '0'));
   await page.evaluate(() => window.vizstream.setRenderer('grid'));
   // The frame that answered the switch skipped empty cells by chessboard distances.
-  expect((await page.evaluate(() => window.vizstream.stats())).gridSkip).toBe('chessboard');
+  const server = await page.evaluate(() => window.vizstream.stats());
+  expect(server.gridSkip).toBe('chessboard');
+  expect(server.gridPairsAhead, 'a server grid is packed and uploaded in one piece').toBe(false);
   await octantSkipping(page);
   await page.evaluate((c) => window.vizstream.setCamera(c!), camera);
   const grid = await canvasImage(page);
@@ -54,6 +56,8 @@ test('grid ray casting of the shipped protein: first frame with chessboard skipp
   const client = await page.evaluate(() => window.vizstream.stats());
   expect(client.gridSource).toBe('client');
   expect(client.gridSkip).toBe('octant');
+  // Its sphere pairs were uploaded while the worker still wrote the cells, and the grid took them.
+  expect(client.gridPairsAhead).toBe(true);
   await page.evaluate((c) => window.vizstream.setCamera(c!), camera);
   const clientDiff = imageDifference(await canvasImage(page), grid);
   expect(clientDiff.mean, 'grid from the worker-packed textures vs the page-packed ones').toBeLessThan(1);
@@ -112,6 +116,7 @@ test.describe('real structures', () => {
     expect(stats.atomsDrawn).toBe(1_032_840);
     // Packed in the workers with the octant distances: the first frame already skips by octant.
     expect(stats.gridSkip).toBe('octant');
+    expect(stats.gridPairsAhead, 'sphere pairs uploaded while the worker wrote the cells').toBe(true);
     const grid = await canvasImage(page);
     const expected = coverageMask(await pageCamera(page, grid), await serverSpheres(id, '1'));
     expect(intersectionOverUnion(foreground(grid), expected), 'grid coverage against the projected spheres').toBeGreaterThan(0.97);

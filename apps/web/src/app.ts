@@ -9,6 +9,7 @@ import type { RendererKind, SceneData } from '@vizstream/render';
 import { moleculeUrl } from './api.ts';
 import { DEFAULT_GRID_ASSIGN, type GridOptions } from './grid-options.ts';
 import { ViewDeferred } from './deferred.ts';
+import { StagedGridPairs } from './staged-grid-pairs.ts';
 import { LoadSuperseded, type LoaderClient } from './loader-client.ts';
 import type { FrameInfo, RenderLoop } from './render-loop.ts';
 import { needsGrid, type AssemblyId, type ColorScheme, type Preprocess, type ViewParams } from './view-state.ts';
@@ -82,6 +83,8 @@ export class App {
   private warnedGen = 0;
   /** Grid density and assignment, server and worker builds alike (grid-options.ts). */
   gridOptions: GridOptions = { density: undefined, assign: DEFAULT_GRID_ASSIGN };
+  /** Client-side grids' sphere pairs, uploaded while the worker finishes the grid. */
+  private readonly pairs = new StagedGridPairs();
 
   constructor(
     initial: ViewParams,
@@ -224,6 +227,7 @@ export class App {
     if (this.dataFits(v) && this.inflight) {
       // Back to what is on screen: the pending load is no longer wanted.
       this.loader.cancel(this.inflight.seq);
+      this.pairs.drop(this.inflight.seq);
       this.inflight = null;
     }
     if (!this.dataFits(v)) {
@@ -238,7 +242,11 @@ export class App {
           (p) => {
             if (this.inflight?.seq === seq) this.onProgress(p);
           },
+          (p) => {
+            if (this.inflight?.seq === seq) this.pairs.receive(p, (parts) => this.host.stageGridPairs(parts));
+          },
         );
+        this.pairs.dropAllBut(seq);
         this.inflight = { key, seq, promise, startedAt: started };
       }
       const inflight = this.inflight;
@@ -246,15 +254,21 @@ export class App {
       try {
         reply = await inflight.promise;
       } catch (e) {
+        this.pairs.drop(inflight.seq);
         if (this.inflight === inflight) this.inflight = null;
         if (e instanceof LoadSuperseded || gen !== this.gen) return null;
         throw e;
       }
       if (this.inflight === inflight) this.inflight = null;
-      if (gen !== this.gen) return null;
+      if (gen !== this.gen) return null; // a newer reconcile installs this reply (and its pairs) or drops it
       this.events.progress('Uploading to the GPU…', 1);
       const prev = this.shown;
-      this.install(reply, v, grid);
+      try {
+        this.pairs.attach(reply);
+        this.install(reply, v, grid);
+      } finally {
+        this.pairs.drop(reply.seq); // the grid took the textures over, or nobody will
+      }
       moved = !prev || prev.structure !== v.structure || prev.assembly !== v.assembly;
       loadStarted = inflight.startedAt;
       fresh = true;

@@ -9,7 +9,7 @@
  */
 import { buildGrid, buildGridSlab, gridLayout, mergeGridSlabs, type GridOptions, type UniformGrid } from '@vizstream/grid';
 import { packSlab, type SlabCells } from '@vizstream/render/grid-packing';
-import type { SlabJob, SlabReply } from './grid-slab-protocol.ts';
+import type { SlabJob, SlabReply, SlabWorkerReady } from './grid-slab-protocol.ts';
 
 export interface ParallelGrid {
   grid: UniformGrid;
@@ -21,6 +21,8 @@ export interface ParallelGrid {
 export const PARALLEL_GRID_MIN_ATOMS = 200_000;
 
 let helper: Worker | null | undefined;
+/** Resolves true once the helper has said it is ready, false when it failed first (or there is none). */
+let helperReady: Promise<boolean> = Promise.resolve(false);
 let nextId = 1;
 /** The waiting builds, by job id: the resolver of each one's reply. */
 const pending = new Map<number, (r: SlabReply) => void>();
@@ -31,7 +33,10 @@ function slabWorker(): Worker | null {
   if (typeof Worker === 'undefined') return null;
   try {
     const w = new Worker(new URL('./grid-slab-worker.ts', import.meta.url), { type: 'module', name: 'vizstream-grid-slab' });
-    w.onmessage = (e: MessageEvent<SlabReply>) => {
+    let ready!: (ok: boolean) => void;
+    helperReady = new Promise<boolean>((r) => { ready = r; });
+    w.onmessage = (e: MessageEvent<SlabReply | SlabWorkerReady>) => {
+      if ('ready' in e.data) { ready(true); return; }
       const resolve = pending.get(e.data.id);
       pending.delete(e.data.id);
       resolve?.(e.data);
@@ -40,6 +45,7 @@ function slabWorker(): Worker | null {
       // Every waiting job falls back to a local build; later builds run in one piece.
       for (const [id, resolve] of pending) resolve({ id, error: why });
       pending.clear();
+      ready(false);
       helper = null;
       w.terminate();
     };
@@ -52,9 +58,28 @@ function slabWorker(): Worker | null {
   return helper;
 }
 
-/** Starts the helper ahead of the first large build, so its start-up is not on that build's clock. */
+/**
+ * Starts the helper ahead of the first large build, so its start-up is not on that build's clock.
+ * A nested worker starts only while the thread that created it is free to run tasks: a job posted
+ * before then waits until that thread's own slab is done, so the build gets no second core.
+ */
 export function warmGridSlabWorker(): void {
   slabWorker();
+}
+
+/**
+ * Whether the helper is ready for a job, waiting for it (this thread free meanwhile) at most
+ * `capMs`; call before a large build's long synchronous stretch.
+ */
+export async function gridSlabWorkerReady(capMs: number): Promise<boolean> {
+  if (!slabWorker()) return false;
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const cap = new Promise<boolean>((r) => { timer = setTimeout(() => r(false), capMs); });
+  try {
+    return await Promise.race([helperReady, cap]);
+  } finally {
+    clearTimeout(timer);
+  }
 }
 
 /** The z cell below which half the atom centres lie (at least 1, at most nz - 1). */

@@ -16,3 +16,6 @@ export interface SlabJob {
 }
 
 export type SlabReply = { id: number; slab: GridSlab; packed: SlabCells | null } | { id: number; error: string };
+
+/** Posted once by the grid-slab worker when its module has run: it takes jobs from now on. */
+export interface SlabWorkerReady { ready: true }

@@ -4,11 +4,11 @@
  * uniform grid (@vizstream/grid buildGridSlab) while the load worker builds the other, so a
  * million-atom grid takes both cores; given the atoms' packed words it packs the slab for the grid
  * renderer as well (@vizstream/render/grid-packing packSlab). Jobs are answered in order, each with its id; the arrays
- * are transferred back.
+ * are transferred back. Once its module has run it says so ({ ready: true }).
  */
 import { buildGridSlab } from '@vizstream/grid';
 import { packSlab } from '@vizstream/render/grid-packing';
-import type { SlabJob, SlabReply } from './grid-slab-protocol.ts';
+import type { SlabJob, SlabReply, SlabWorkerReady } from './grid-slab-protocol.ts';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -27,3 +27,5 @@ self.onmessage = (e: MessageEvent<SlabJob>) => {
   }
   self.postMessage(reply, transfer);
 };
+
+self.postMessage({ ready: true } satisfies SlabWorkerReady);

@@ -7,9 +7,9 @@
  */
 import { decodeMolecule, dequantizePositions, quantizePositions, type MoleculeMessage } from '@vizstream/codec';
 import { colorAtoms } from '@vizstream/structure';
-import { buildGridParallel, warmGridSlabWorker } from './grid-build-parallel.ts';
+import { buildGridParallel, gridSlabWorkerReady, PARALLEL_GRID_MIN_ATOMS, warmGridSlabWorker } from './grid-build-parallel.ts';
 import type { SceneData } from '@vizstream/render';
-import { assemblePrepacked, octantDistanceCodes, sphereWords, type PrepackedGrid } from '@vizstream/render/grid-packing';
+import { assemblePrepacked, octantDistanceCodes, placedPairs, sphereWords, type PrepackedGrid } from '@vizstream/render/grid-packing';
 import { errorFromBody, ApiError } from './api.ts';
 import type { ColorScheme } from './view-state.ts';
 import type {
@@ -26,6 +26,8 @@ declare const self: DedicatedWorkerGlobalScope;
 /** Largest assembly the worker materializes to build a client-side grid. */
 const MAX_EXPANDED_ATOMS = 10_000_000;
 const PROGRESS_INTERVAL_MS = 50;
+/** Longest wait for the grid-slab helper to finish starting before a large client-side grid build. */
+const HELPER_READY_CAP_MS = 300;
 
 interface ColorAttributes {
   element: Uint8Array;
@@ -164,8 +166,7 @@ function materialize(m: MoleculeMessage, attrs: ColorAttributes): Materialized {
     }
     return { count: n, x, y, z, radii: m.radii, attrs, positions: null, bboxMin: m.bboxMin, bboxMax: m.bboxMax };
   }
-  let total = 0;
-  for (const g of m.groups) total += g.count * Math.floor(g.operators.length / 12);
+  const total = expandedCount(m);
   if (total > MAX_EXPANDED_ATOMS) {
     throw new Error(
       `Assembly has ${total.toLocaleString('en-US')} atoms; client-side grid building is limited to ` +
@@ -229,6 +230,14 @@ function materialize(m: MoleculeMessage, attrs: ColorAttributes): Materialized {
   };
 }
 
+/** Atoms after expanding every group's operators. */
+function expandedCount(m: MoleculeMessage): number {
+  if (m.groups.length === 0) return m.atomCount;
+  let total = 0;
+  for (const g of m.groups) total += g.count * Math.floor(g.operators.length / 12);
+  return total;
+}
+
 function colorsFor(scheme: ColorScheme, attrs: ColorAttributes): Uint8Array {
   return colorAtoms(scheme, attrs);
 }
@@ -237,8 +246,6 @@ async function load(req: LoadRequest): Promise<void> {
   const t0 = performance.now();
   const ctrl = new AbortController();
   inFlight.set(req.seq, ctrl);
-  // A client-side grid may take the second core: start its worker while the download runs.
-  if (req.grid === 'client') warmGridSlabWorker();
   try {
     const { body, headers, ms: downloadMs } = await download(req, ctrl.signal);
     if (ctrl.signal.aborted) return;
@@ -271,6 +278,10 @@ async function load(req: LoadRequest): Promise<void> {
     if (req.grid === 'client') {
       progress(req.seq, 'grid', 0, 1);
       const tg = performance.now();
+      // The build below runs without a break; a helper still starting would get its slab only
+      // after this thread's own (grid-build-parallel.ts), so let it finish starting first.
+      if (expandedCount(m) >= PARALLEL_GRID_MIN_ATOMS) await gridSlabWorkerReady(HELPER_READY_CAP_MS);
+      if (ctrl.signal.aborted) return;
       const mat = materialize(m, attrs);
       // The grid renderer's textures are packed here too, slab by slab beside the build, with
       // the octant empty-space codes: the page only uploads them, and its first frame already
@@ -281,6 +292,15 @@ async function load(req: LoadRequest): Promise<void> {
         ...(req.assign !== undefined ? { assign: req.assign } : {}),
       }, words.words);
       const grid = built.grid;
+      if (built.packed) {
+        // The pairs go to the page now, to be uploaded while the codes below are computed.
+        const parts = placedPairs(built.packed);
+        post({ type: 'grid-pairs', seq: req.seq, parts }, [...new Set(parts.flatMap((p) => [p.spheres.buffer, p.atomList.buffer]))]);
+        for (const s of built.packed) {
+          s.spheres = new Uint32Array(0); // transferred: the page puts them back (staged-grid-pairs.ts)
+          s.atomList = new Uint32Array(0);
+        }
+      }
       const prepacked: PrepackedGrid | undefined = built.packed
         ? assemblePrepacked(grid.dims, built.packed, octantDistanceCodes(grid.dims, grid.cells), words.radiusScale, true)
         : undefined;
@@ -382,6 +402,10 @@ function transferablesOf(scene: SceneData): Transferable[] {
   }
   return [...set];
 }
+
+// A client-side grid of a large structure takes the second core: its helper starts now, while
+// this worker is idle, rather than on the first such load (see warmGridSlabWorker).
+warmGridSlabWorker();
 
 self.onmessage = (ev: MessageEvent<WorkerRequest>) => {
   const req = ev.data;

@@ -5,6 +5,7 @@
 import type { ColorScheme } from './view-state.ts';
 import type {
   ColorsReply,
+  GridPairsReply,
   GridSource,
   LoadedReply,
   ProgressReply,
@@ -30,6 +31,7 @@ interface PendingLoad {
   resolve: (r: LoadedReply) => void;
   reject: (e: Error) => void;
   onProgress: (p: ProgressReply) => void;
+  onPairs: ((p: GridPairsReply) => void) | undefined;
 }
 
 interface PendingRecolor {
@@ -62,14 +64,15 @@ export class LoaderClient {
     this.worker.onmessageerror = () => this.failAll(new LoadError('Load worker sent an unreadable message', null));
   }
 
-  load(opts: LoadOptions, onProgress: (p: ProgressReply) => void): { seq: number; promise: Promise<LoadedReply> } {
+  /** `onPairs`: a client-side grid's sphere pairs, ahead of the 'loaded' reply (GridPairsReply). */
+  load(opts: LoadOptions, onProgress: (p: ProgressReply) => void, onPairs?: (p: GridPairsReply) => void): { seq: number; promise: Promise<LoadedReply> } {
     const seq = ++this.seq;
     for (const [s, p] of this.loads) {
       p.reject(new LoadSuperseded());
       this.loads.delete(s);
     }
     const promise = new Promise<LoadedReply>((resolve, reject) => {
-      this.loads.set(seq, { resolve, reject, onProgress });
+      this.loads.set(seq, { resolve, reject, onProgress, onPairs });
     });
     this.send({ type: 'load', seq, url: new URL(opts.url, location.href).href, color: opts.color, grid: opts.grid, ...(opts.density !== undefined ? { density: opts.density } : {}), ...(opts.assign !== undefined ? { assign: opts.assign } : {}) });
     return { seq, promise };
@@ -115,6 +118,9 @@ export class LoaderClient {
     switch (msg.type) {
       case 'progress':
         this.loads.get(msg.seq)?.onProgress(msg);
+        break;
+      case 'grid-pairs':
+        this.loads.get(msg.seq)?.onPairs?.(msg);
         break;
       case 'loaded': {
         const p = this.loads.get(msg.seq);

@@ -3,7 +3,7 @@
  * keeps its drawing buffer the size of the element, frames the molecule (every assembly operator
  * included), and reads one pixel back so a frame can be waited for.
  */
-import { DEFAULT_LIGHTING, Viewer, boxFitPoints, fitPoints, mergeLighting, sceneFitPoints, sceneWorldBounds, type FitPoints, type LightingMode, type LightingSettings, type RendererKind, type SceneData, type SceneOverlay } from '@vizstream/render';
+import { DEFAULT_LIGHTING, Viewer, boxFitPoints, fitPoints, mergeLighting, sceneFitPoints, sceneWorldBounds, type FitPoints, type LightingMode, type LightingSettings, type PlacedPairs, type RendererKind, type SceneData, type SceneOverlay, type StagedPairs } from '@vizstream/render';
 import type { MeshMessage } from '@vizstream/codec';
 import type { FrameInfo } from './render-loop.ts';
 
@@ -86,6 +86,11 @@ export class ViewerHost {
     return this.lastSkip;
   }
 
+  /** The grid renderer: whether the scene's sphere pairs were uploaded while its worker finished the grid (null otherwise). */
+  get gridPairsAhead(): boolean | null {
+    return this.viewer?.gridPairsAhead ?? null;
+  }
+
   get ready(): boolean {
     return this.viewer !== null;
   }
@@ -122,6 +127,11 @@ export class ViewerHost {
     v.setScene(scene, { fit: false });
     const { min, max } = this.worldBox(scene);
     v.camera.setSceneBounds(min, max);
+  }
+
+  /** A coming client-side grid's sphere pairs, uploaded now when the current renderer can (Viewer.stagePairs). */
+  stageGridPairs(parts: readonly PlacedPairs[]): StagedPairs | null {
+    return this.viewer?.stagePairs(parts) ?? null;
   }
 
   setColors(colors: Uint8Array): void {

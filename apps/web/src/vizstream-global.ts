@@ -49,6 +49,8 @@ export interface VizstreamStats {
   lightingMode: LightingMode;
   /** Grid renderer, last frame: empty cells skipped by chessboard distances (right after a load) or by the larger octant distances (computed after the first frame); null for other renderers. */
   gridSkip: 'chessboard' | 'octant' | null;
+  /** Grid renderer: true when the scene's sphere pairs were uploaded ahead of it, while the worker still wrote the client-side grid's cells; null for other renderers. */
+  gridPairsAhead: boolean | null;
 }
 
 export interface VizstreamApi {
@@ -198,6 +200,7 @@ export function installGlobal(d: GlobalDeps): VizstreamApi {
         lighting: host.lighting,
         lightingMode: host.effectiveLightingMode,
         gridSkip: host.emptySpaceSkip,
+        gridPairsAhead: host.gridPairsAhead,
       };
     },
     spin(dps: number) {

@@ -3,7 +3,7 @@
  * Every message carries the `seq` of the load it belongs to, so replies of a superseded load are
  * recognized and dropped.
  */
-import type { SceneData } from '@vizstream/render';
+import type { PlacedPairs, SceneData } from '@vizstream/render';
 import type { ColorScheme } from './view-state.ts';
 
 /** Where the uniform grid comes from: not needed, built by the server (grid=1) or in the worker. */
@@ -110,4 +110,17 @@ export interface ErrorReply {
   recolor?: boolean;
 }
 
-export type WorkerReply = ProgressReply | LoadedReply | ColorsReply | ErrorReply;
+/**
+ * A client-side grid's sphere pairs, sent as soon as every slab is packed and before the load's
+ * 'loaded' reply (which follows once the empty-space codes are written), so the page can upload
+ * them meanwhile. That reply's prepacked slabs then carry empty `spheres` / `atomList` arrays
+ * (transferred here): the page puts these back in their place.
+ */
+export interface GridPairsReply {
+  type: 'grid-pairs';
+  seq: number;
+  /** One per prepacked slab, z order. */
+  parts: PlacedPairs[];
+}
+
+export type WorkerReply = ProgressReply | GridPairsReply | LoadedReply | ColorsReply | ErrorReply;

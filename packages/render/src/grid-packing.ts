@@ -3,5 +3,5 @@
  * sphere layout built slab by slab (packed-grid.ts) and the octant empty-space codes
  * (empty-space-wasm.ts). Imported as `@vizstream/render/grid-packing` by the page's load worker.
  */
-export { PAIR_BASE_ALIGN, sphereWords, pairCount, packCells, packSlab, assemblePrepacked, prepackedPairSpan, validatePrepacked, type SphereWords, type PackedCells, type SlabCells, type PackedSlab, type PrepackedGrid } from './packed-grid.ts';
+export { PAIR_BASE_ALIGN, sphereWords, pairCount, packCells, packSlab, assemblePrepacked, pairBases, placedPairs, prepackedPairSpan, validatePrepacked, type SphereWords, type PackedCells, type SlabCells, type PackedSlab, type PrepackedGrid, type PlacedPairs } from './packed-grid.ts';
 export { octantDistanceCodes, OCTANT_CODE_DISTANCES } from './empty-space-wasm.ts';

@@ -13,7 +13,8 @@ import { LitSphereRenderer } from './lit-sphere-renderer.ts';
 import { ProgramCache } from './shader-source.ts';
 import { createCanvas, createWebGL2Context, DEFAULT_BACKGROUND, type RendererOptions } from './gl-context.ts';
 import { validateColors, validateScene } from './scene-validate.ts';
-import { createGridTextures, deleteGridTextures, textureShift, upgradeToOctantDistances, uploadColors, type GridTextures } from './grid-textures.ts';
+import { createGridTextures, deleteGridTextures, stagePairs, textureShift, upgradeToOctantDistances, uploadColors, type GridTextures, type StagedPairs } from './grid-textures.ts';
+import type { PlacedPairs } from './packed-grid.ts';
 import { mat4Multiply } from './math/mat4.ts';
 import { normalize3 } from './math/vec3.ts';
 
@@ -100,6 +101,14 @@ export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
     this.textures = textures;
     this.scene = scene;
     this.grid = grid;
+  }
+
+  get pairsUploadedAhead(): boolean | undefined {
+    return this.textures?.pairsAhead;
+  }
+
+  stagePairs(parts: readonly PlacedPairs[]): StagedPairs | null {
+    return this.gl.isContextLost() ? null : stagePairs(this.gl, parts, this.shift);
   }
 
   setColors(colors: Uint8Array): void {

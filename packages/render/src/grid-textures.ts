@@ -31,7 +31,7 @@
  * Index i lives at texel (i & (width - 1), i >> shift).
  */
 import { emptySpaceDistanceFast, octantDistanceCodes, replicatedCode } from './empty-space-wasm.ts';
-import { packCells, pairCount, prepackedPairSpan, sphereWords, validatePrepacked, type PrepackedGrid } from './packed-grid.ts';
+import { PAIR_BASE_ALIGN, packCells, pairCount, sphereWords, validatePrepacked, type PlacedPairs, type PrepackedGrid } from './packed-grid.ts';
 import type { GridData, SceneData } from './scene-renderer.ts';
 
 export interface GridTextures {
@@ -47,6 +47,8 @@ export interface GridTextures {
   cellWords: Uint32Array | null;
   /** Whether the empty cells hold the octant distances yet (otherwise the chessboard distance). */
   octantDistances: boolean;
+  /** Whether `spheres` and `atomList` are staged textures taken over (stagePairs). */
+  pairsAhead: boolean;
 }
 
 /** log2 of the 2D texture width: a power of two, at most 4096 and at most MAX_TEXTURE_SIZE. */
@@ -155,22 +157,92 @@ export function packSpheres(scene: SceneData, grid: GridData, pairs = packedPair
   return { cells, spheres: p.spheres, atomList: p.atomList, pairs, radiusScale };
 }
 
-/** Uploads a prepacked grid's slabs side by side (packed-grid.ts); false when its pairs do not fit the textures. */
-function uploadPrepacked(gl: WebGL2RenderingContext, t: { cells: WebGLTexture; atomList: WebGLTexture; spheres: WebGLTexture }, p: PrepackedGrid, dims: readonly [number, number, number], shift: number): boolean {
-  const [nx, ny, nz] = dims;
-  const span = prepackedPairSpan(p);
+/**
+ * The sphere-pair textures (`spheres`, `atomList`) of a prepacked grid, uploaded ahead of the
+ * rest (stagePairs): while a worker still writes the cells' empty-space codes, the page fills
+ * these. A later createGridTextures of a grid whose slabs lie exactly at these bases, on the same
+ * context and texture width, takes them over (`adopted`); otherwise releaseStagedPairs frees them.
+ */
+export interface StagedPairs {
+  readonly gl: WebGL2RenderingContext;
+  readonly shift: number;
+  readonly spheres: WebGLTexture;
+  readonly atomList: WebGLTexture;
+  /** pairBase, pairs of each slab, z order. */
+  readonly layout: readonly (readonly [number, number])[];
+  /** True once a grid's textures own them (releaseStagedPairs then leaves them alone). */
+  adopted: boolean;
+  released: boolean;
+}
+
+/** Allocates both pair textures for pairs 0 .. span and fills each part at its base; false when they do not fit. */
+function uploadPairs(gl: WebGL2RenderingContext, t: { atomList: WebGLTexture; spheres: WebGLTexture }, parts: readonly PlacedPairs[], shift: number): boolean {
+  const last = parts[parts.length - 1];
+  const span = last ? last.pairBase + last.pairs : 0;
   const maxRows = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
   if (rowCount(2 * span, shift) > maxRows) return false;
   const w = 1 << shift;
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+  gl.bindTexture(gl.TEXTURE_2D, t.atomList);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.R32UI, w, rowCount(2 * span, shift));
+  for (const s of parts) subRows(gl, w, (2 * s.pairBase) / w, gl.RED_INTEGER, gl.UNSIGNED_INT, s.atomList, 1, 2 * s.pairs);
+  gl.bindTexture(gl.TEXTURE_2D, t.spheres);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32UI, w, rowCount(span, shift));
+  for (const s of parts) subRows(gl, w, s.pairBase / w, gl.RGBA_INTEGER, gl.UNSIGNED_INT, s.spheres, 4, s.pairs);
+  return true;
+}
+
+/**
+ * Uploads the sphere pairs of a grid's slabs (placedPairs of packed-grid.ts, bases multiples of
+ * PAIR_BASE_ALIGN) ahead of its cells and asks the GPU to start on them; null when they would not
+ * fit (the grid then uploads as usual). Checks the parts' bases and lengths first.
+ */
+export function stagePairs(gl: WebGL2RenderingContext, parts: readonly PlacedPairs[], shift: number): StagedPairs | null {
+  let end = 0;
+  for (const s of parts) {
+    if (!Number.isInteger(s.pairs) || s.pairs < 0 || s.spheres.length < 4 * s.pairs || s.atomList.length < 2 * s.pairs) {
+      throw new Error(`grid renderer: staged pairs at ${s.pairBase}: ${s.pairs} pairs but ${s.spheres.length} sphere words and ${s.atomList.length} list entries`);
+    }
+    if (!Number.isInteger(s.pairBase) || s.pairBase % PAIR_BASE_ALIGN !== 0 || s.pairBase < end) {
+      throw new Error(`grid renderer: staged pairs start at ${s.pairBase}: not a multiple of ${PAIR_BASE_ALIGN} at or after ${end}`);
+    }
+    end = s.pairBase + s.pairs;
+  }
+  const t = { atomList: newTexture(gl, gl.TEXTURE_2D), spheres: newTexture(gl, gl.TEXTURE_2D) };
+  if (!uploadPairs(gl, t, parts, shift)) {
+    gl.deleteTexture(t.atomList);
+    gl.deleteTexture(t.spheres);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+    return null;
+  }
+  gl.bindTexture(gl.TEXTURE_2D, null);
+  gl.flush(); // the GPU process copies the data in while the cells are still being made
+  return { gl, shift, ...t, layout: parts.map((s) => [s.pairBase, s.pairs] as const), adopted: false, released: false };
+}
+
+/** Frees staged pair textures that no grid took over (a no-op once adopted or released). */
+export function releaseStagedPairs(s: StagedPairs): void {
+  if (s.adopted || s.released) return;
+  s.released = true;
+  if (!s.gl.isContextLost()) {
+    s.gl.deleteTexture(s.spheres);
+    s.gl.deleteTexture(s.atomList);
+  }
+}
+
+/** Whether `s` holds exactly the pairs of `p`'s slabs, for this context and width. */
+function stagedFits(s: StagedPairs | undefined, p: PrepackedGrid, gl: WebGL2RenderingContext, shift: number): s is StagedPairs {
+  if (!s || s.adopted || s.released || s.gl !== gl || s.shift !== shift || s.layout.length !== p.slabs.length) return false;
+  return p.slabs.every((slab, i) => s.layout[i]![0] === slab.pairBase && s.layout[i]![1] === slab.pairs);
+}
+
+/** Uploads a prepacked grid's slabs side by side (packed-grid.ts); false when its pairs do not fit the textures. */
+function uploadPrepacked(gl: WebGL2RenderingContext, t: { cells: WebGLTexture; atomList: WebGLTexture; spheres: WebGLTexture }, p: PrepackedGrid, dims: readonly [number, number, number], shift: number, pairsStaged: boolean): boolean {
+  const [nx, ny, nz] = dims;
+  if (!pairsStaged && !uploadPairs(gl, t, p.slabs, shift)) return false;
   gl.bindTexture(gl.TEXTURE_3D, t.cells);
   gl.texStorage3D(gl.TEXTURE_3D, 1, gl.RG32UI, nx, ny, nz);
   for (const s of p.slabs) gl.texSubImage3D(gl.TEXTURE_3D, 0, 0, 0, s.k0, nx, ny, s.k1 - s.k0, gl.RG_INTEGER, gl.UNSIGNED_INT, s.cells);
-  gl.bindTexture(gl.TEXTURE_2D, t.atomList);
-  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.R32UI, w, rowCount(2 * span, shift));
-  for (const s of p.slabs) subRows(gl, w, (2 * s.pairBase) / w, gl.RED_INTEGER, gl.UNSIGNED_INT, s.atomList, 1, 2 * s.pairs);
-  gl.bindTexture(gl.TEXTURE_2D, t.spheres);
-  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32UI, w, rowCount(span, shift));
-  for (const s of p.slabs) subRows(gl, w, s.pairBase / w, gl.RGBA_INTEGER, gl.UNSIGNED_INT, s.spheres, 4, s.pairs);
   return true;
 }
 
@@ -184,22 +256,25 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
   const atomRows = rowsFor(gl, n, shift, 'the atom data');
 
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+  const pre = grid.prepacked;
+  if (pre) validatePrepacked(pre, grid.dims, 'grid renderer'); // throws before any texture is filled
+  const staged = pre && stagedFits(grid.stagedPairs, pre, gl, shift) ? grid.stagedPairs : undefined;
   const cells = newTexture(gl, gl.TEXTURE_3D);
   gl.texParameteri(gl.TEXTURE_3D, gl.TEXTURE_WRAP_R, gl.CLAMP_TO_EDGE);
-  const atomList = newTexture(gl, gl.TEXTURE_2D);
-  const spheres = newTexture(gl, gl.TEXTURE_2D);
+  const atomList = staged ? staged.atomList : newTexture(gl, gl.TEXTURE_2D);
+  const spheres = staged ? staged.spheres : newTexture(gl, gl.TEXTURE_2D);
+  if (staged) staged.adopted = true;
   let radiusScale = 0;
   let cellWords: Uint32Array | null;
   let octant = false;
   let packed = true;
   let pairs: number | undefined;
-  const pre = grid.prepacked;
-  if (pre) validatePrepacked(pre, grid.dims, 'grid renderer'); // throws before any texture is filled
-  if (pre && uploadPrepacked(gl, { cells, atomList, spheres }, pre, grid.dims, shift)) {
+  if (pre && uploadPrepacked(gl, { cells, atomList, spheres }, pre, grid.dims, shift, staged !== undefined)) {
     radiusScale = pre.radiusScale;
     cellWords = null; // nothing to upgrade: the worker wrote the final codes (or none will come)
     octant = pre.octant;
     grid.prepacked = undefined; // consumed: a later setScene of this scene packs here
+    grid.stagedPairs = undefined;
   } else if (rowCount(2 * (pairs ??= packedPairCount(grid)), shift) <= maxRows) {
     const p = packSpheres(scene, grid, pairs);
     radiusScale = p.radiusScale;
@@ -220,7 +295,7 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
 
   const colors = newTexture(gl, gl.TEXTURE_2D);
   gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, 1 << shift, atomRows);
-  const tex: GridTextures = { cells, atomList, spheres, colors, packed, radiusScale, cellWords, octantDistances: octant };
+  const tex: GridTextures = { cells, atomList, spheres, colors, packed, radiusScale, cellWords, octantDistances: octant, pairsAhead: staged !== undefined };
   uploadColors(gl, tex, shift, scene.colors, n);
   gl.bindTexture(gl.TEXTURE_2D, null);
   gl.bindTexture(gl.TEXTURE_3D, null);

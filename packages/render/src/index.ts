@@ -10,6 +10,7 @@ export { fitPoints, sceneFitPoints, boxFitPoints, FIT_MARGIN, type FitPoints } f
 export { Viewer, type ViewerOptions, type RenderStats } from './viewer.ts';
 export { ImpostorRenderer, isSoftwareRenderer, type ImpostorOptions, type ImpostorPrimitive } from './impostor-renderer.ts';
 export { GridRenderer } from './grid-renderer.ts';
+export { releaseStagedPairs, type StagedPairs } from './grid-textures.ts';
 export * from './grid-packing.ts';
 export { PolygonRenderer, type PolygonOptions } from './polygon-renderer.ts';
 export { createRenderer, registerRenderer, isRendererKind, RENDERER_KINDS, type RendererFactory } from './renderer-registry.ts';

@@ -119,8 +119,33 @@ export function packSlab(slab: { k0: number; k1: number; cells: Uint32Array; ato
   return { ...packCells(slab.cells, slab.atomIndices, layer * (slab.k1 - slab.k0), words), k0: slab.k0, k1: slab.k1 };
 }
 
+/** The sphere pairs of one placed slab: what stagePairs (grid-textures.ts) uploads ahead of the cells. */
+export interface PlacedPairs {
+  pairBase: number;
+  pairs: number;
+  spheres: Uint32Array;
+  atomList: Uint32Array;
+}
+
+/** The pair base of each slab (z order) as assemblePrepacked places them: each a multiple of PAIR_BASE_ALIGN after the previous slab's pairs. */
+export function pairBases(slabs: readonly { pairs: number }[]): number[] {
+  const bases: number[] = [];
+  let base = 0;
+  for (const s of slabs) {
+    bases.push(base);
+    base += Math.ceil(s.pairs / PAIR_BASE_ALIGN) * PAIR_BASE_ALIGN;
+  }
+  return bases;
+}
+
+/** The slabs' sphere pairs at their pair bases (the arrays are shared, not copied). */
+export function placedPairs(slabs: readonly SlabCells[]): PlacedPairs[] {
+  const bases = pairBases(slabs);
+  return slabs.map((s, i) => ({ pairBase: bases[i]!, pairs: s.pairs, spheres: s.spheres, atomList: s.atomList }));
+}
+
 /**
- * Places packed slabs (z order, covering 0..nz) at aligned pair bases, makes their first pairs
+ * Places packed slabs (z order, covering 0..nz) at aligned pair bases (pairBases), makes their first pairs
  * global and writes each empty cell's distance codes from `codes` (one u32 per cell of the whole
  * grid, x fastest). The slabs' cell arrays are changed in place.
  */
@@ -128,9 +153,11 @@ export function assemblePrepacked(dims: readonly [number, number, number], slabs
   const [nx, ny, nz] = dims;
   const layer = nx * ny;
   if (codes.length < layer * nz) throw new Error(`assemblePrepacked: ${codes.length} codes for ${layer * nz} cells`);
-  let k = 0, base = 0;
+  const bases = pairBases(slabs);
+  let k = 0;
   const placed: PackedSlab[] = [];
-  for (const s of slabs) {
+  for (const [i, s] of slabs.entries()) {
+    const base = bases[i]!;
     if (s.k0 !== k || s.k1 <= s.k0 || s.cells.length !== 2 * layer * (s.k1 - s.k0)) {
       throw new Error(`assemblePrepacked: slab ${s.k0}..${s.k1} (${s.cells.length / 2} cells) does not continue at z cell ${k} of ${nx}×${ny}×${nz}`);
     }
@@ -140,7 +167,6 @@ export function assemblePrepacked(dims: readonly [number, number, number], slabs
       else cells[2 * c] += base;
     }
     placed.push({ ...s, pairBase: base });
-    base += Math.ceil(s.pairs / PAIR_BASE_ALIGN) * PAIR_BASE_ALIGN;
     k = s.k1;
   }
   if (k !== nz) throw new Error(`assemblePrepacked: the slabs end at z cell ${k}, the grid has ${nz}`);

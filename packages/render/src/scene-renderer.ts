@@ -5,7 +5,8 @@
  */
 import type { MeshMessage } from '@vizstream/codec';
 import type { LightingMode, LightingSettings } from './lighting/lighting-settings.ts';
-import type { PrepackedGrid } from './packed-grid.ts';
+import type { PlacedPairs, PrepackedGrid } from './packed-grid.ts';
+import type { StagedPairs } from './grid-textures.ts';
 export type RendererKind = 'impostor' | 'grid' | 'grid-webgl1' | 'polygon';
 
 export interface InstanceGroupData {
@@ -29,6 +30,12 @@ export interface GridData {
    * the grid build): used instead of packing on this thread, and released once uploaded.
    */
   prepacked?: PrepackedGrid | undefined;
+  /**
+   * The prepacked grid's sphere-pair textures, uploaded ahead of the scene on this page
+   * (grid-textures.ts stagePairs): taken over instead of uploading the slabs' pairs again when
+   * they match. Page-side only (never crosses threads).
+   */
+  stagedPairs?: StagedPairs | undefined;
 }
 
 export interface SceneData {
@@ -93,6 +100,11 @@ export interface SceneRenderer {
   setOverlay?(overlay: SceneOverlay | null): void;
   /** Upload the scene once; throws an Error with a clear message if the scene cannot be shown (too large for this renderer, missing grid...). */
   setScene(scene: SceneData): void;
+  /**
+   * Optional (grid): upload a coming grid's sphere pairs ahead of its scene (grid-textures.ts
+   * stagePairs), for that scene's grid.stagedPairs; null when this renderer cannot.
+   */
+  stagePairs?(parts: readonly PlacedPairs[]): StagedPairs | null;
   setColors(colors: Uint8Array): void;
   /**
    * Optional: a new trajectory frame of the same atoms (3 × u16 per atom, quantized to the new
@@ -119,6 +131,8 @@ export interface SceneRenderer {
   readonly passMs?: Record<string, number>;
   /** Optional (grid): how empty cells are skipped now (grid-renderer.ts); the image is the same. */
   readonly emptySpaceSkip?: 'chessboard' | 'octant';
+  /** Optional (grid): whether the scene's sphere pairs were uploaded ahead of it (stagePairs) and taken over. */
+  readonly pairsUploadedAhead?: boolean;
   /** Resize the drawing buffer (CSS pixels × devicePixelRatio handled by the Viewer). */
   resize(width: number, height: number): void;
   dispose(): void;

@@ -11,6 +11,8 @@
  */
 import { OrbitCamera } from './camera.ts';
 import type { RendererKind, SceneData, SceneOverlay, SceneRenderer } from './scene-renderer.ts';
+import type { StagedPairs } from './grid-textures.ts';
+import type { PlacedPairs } from './packed-grid.ts';
 import type { RendererOptions } from './gl-context.ts';
 import { createRenderer } from './renderer-registry.ts';
 import { boxWorldBounds, maxAtomRadius, sceneWorldBounds } from './instance-bounds.ts';
@@ -100,6 +102,11 @@ export class Viewer extends EventTarget {
     return this.renderer.kind;
   }
 
+  /** Grid renderer: whether the scene's sphere pairs were uploaded ahead of it (stagePairs); null for other renderers. */
+  get gridPairsAhead(): boolean | null {
+    return this.renderer.pairsUploadedAhead ?? null;
+  }
+
   get currentScene(): SceneData | null {
     return this.scene;
   }
@@ -116,6 +123,14 @@ export class Viewer extends EventTarget {
     const { min, max } = sceneWorldBounds(scene);
     if (opts.fit ?? true) this.camera.fit(min, max, this.cssSize[0] / Math.max(1, this.cssSize[1]));
     else this.camera.setSceneBounds(min, max);
+  }
+
+  /**
+   * A coming grid's sphere pairs, uploaded now by the current renderer if it can (the grid
+   * renderer); hand the result to that scene as grid.stagedPairs. Null otherwise.
+   */
+  stagePairs(parts: readonly PlacedPairs[]): StagedPairs | null {
+    return this.renderer.stagePairs?.(parts) ?? null;
   }
 
   setColors(colors: Uint8Array): void {

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { buildGridSlab, gridLayout } from '@vizstream/grid';
 import { packSpheres, dequantizeAtoms } from '../src/grid-textures.ts';
 import { octantDistanceCodes } from '../src/empty-space-wasm.ts';
-import { assemblePrepacked, packCells, packSlab, PAIR_BASE_ALIGN, prepackedPairSpan, sphereWords, validatePrepacked, type PrepackedGrid } from '../src/packed-grid.ts';
+import { assemblePrepacked, packCells, packSlab, PAIR_BASE_ALIGN, pairBases, placedPairs, prepackedPairSpan, sphereWords, validatePrepacked, type PrepackedGrid } from '../src/packed-grid.ts';
 import type { SceneData } from '../src/scene-renderer.ts';
 import { randomScene } from './random-scene.ts';
 
@@ -25,8 +25,29 @@ function slabbed(sc: SceneData, density: number, splits: number[]) {
   const grid = { dims: layout.dims, origin: layout.origin, cellSize: layout.cellSize, cells: whole.cells, atomIndices: whole.atomIndices };
   const codes = octantDistanceCodes(layout.dims, whole.cells);
   const packed = slabs.map((s) => packSlab(s, nx * ny, words.words));
-  return { grid, codes, pre: assemblePrepacked(layout.dims, packed, codes, words.radiusScale, true) };
+  const parts = placedPairs(packed); // before assembly, as the load worker sends them ahead
+  return { grid, codes, parts, pre: assemblePrepacked(layout.dims, packed, codes, words.radiusScale, true) };
 }
+
+describe('sphere pairs placed ahead of the cells', () => {
+  it('placedPairs puts every slab where assemblePrepacked puts it, sharing its arrays', () => {
+    const sc = scene(900, 11);
+    const { parts, pre } = slabbed(sc, 5, [2, 7]);
+    expect(parts.length).toBe(pre.slabs.length);
+    pre.slabs.forEach((s, i) => {
+      expect(parts[i]!.pairBase).toBe(s.pairBase);
+      expect(parts[i]!.pairs).toBe(s.pairs);
+      expect(parts[i]!.spheres).toBe(s.spheres);
+      expect(parts[i]!.atomList).toBe(s.atomList);
+    });
+  });
+
+  it('pairBases: each base the previous one plus its pairs, rounded up to PAIR_BASE_ALIGN', () => {
+    expect(pairBases([])).toEqual([]);
+    expect(pairBases([{ pairs: 0 }, { pairs: 5 }, { pairs: PAIR_BASE_ALIGN }, { pairs: 1 }])).toEqual([0, 0, PAIR_BASE_ALIGN, 2 * PAIR_BASE_ALIGN]);
+    expect(pairBases([{ pairs: PAIR_BASE_ALIGN + 1 }, { pairs: 3 }])).toEqual([0, 2 * PAIR_BASE_ALIGN]);
+  });
+});
 
 describe('packed grid built slab by slab', () => {
   for (const [density, splits] of [[0.5, [3]], [5, [2, 7]], [5, [1]]] as const) {
