@@ -194,7 +194,7 @@ function uploadPairs(gl: WebGL2RenderingContext, t: { atomList: WebGLTexture; sp
 
 /**
  * Uploads the sphere pairs of a grid's slabs (placedPairs of packed-grid.ts, bases multiples of
- * PAIR_BASE_ALIGN) ahead of its cells and asks the GPU to start on them; null when they would not
+ * PAIR_BASE_ALIGN) ahead of its cells and flushes; null when they would not
  * fit (the grid then uploads as usual). Checks the parts' bases and lengths first.
  */
 export function stagePairs(gl: WebGL2RenderingContext, parts: readonly PlacedPairs[], shift: number): StagedPairs | null {
@@ -216,7 +216,7 @@ export function stagePairs(gl: WebGL2RenderingContext, parts: readonly PlacedPai
     return null;
   }
   gl.bindTexture(gl.TEXTURE_2D, null);
-  gl.flush(); // the GPU process copies the data in while the cells are still being made
+  gl.flush(); // submit the uploads now (a 1×1 draw reading these textures first, to make ANGLE copy them into their images at once, measured no faster)
   return { gl, shift, ...t, layout: parts.map((s) => [s.pairBase, s.pairs] as const), adopted: false, released: false };
 }
 
