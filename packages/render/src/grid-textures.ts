@@ -31,7 +31,7 @@
  * Index i lives at texel (i & (width - 1), i >> shift).
  */
 import { emptySpaceDistanceFast, octantDistanceCodes, replicatedCode } from './empty-space-wasm.ts';
-import { PAIR_BASE_ALIGN, packCells, pairCount, sphereWords, validatePrepacked, type PlacedPairs, type PrepackedGrid } from './packed-grid.ts';
+import { checkPlacedPairs, packCells, pairCount, sphereWords, validatePrepacked, type PlacedPairs, type PrepackedGrid } from './packed-grid.ts';
 import type { GridData, SceneData } from './scene-renderer.ts';
 
 export interface GridTextures {
@@ -194,20 +194,12 @@ function uploadPairs(gl: WebGL2RenderingContext, t: { atomList: WebGLTexture; sp
 
 /**
  * Uploads the sphere pairs of a grid's slabs (placedPairs of packed-grid.ts, bases multiples of
- * PAIR_BASE_ALIGN) ahead of its cells and flushes; null when they would not
- * fit (the grid then uploads as usual). Checks the parts' bases and lengths first.
+ * PAIR_BASE_ALIGN) ahead of its cells and flushes; null when they would not fit (the grid then
+ * uploads as usual). Checks the parts' bases and lengths first (checkPlacedPairs).
  */
 export function stagePairs(gl: WebGL2RenderingContext, parts: readonly PlacedPairs[], shift: number): StagedPairs | null {
   let end = 0;
-  for (const s of parts) {
-    if (!Number.isInteger(s.pairs) || s.pairs < 0 || s.spheres.length < 4 * s.pairs || s.atomList.length < 2 * s.pairs) {
-      throw new Error(`grid renderer: staged pairs at ${s.pairBase}: ${s.pairs} pairs but ${s.spheres.length} sphere words and ${s.atomList.length} list entries`);
-    }
-    if (!Number.isInteger(s.pairBase) || s.pairBase % PAIR_BASE_ALIGN !== 0 || s.pairBase < end) {
-      throw new Error(`grid renderer: staged pairs start at ${s.pairBase}: not a multiple of ${PAIR_BASE_ALIGN} at or after ${end}`);
-    }
-    end = s.pairBase + s.pairs;
-  }
+  parts.forEach((s, i) => { end = checkPlacedPairs(s, end, `grid renderer: staged pairs of slab ${i}`); });
   const t = { atomList: newTexture(gl, gl.TEXTURE_2D), spheres: newTexture(gl, gl.TEXTURE_2D) };
   if (!uploadPairs(gl, t, parts, shift)) {
     gl.deleteTexture(t.atomList);

@@ -180,6 +180,21 @@ export function prepackedPairSpan(p: PrepackedGrid): number {
 }
 
 /**
+ * Checks one slab's placed pairs (array lengths for its pair count, a base that is a multiple of
+ * PAIR_BASE_ALIGN at or after `end`, where the previous slab's pairs end); returns where its own
+ * pairs end. Throws an error starting with `what` that says what does not fit.
+ */
+export function checkPlacedPairs(s: PlacedPairs, end: number, what: string): number {
+  if (!Number.isInteger(s.pairs) || s.pairs < 0 || s.spheres.length < 4 * s.pairs || s.atomList.length < 2 * s.pairs) {
+    throw new Error(`${what}: ${s.pairs} pairs but ${s.spheres.length} sphere words and ${s.atomList.length} list entries`);
+  }
+  if (!Number.isInteger(s.pairBase) || s.pairBase % PAIR_BASE_ALIGN !== 0 || s.pairBase < end) {
+    throw new Error(`${what} starts at pair ${s.pairBase}: not a multiple of ${PAIR_BASE_ALIGN} at or after ${end}`);
+  }
+  return s.pairBase + s.pairs;
+}
+
+/**
  * Checks a prepacked grid against the grid's dims (slabs in order and covering the grid, array
  * lengths, aligned and non-overlapping bases); throws an error that says what does not fit.
  */
@@ -192,13 +207,7 @@ export function validatePrepacked(p: PrepackedGrid, dims: readonly [number, numb
     const what = `${who}: prepacked slab ${s.k0}..${s.k1}`;
     if (s.k0 !== k || s.k1 <= s.k0) throw new Error(`${what} does not continue at z cell ${k} of ${nz}`);
     if (s.cells.length !== 2 * layer * (s.k1 - s.k0)) throw new Error(`${what} has ${s.cells.length / 2} cells, expected ${layer * (s.k1 - s.k0)}`);
-    if (!Number.isInteger(s.pairs) || s.pairs < 0 || s.spheres.length < 4 * s.pairs || s.atomList.length < 2 * s.pairs) {
-      throw new Error(`${what}: ${s.pairs} pairs but ${s.spheres.length} sphere words and ${s.atomList.length} list entries`);
-    }
-    if (!Number.isInteger(s.pairBase) || s.pairBase % PAIR_BASE_ALIGN !== 0 || s.pairBase < end) {
-      throw new Error(`${what} starts at pair ${s.pairBase}: not a multiple of ${PAIR_BASE_ALIGN} at or after ${end}`);
-    }
-    end = s.pairBase + s.pairs;
+    end = checkPlacedPairs(s, end, what);
     k = s.k1;
   }
   if (k !== nz) throw new Error(`${who}: the prepacked slabs end at z cell ${k}, the grid has ${nz}`);
