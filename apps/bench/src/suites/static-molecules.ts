@@ -10,7 +10,7 @@
  * the share of the screen covered is measured on a still of the fitted view next to it.
  */
 import { existsSync, statSync } from 'node:fs';
-import type { Page } from '@playwright/test';
+import type { BrowserContext, Page } from '@playwright/test';
 import { decodeMolecule } from '@vizstream/codec';
 import { OrbitCamera } from '../../../../packages/render/src/camera.ts';
 import { coverageMask, spheresOfMolecule, type Spheres } from '../../../../e2e/analytic.ts';
@@ -32,8 +32,17 @@ interface OurRun {
   rep: number;
   cold: { loadMs: number; bytes: number; downloadMs: number; parseMs: number; preprocessMs: number; decodeMs: number };
   warmLoadMs: number;
-  /** Request to first frame of the grid view with the grid built in the page's worker (warm server); null where the grid renderer is unavailable. */
+  /**
+   * Request to first frame of the grid view with the grid built in the page's worker (warm
+   * server), opened from a link in a fresh page: the load runs beside the page's own start-up.
+   * Null where the grid renderer is unavailable.
+   */
   gridClientLoadMs: number | null;
+  /**
+   * The same view requested in a viewer already open (showing the smallest listed structure in the
+   * grid view): as the peers' loads are timed, with the library loaded. Null where unavailable.
+   */
+  gridOpenLoadMs: number | null;
   atomsDrawn: number;
   renderers: Partial<Record<Renderer, FrameRun | { error: string }>>;
   serverGrid: { bytes: number; preprocessMs: number; downloadMs: number; switchMs: number } | null;
@@ -87,6 +96,33 @@ function isCrash(message: string): boolean {
   return /crash|Target closed|has been closed|out of memory/i.test(message);
 }
 
+/**
+ * Request to first frame of `id` in the grid view with a client-side grid, asked of a viewer that
+ * is already open: the page first shows the smallest listed structure (other than `id`) in that
+ * view, then `vizstream.load` requests `id`. This is how the peers' loads are timed (their
+ * library loaded and ready, then the request).
+ */
+async function openViewerLoad(context: BrowserContext, base: string, id: string, assembly: string, width: number, height: number, capMs: number, errors: string[]): Promise<number> {
+  const res = await fetch(`${base}/api/structures`);
+  if (!res.ok) throw new Error(`GET /api/structures: HTTP ${res.status}`);
+  const list = (await res.json()) as { id: string; bytes: number }[];
+  const first = list.filter((e) => e.id !== id).sort((a, b) => a.bytes - b.bytes)[0];
+  if (!first) throw new Error('the server lists no other structure to open first');
+  const V = await openOurs(context, base, { structure: first.id, assembly: '0', renderer: 'grid', pre: 'client', color: 'element' }, width, height, capMs);
+  try {
+    errors.push(...V.errors);
+    const outcome = await within(capMs, `vizstream load of ${id} in an open viewer`, V.page.evaluate(async ([s, a]) => {
+      try { await window.vizstream.load({ structure: s, assembly: a }); return null; } catch (e) { return String((e as Error).message ?? e); }
+    }, [id, assembly] as const));
+    if (outcome !== null) throw new Error(`vizstream: ${outcome}`);
+    const stats = await V.page.evaluate(() => window.vizstream.stats());
+    if (stats.structure !== id) throw new Error(`the open viewer shows ${String(stats.structure)}, not ${id}`);
+    return stats.loadMs ?? NaN;
+  } finally {
+    await V.page.close();
+  }
+}
+
 async function measureOurs(ctx: BenchContext, base: string, id: string, d: Dataset, rep: number, res: DatasetResult, ctxPages: Awaited<ReturnType<typeof guardedContext>>, analytic: { spheres: Spheres | null }, images: SectionImage[], matchCoverage: number | null): Promise<OurRun | null> {
   const { config: c } = ctx;
   const params = { structure: id, assembly: d.assembly, renderer: 'impostor', color: 'element', pre: 'server' };
@@ -99,6 +135,7 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
   // while no other page of ours is open (as every first frame here and the peers' are timed),
   // so that a loaded million-atom page does not share the cores and the renderer process.
   let gridClientLoadMs: number | null = null;
+  let gridOpenLoadMs: number | null = null;
   const gridErrors: string[] = [];
   if (!res.unavailable.grid) {
     try {
@@ -109,6 +146,11 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
     } catch (e) {
       ctx.log(`${tag}: grid view with a client-side grid did not load (${(e as Error).message})`);
     }
+    try {
+      gridOpenLoadMs = await openViewerLoad(ctxPages.context, base, id, d.assembly, c.width, c.height, c.loadCapMs, gridErrors);
+    } catch (e) {
+      ctx.log(`${tag}: grid view with a client-side grid, requested in an open viewer, did not load (${(e as Error).message})`);
+    }
   }
   const B = await openOurs(ctxPages.context, base, params, c.width, c.height, c.loadCapMs);
   let page: Page = B.page;
@@ -118,6 +160,7 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
       cold: { loadMs: s0.loadMs ?? NaN, bytes: s0.bytes ?? NaN, downloadMs: s0.downloadMs ?? NaN, parseMs: s0.parseMs ?? NaN, preprocessMs: s0.preprocessMs ?? NaN, decodeMs: s0.decodeMs ?? NaN },
       warmLoadMs: B.stats.loadMs ?? NaN,
       gridClientLoadMs,
+      gridOpenLoadMs,
       atomsDrawn: B.stats.atomsDrawn,
       renderers: {}, serverGrid: null, clientGrid: null, matched: null,
     };
@@ -313,10 +356,15 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
     const coldLoad = fig(ours.map((o) => o.cold.loadMs), 'ms');
     const warmLoad = fig(ours.map((o) => o.warmLoadMs), 'ms');
     const gridClientLoad = fig(ours.map((o) => o.gridClientLoadMs ?? NaN), 'ms');
-    // Our fastest first frame: the impostor view (warm server) or the grid view with a client-side grid.
-    const bestLoad = gridClientLoad && (!warmLoad || gridClientLoad.median < warmLoad.median)
-      ? { view: 'grid view, client-side grid', f: gridClientLoad }
-      : warmLoad ? { view: 'impostor view', f: warmLoad } : null;
+    const gridOpenLoad = fig(ours.map((o) => o.gridOpenLoadMs ?? NaN), 'ms');
+    // Our fastest first frame: the impostor view (warm server, from a link), the grid view with a
+    // client-side grid from a link, or that view requested in an open viewer (as the peers' loads).
+    const loadCandidates = [
+      { view: 'impostor view from a link', f: warmLoad },
+      { view: 'grid view with a client-side grid, from a link', f: gridClientLoad },
+      { view: 'grid view with a client-side grid, requested in an open viewer', f: gridOpenLoad },
+    ].filter((x): x is { view: string; f: Figure } => x.f !== null);
+    const bestLoad = loadCandidates.reduce<{ view: string; f: Figure } | null>((b, x) => (!b || x.f.median < b.f.median ? x : b), null);
     rows41.push({
       dataset: d.label, atoms: d.atoms,
       clientPre: fig(ours.map((o) => o.clientGrid?.gridMs ?? NaN), 'ms'),
@@ -326,7 +374,7 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
       serverMem: ours[0]?.serverGrid ? bytesText(ours[0].serverGrid.bytes) : (r.unavailable.grid ? 'limit' : '–'),
       serverLoad: fig(ours.map((o) => o.serverGrid?.downloadMs ?? NaN), 'ms'),
       parse: fig(ours.map((o) => o.cold.parseMs), 'ms'),
-      coldLoad, warmLoad, gridClientLoad,
+      coldLoad, warmLoad, gridClientLoad, gridOpenLoad,
       impostor: fpsBy.impostor ?? why('impostor'), grid: fpsBy.grid ?? why('grid'), gridWebgl1: fpsBy['grid-webgl1'] ?? why('grid-webgl1'), polygon: fpsBy.polygon ?? why('polygon'),
       gridRes: r.gridDims ? r.gridDims.join('×') : '–',
     });
@@ -334,6 +382,7 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
     add(loadSeries, 'vizstream (cold server)', d.atoms, coldLoad, d.label);
     add(loadSeries, 'vizstream (warm server)', d.atoms, warmLoad, d.label);
     add(loadSeries, 'vizstream grid view, client-side grid', d.atoms, gridClientLoad, d.label);
+    add(loadSeries, 'vizstream grid view, client-side grid, open viewer', d.atoms, gridOpenLoad, d.label);
     silhouette.push({
       dataset: d.label,
       ...Object.fromEntries(RENDERERS.flatMap((k) => [[`${k}Fps`, fpsBy[k] ?? null], [`${k}Iou`, Number.isFinite(iouOf(k)) ? iouOf(k) : null]])),
@@ -401,7 +450,8 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
     ]);
     if (d.atoms >= 900_000) {
       targets.push({ name: `${d.label}: best renderer ≥ 5× best peer fps`, value: fpsRatio !== null ? fpsTargetText() : 'no peer figure', met: fpsRatio !== null ? (matchedRatio ?? fpsRatio) >= 5 : null });
-      const gridText = gridClientLoad && bestPeerLoad ? `; grid view with a client-side grid ${fmt(gridClientLoad.median / bestPeerLoad.ms, 2)}× (${fmt(gridClientLoad.median, 0)} ms)` : '';
+      const gridText = (gridClientLoad && bestPeerLoad ? `; grid view with a client-side grid from a link ${fmt(gridClientLoad.median / bestPeerLoad.ms, 2)}× (${fmt(gridClientLoad.median, 0)} ms)` : '')
+        + (gridOpenLoad && bestPeerLoad ? `, requested in an open viewer ${fmt(gridOpenLoad.median / bestPeerLoad.ms, 2)}× (${fmt(gridOpenLoad.median, 0)} ms)` : '');
       targets.push({
         name: `${d.label}: request-to-first-frame ≤ 0.5× best peer`,
         value: loadRatioBest !== null
@@ -422,15 +472,15 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
   const num = (key: string, label: string, digits = 1) => ({ key, label, digits });
   const t41: Table = {
     id: 'table-4-1', title: `Table 4.1 reproduced (${c.width}×${c.height}, grid density 5)`,
-    note: 'Client: grid built in the browser worker (Preproc.), payload without grid (Mem.), its download (Loading). Server: grid built on the server (Preproc.), payload with grid (Mem.), download (Loading, includes the server preprocessing). Parse: server parse of the file (cold). Load: request to first finished frame of the impostor view with a cold and a warm server cache, and of the grid view with its grid built in the worker (warm server). fps: finished frames per second while spinning (1-pixel read-back after each frame).',
+    note: 'Client: grid built in the browser worker (Preproc.), payload without grid (Mem.), its download (Loading). Server: grid built on the server (Preproc.), payload with grid (Mem.), download (Loading, includes the server preprocessing). Parse: server parse of the file (cold). Load: request to first finished frame of the impostor view with a cold and a warm server cache, and of the grid view with its grid built in the worker (warm server), each opened from a link in a fresh page; open viewer: the grid view requested in a viewer already showing a small structure (as the peers\' loads are timed). fps: finished frames per second while spinning (1-pixel read-back after each frame).',
     columns: [{ key: 'dataset', label: 'structure' }, { key: 'atoms', label: 'atoms', digits: 0 }, num('clientPre', 'client preproc. ms'), { key: 'clientMem', label: 'client mem.' }, num('clientLoad', 'client loading ms'),
       num('serverPre', 'server preproc. ms'), { key: 'serverMem', label: 'server mem.' }, num('serverLoad', 'server loading ms'), num('parse', 'server parse ms'),
-      num('coldLoad', 'load ms (cold)', 0), num('warmLoad', 'load ms (warm)', 0), num('gridClientLoad', 'load ms (grid view, client grid)', 0), num('impostor', 'impostor fps'), num('grid', 'grid fps'), num('gridWebgl1', 'grid-webgl1 fps'), num('polygon', 'polygon fps'), { key: 'gridRes', label: 'grid res.' }],
+      num('coldLoad', 'load ms (cold)', 0), num('warmLoad', 'load ms (warm)', 0), num('gridClientLoad', 'load ms (grid view, client grid)', 0), num('gridOpenLoad', 'load ms (same, open viewer)', 0), num('impostor', 'impostor fps'), num('grid', 'grid fps'), num('gridWebgl1', 'grid-webgl1 fps'), num('polygon', 'polygon fps'), { key: 'gridRes', label: 'grid res.' }],
     rows: rows41,
   };
   const tPeers: Table = {
     id: 'peers', title: 'Peers in the same browser: same file, same canvas, spacefill, each viewer fitted by its own fit',
-    note: 'fps ratio = vizstream best renderer at its own fit ÷ this viewer (> 1: vizstream faster); fps ratio (matched) = vizstream\'s fastest renderer when zoomed in or out to cover the share of the screen the fastest peer covers (every renderer within 2× of our own-fit best is tried) ÷ this viewer (the figure the targets use: same framing, same shaded pixels); load ratio = vizstream\'s fastest first frame (the impostor view on a warm server, or the grid view with a client-side grid) ÷ this viewer\'s load (< 1: vizstream faster). Loads are request to first finished frame with the library already loaded. Covered = share of the screen the fitted structure covers on a still: on a CPU rasterizer cost follows shaded pixels, so compare frame rates at similar coverage. Buffer = the drawing buffer (3Dmol.js upscales to 2× by default).',
+    note: 'fps ratio = vizstream best renderer at its own fit ÷ this viewer (> 1: vizstream faster); fps ratio (matched) = vizstream\'s fastest renderer when zoomed in or out to cover the share of the screen the fastest peer covers (every renderer within 2× of our own-fit best is tried) ÷ this viewer (the figure the targets use: same framing, same shaded pixels); load ratio = vizstream\'s fastest first frame (the impostor view on a warm server or the grid view with a client-side grid, from a link; or that grid view requested in a viewer already open) ÷ this viewer\'s load (< 1: vizstream faster). Loads are request to first finished frame with the library already loaded. Covered = share of the screen the fitted structure covers on a still: on a CPU rasterizer cost follows shaded pixels, so compare frame rates at similar coverage. Buffer = the drawing buffer (3Dmol.js upscales to 2× by default).',
     columns: [{ key: 'dataset', label: 'structure' }, { key: 'viewer', label: 'viewer' }, { key: 'variant', label: 'variant' }, num('loadMs', 'load ms', 0), num('fps', 'fps', 2), num('coverage', 'covered %', 1), { key: 'buffer', label: 'buffer' }, num('fpsRatio', 'fps ratio', 2), num('matchedRatio', 'fps ratio (matched)', 2), num('loadRatio', 'load ratio', 2), { key: 'status', label: 'status' }],
     rows: peerRows,
   };
