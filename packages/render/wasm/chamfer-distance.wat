@@ -17,7 +17,7 @@
 ;; padded layout (border 255 = beyond the grid, which counts as empty): one pass towards -s, where
 ;; s = (sx, sy, sz) = (±1, ±1, ±1) is the octant's direction; per row the vector step takes the
 ;; minimum over the 6 forward neighbours in other rows (c + r, c + q, c + r + q and the same
-;; shifted by sx), then the scalar scan adds the neighbour at x + sx. `codes` then ORs the 4-bit
+;; shifted by sx), then a vector min-plus scan adds the neighbour at x + sx (scanDown / scanUp). `codes` then ORs the 4-bit
 ;; code of every interior cell's distance into a u32 per cell (unpadded, x fastest).
 (module
   (memory (export "memory") 1)
@@ -132,12 +132,55 @@
         (v128.load (local.get $c))
         (i8x16.add_sat_u (local.get $m) (v128.const i8x16 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1)))))
 
+  ;; The row scan of `octant` on the 16 cells at c: cell[x] = min(cell[x], cell[x + 1] + 1) from
+  ;; the chunk's top down (scanDown, sx = +1; cell[c + 16], just past the chunk, is final or the
+  ;; border) or cell[x] = min(cell[x], cell[x - 1] + 1) upwards (scanUp, sx = -1; cell[c - 1] is).
+  ;; A min-plus prefix scan in four doubling steps (lane i takes lane i ± s plus s), then the cell
+  ;; beyond the chunk plus its distance to each lane; additions saturate at 255 like the scalar
+  ;; recurrence's stored values.
+  (func $scanDown (param $c i32)
+    (local $v v128)
+    (local.set $v (v128.load (local.get $c)))
+    (local.set $v (i8x16.min_u (local.get $v) (i8x16.add_sat_u
+      (i8x16.shuffle 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 (local.get $v) (v128.const i8x16 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255))
+      (v128.const i8x16 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1))))
+    (local.set $v (i8x16.min_u (local.get $v) (i8x16.add_sat_u
+      (i8x16.shuffle 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 16 (local.get $v) (v128.const i8x16 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255))
+      (v128.const i8x16 2 2 2 2 2 2 2 2 2 2 2 2 2 2 2 2))))
+    (local.set $v (i8x16.min_u (local.get $v) (i8x16.add_sat_u
+      (i8x16.shuffle 4 5 6 7 8 9 10 11 12 13 14 15 16 16 16 16 (local.get $v) (v128.const i8x16 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255))
+      (v128.const i8x16 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4))))
+    (local.set $v (i8x16.min_u (local.get $v) (i8x16.add_sat_u
+      (i8x16.shuffle 8 9 10 11 12 13 14 15 16 16 16 16 16 16 16 16 (local.get $v) (v128.const i8x16 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255))
+      (v128.const i8x16 8 8 8 8 8 8 8 8 8 8 8 8 8 8 8 8))))
+    (v128.store (local.get $c) (i8x16.min_u (local.get $v) (i8x16.add_sat_u
+      (i8x16.splat (i32.load8_u offset=16 (local.get $c)))
+      (v128.const i8x16 16 15 14 13 12 11 10 9 8 7 6 5 4 3 2 1)))))
+
+  (func $scanUp (param $c i32)
+    (local $v v128)
+    (local.set $v (v128.load (local.get $c)))
+    (local.set $v (i8x16.min_u (local.get $v) (i8x16.add_sat_u
+      (i8x16.shuffle 16 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 (local.get $v) (v128.const i8x16 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255))
+      (v128.const i8x16 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1))))
+    (local.set $v (i8x16.min_u (local.get $v) (i8x16.add_sat_u
+      (i8x16.shuffle 16 16 0 1 2 3 4 5 6 7 8 9 10 11 12 13 (local.get $v) (v128.const i8x16 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255))
+      (v128.const i8x16 2 2 2 2 2 2 2 2 2 2 2 2 2 2 2 2))))
+    (local.set $v (i8x16.min_u (local.get $v) (i8x16.add_sat_u
+      (i8x16.shuffle 16 16 16 16 0 1 2 3 4 5 6 7 8 9 10 11 (local.get $v) (v128.const i8x16 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255))
+      (v128.const i8x16 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4 4))))
+    (local.set $v (i8x16.min_u (local.get $v) (i8x16.add_sat_u
+      (i8x16.shuffle 16 16 16 16 16 16 16 16 0 1 2 3 4 5 6 7 (local.get $v) (v128.const i8x16 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255 255))
+      (v128.const i8x16 8 8 8 8 8 8 8 8 8 8 8 8 8 8 8 8))))
+    (v128.store (local.get $c) (i8x16.min_u (local.get $v) (i8x16.add_sat_u
+      (i8x16.splat (i32.load8_u (i32.sub (local.get $c) (i32.const 1))))
+      (v128.const i8x16 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)))))
+
   ;; One octant pass over the padded volume at base; sx, sy, sz are +1 or -1.
   (func (export "octant") (param $base i32) (param $nx i32) (param $ny i32) (param $nz i32)
     (param $sx i32) (param $sy i32) (param $sz i32)
     (local $px i32) (local $pz i32) (local $r i32) (local $q i32) (local $j i32) (local $k i32)
-    (local $x i32) (local $last i32) (local $row i32) (local $c i32) (local $d i32) (local $prev i32)
-    (local $n i32)
+    (local $x i32) (local $last i32) (local $row i32)
     (local.set $px (i32.add (local.get $nx) (i32.const 2)))
     (local.set $pz (i32.mul (local.get $px) (i32.add (local.get $ny) (i32.const 2))))
     (local.set $r (i32.mul (local.get $sy) (local.get $px)))
@@ -158,21 +201,24 @@
             (local.get $r) (local.get $q) (local.get $sx))
           (local.set $x (i32.add (local.get $x) (i32.const 16)))
           (br_if $chunks (i32.le_s (local.get $x) (local.get $nx))))
-        ;; scan towards -sx from the row's far end (x = nx when sx = +1, x = 1 when sx = -1)
-        (local.set $x (select (local.get $nx) (i32.const 1) (i32.gt_s (local.get $sx) (i32.const 0))))
-        (local.set $prev (i32.load8_u (i32.add (local.get $row) (local.get $x))))
-        (local.set $n (i32.sub (local.get $nx) (i32.const 1)))
-        (block $done
-          (br_if $done (i32.eqz (local.get $n)))
-          (loop $scan
-            (local.set $x (i32.sub (local.get $x) (local.get $sx)))
-            (local.set $c (i32.add (local.get $row) (local.get $x)))
-            (local.set $d (i32.load8_u (local.get $c)))
-            (local.set $prev (i32.add (local.get $prev) (i32.const 1)))
-            (local.set $prev (select (local.get $d) (local.get $prev) (i32.lt_u (local.get $d) (local.get $prev))))
-            (i32.store8 (local.get $c) (local.get $prev))
-            (local.set $n (i32.sub (local.get $n) (i32.const 1)))
-            (br_if $scan (i32.gt_s (local.get $n) (i32.const 0)))))
+        ;; then the neighbour at x + sx, 16 cells at a time from the row's far end (x = nx when
+        ;; sx = +1, x = 1 when sx = -1); the chunk nearest the row's start is aligned to it and may
+        ;; overlap the one before it (the scan is idempotent on cells already final).
+        (if (i32.gt_s (local.get $sx) (i32.const 0))
+          (then
+            (local.set $x (local.get $last))
+            (loop $back
+              (local.set $x (select (local.get $x) (i32.const 1) (i32.gt_s (local.get $x) (i32.const 1))))
+              (call $scanDown (i32.add (local.get $row) (local.get $x)))
+              (local.set $x (i32.sub (local.get $x) (i32.const 16)))
+              (br_if $back (i32.gt_s (local.get $x) (i32.const -15)))))
+          (else
+            (local.set $x (i32.const 1))
+            (loop $fwd
+              (local.set $x (select (local.get $x) (local.get $last) (i32.lt_s (local.get $x) (local.get $last))))
+              (call $scanUp (i32.add (local.get $row) (local.get $x)))
+              (local.set $x (i32.add (local.get $x) (i32.const 16)))
+              (br_if $fwd (i32.lt_s (local.get $x) (i32.add (local.get $last) (i32.const 16)))))))
         (local.set $j (i32.sub (local.get $j) (local.get $sy)))
         (br_if $rows (i32.and (i32.ge_s (local.get $j) (i32.const 1)) (i32.le_s (local.get $j) (local.get $ny)))))
       (local.set $k (i32.sub (local.get $k) (local.get $sz)))
