@@ -8,12 +8,17 @@ import { tmpdir } from 'node:os';
 import { hasSharedData, repoRoot, sharedData, startMirror, startServer } from './server-process.ts';
 import { MIRROR_CIF, MIRROR_ID } from './fixtures-inline.ts';
 import { LIDC_CT, LIDC_SPACING, writeVolumeFixtures } from './volume-fixtures.ts';
+import { LATTICE_FILE, writeLatticeFixture } from './lattice-fixture.ts';
 
 export default async function globalSetup(): Promise<() => Promise<void>> {
   const mirrorDir = mkdtempSync(join(tmpdir(), 'vz-mirror-'));
   writeFileSync(join(mirrorDir, `${MIRROR_ID}.cif`), MIRROR_CIF);
   const mirror = await startMirror(mirrorDir);
   const roots = [join(repoRoot, 'fixtures', 'structures')];
+  // A 213,696-atom assembly in a 120 kB file: the page's two-thread grid build without ../shared.
+  const latticeDir = mkdtempSync(join(tmpdir(), 'vz-lattice-'));
+  writeLatticeFixture(join(latticeDir, LATTICE_FILE));
+  roots.push(latticeDir);
   if (hasSharedData) roots.push(join(sharedData, 'structures'));
   else console.warn(`e2e: ${sharedData} is absent; tests that need the shared structures are skipped`);
   if (existsSync(join(sharedData, 'trajectories'))) roots.push(join(sharedData, 'trajectories'));

@@ -8,6 +8,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { coverageMask } from './analytic.ts';
 import { hasSharedData } from './server-process.ts';
+import { LATTICE_ATOMS, LATTICE_FILE } from './lattice-fixture.ts';
 import {
   canvasImage, foreground, fraction, imageDifference, intersectionOverUnion, openView, pageCamera,
   serverSpheres, structureId,
@@ -62,6 +63,44 @@ test('grid ray casting of the shipped protein: first frame with chessboard skipp
   const clientDiff = imageDifference(await canvasImage(page), grid);
   expect(clientDiff.mean, 'grid from the worker-packed textures vs the page-packed ones').toBeLessThan(1);
   expect(clientDiff.bigShare).toBeLessThan(0.002);
+});
+
+test('a 213,696-atom assembly from a small file: the client grid is built on two threads and drawn from its unmerged slabs as the server grid is; after a renderer round trip the page packs the merged slabs to the same image', async ({ page }) => {
+  test.setTimeout(180_000);
+  const id = await structureId(LATTICE_FILE);
+  await openView(page, { structure: id, assembly: '1', renderer: 'grid', pre: 'client', lighting: 'phong' });
+  const client = await page.evaluate(() => window.vizstream.stats());
+  expect(client.atomsDrawn).toBe(LATTICE_ATOMS);
+  expect(LATTICE_ATOMS, 'large enough for the two-thread build').toBeGreaterThanOrEqual(200_000);
+  expect(client.gridSource).toBe('client');
+  expect(client.gridSkip).toBe('octant');
+  expect(client.gridPairsAhead).toBe(true);
+  const camera = await page.evaluate(() => window.vizstream.camera());
+  const first = await canvasImage(page);
+  expect(fraction(foreground(first)), 'share of the canvas covered').toBeGreaterThan(0.2);
+  // Back from the impostors, the grid renderer packs on the page: from the slabs merged there.
+  await page.evaluate(() => window.vizstream.setRenderer('impostor'));
+  await page.evaluate((c) => window.vizstream.setCamera(c!), camera);
+  const impostor = await canvasImage(page);
+  await page.evaluate(() => window.vizstream.setRenderer('grid'));
+  await octantSkipping(page);
+  expect((await page.evaluate(() => window.vizstream.stats())).gridPairsAhead).toBe(false);
+  await page.evaluate((c) => window.vizstream.setCamera(c!), camera);
+  const repacked = await canvasImage(page);
+  const same = imageDifference(repacked, first);
+  expect(same.mean, 'grid packed on the page from the merged slabs vs the worker-packed grid').toBeLessThan(1);
+  expect(same.bigShare).toBeLessThan(0.002);
+  // The grid built on the server (one piece) draws the same molecule.
+  await page.evaluate(() => window.vizstream.setPreprocess('server'));
+  await octantSkipping(page);
+  expect((await page.evaluate(() => window.vizstream.stats())).gridSource).toBe('server');
+  await page.evaluate((c) => window.vizstream.setCamera(c!), camera);
+  const server = await canvasImage(page);
+  for (const [what, img] of [['server grid', server], ['impostors', impostor]] as const) {
+    const diff = imageDifference(first, img);
+    expect(diff.mean, `client grid vs ${what}: mean difference`).toBeLessThan(4);
+    expect(diff.bigShare, `client grid vs ${what}: share of strongly different pixels`).toBeLessThan(0.02);
+  }
 });
 
 test.describe('real structures', () => {

@@ -5,14 +5,20 @@
  * so both halves take about as long. Small systems, and engines without nested workers, build in
  * one piece here; a failed or broken helper makes this build its slab too. Given the atoms'
  * packed words, each thread also packs its slab for the grid renderer (packSlab), so the page
- * uploads the slabs as they are instead of packing a million atoms on its own thread.
+ * uploads the slabs as they are instead of packing a million atoms on its own thread; then the
+ * slabs stay unmerged (the page merges them only for a renderer that reads the plain grid,
+ * @vizstream/render gridArrays), which saves the merge (~50 ms for a million atoms) before the
+ * first frame.
  */
-import { buildGrid, buildGridSlab, gridLayout, mergeGridSlabs, type GridOptions, type UniformGrid } from '@vizstream/grid';
+import { buildGrid, buildGridSlab, gridLayout, mergeGridSlabs, slabStats, type GridOptions, type GridSlab, type UniformGrid } from '@vizstream/grid';
 import { packSlab, type SlabCells } from '@vizstream/render/grid-packing';
 import type { SlabJob, SlabReply, SlabWorkerReady } from './grid-slab-protocol.ts';
 
 export interface ParallelGrid {
+  /** The grid; its cells and atomIndices are empty when `slabs` holds it. */
   grid: UniformGrid;
+  /** The grid's two z-slabs, not merged (only when words were given and two threads built it); else null. */
+  slabs: GridSlab[] | null;
   /** The slabs packed for the grid renderer, in z order; null when no words were given. */
   packed: SlabCells[] | null;
 }
@@ -105,6 +111,7 @@ export async function buildGridParallel(x: Float32Array, y: Float32Array, z: Flo
   const t0 = performance.now();
   const whole = (grid: UniformGrid): ParallelGrid => ({
     grid,
+    slabs: null,
     packed: words ? [packSlab({ k0: 0, k1: grid.dims[2], cells: grid.cells, atomIndices: grid.atomIndices }, grid.dims[0] * grid.dims[1], words)] : null,
   });
   const w = x.length >= PARALLEL_GRID_MIN_ATOMS ? slabWorker() : null;
@@ -128,6 +135,12 @@ export async function buildGridParallel(x: Float32Array, y: Float32Array, z: Flo
   const top = 'slab' in reply ? reply.slab : buildGridSlab(layout, x, y, z, radii, split, nz);
   let topPack: SlabCells | null = null;
   if (words) topPack = 'slab' in reply && reply.packed ? reply.packed : packSlab(top, nx * ny, words);
-  const grid = mergeGridSlabs(layout, [lower, top], t0);
-  return { grid, packed: lowerPack && topPack ? [lowerPack, topPack] : null };
+  if (!lowerPack || !topPack) return { grid: mergeGridSlabs(layout, [lower, top], t0), slabs: null, packed: null };
+  const slabs = [lower, top];
+  const grid: UniformGrid = {
+    dims: [nx, ny, nz], origin: [...layout.origin], cellSize: [...layout.cellSize],
+    cells: new Uint32Array(0), atomIndices: new Uint32Array(0), // in `slabs`
+    stats: slabStats(layout.dims, slabs, t0),
+  };
+  return { grid, slabs, packed: [lowerPack, topPack] };
 }

@@ -9,7 +9,7 @@ import { decodeMolecule, dequantizePositions, quantizePositions, type MoleculeMe
 import { colorAtoms } from '@vizstream/structure';
 import { buildGridParallel, gridSlabWorkerReady, PARALLEL_GRID_MIN_ATOMS, warmGridSlabWorker } from './grid-build-parallel.ts';
 import type { SceneData } from '@vizstream/render';
-import { assemblePrepacked, octantDistanceCodes, placedPairs, sphereWords, type PrepackedGrid } from '@vizstream/render/grid-packing';
+import { assemblePrepacked, octantDistanceCodesOfSlabs, placedPairs, sphereWords, type PrepackedGrid } from '@vizstream/render/grid-packing';
 import { errorFromBody, ApiError } from './api.ts';
 import type { ColorScheme } from './view-state.ts';
 import type {
@@ -302,7 +302,7 @@ async function load(req: LoadRequest): Promise<void> {
         }
       }
       const prepacked: PrepackedGrid | undefined = built.packed
-        ? assemblePrepacked(grid.dims, built.packed, octantDistanceCodes(grid.dims, grid.cells), words.radiusScale, true)
+        ? assemblePrepacked(grid.dims, built.packed, octantDistanceCodesOfSlabs(grid.dims, built.packed), words.radiusScale, true)
         : undefined;
       clientGridMs = performance.now() - tg;
       gridBuildMs = grid.stats?.buildMs ?? null;
@@ -310,7 +310,7 @@ async function load(req: LoadRequest): Promise<void> {
         dims: grid.dims,
         nonEmpty: grid.stats?.nonEmpty ?? null,
         maxPerCell: grid.stats?.maxPerCell ?? null,
-        references: grid.atomIndices.length,
+        references: grid.stats?.references ?? grid.atomIndices.length,
       };
       attrs = mat.attrs;
       expanded = mat.positions !== null;
@@ -328,7 +328,10 @@ async function load(req: LoadRequest): Promise<void> {
         groups: expanded
           ? [{ start: 0, count: mat.count, operators: new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0]) }]
           : m.groups,
-        grid: { dims: grid.dims, origin: grid.origin, cellSize: grid.cellSize, cells: grid.cells, atomIndices: grid.atomIndices, prepacked },
+        grid: {
+          dims: grid.dims, origin: grid.origin, cellSize: grid.cellSize, cells: grid.cells, atomIndices: grid.atomIndices, prepacked,
+          ...(built.slabs ? { slabs: built.slabs.map(({ k0, k1, cells, atomIndices }) => ({ k0, k1, cells, atomIndices })) } : {}),
+        },
       };
     } else {
       progress(req.seq, 'color', 0, 1);
@@ -394,6 +397,10 @@ function transferablesOf(scene: SceneData): Transferable[] {
   if (scene.grid) {
     add(scene.grid.cells);
     add(scene.grid.atomIndices);
+    for (const s of scene.grid.slabs ?? []) {
+      add(s.cells);
+      add(s.atomIndices);
+    }
     for (const p of scene.grid.prepacked?.slabs ?? []) {
       add(p.cells);
       add(p.spheres);

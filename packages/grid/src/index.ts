@@ -3,13 +3,15 @@ export {
   gridLayout,
   buildGridSlab,
   mergeGridSlabs,
+  mergeSlabArrays,
+  slabStats,
   gridResolution,
   GridBuildError,
   DEFAULT_DENSITY,
   DEFAULT_MAX_CELLS,
   MAX_DENSITY,
 } from './uniformGrid.ts';
-export type { GridAssign, GridLayout, GridOptions, GridSlab, GridStats, UniformGrid } from './uniformGrid.ts';
+export type { GridAssign, GridLayout, GridOptions, GridSlab, GridStats, SlabArrays, UniformGrid } from './uniformGrid.ts';
 export {
   texture2DLayout,
   texelCoord,

@@ -311,50 +311,75 @@ export function buildGridSlab(
 }
 
 /**
- * The grid of `layout` from slabs that cover its z cells in order (0..k, k..k', ..., ..nz):
- * their cells concatenated with the starts shifted past the earlier slabs' atom lists, exactly
- * what a single buildGrid gives. `t0`: the clock reading the build started at (stats.buildMs).
+ * The grid of z-slabs built by buildGridSlab over one layout (in z order, covering every z
+ * cell): the slabs' cells and atom lists joined (mergeSlabArrays) and their statistics
+ * (slabStats), exactly buildGrid's result. `t0` is the build's start (for buildMs).
  */
 export function mergeGridSlabs(layout: GridLayout, slabs: readonly GridSlab[], t0: number = clock.now()): UniformGrid {
-  const [nx, ny, nz] = layout.dims;
-  let k = 0, references = 0;
+  const { cells, atomIndices } = mergeSlabArrays(layout.dims, slabs);
+  return {
+    dims: [...layout.dims],
+    origin: [...layout.origin],
+    cellSize: [...layout.cellSize],
+    cells,
+    atomIndices,
+    stats: slabStats(layout.dims, slabs, t0),
+  };
+}
+
+/** A z-slab's cells (2 u32 per cell: start into its own atom list, count) and that list. */
+export interface SlabArrays {
+  k0: number;
+  k1: number;
+  cells: Uint32Array;
+  atomIndices: Uint32Array;
+}
+
+/** Throws unless the slabs continue one another from z cell 0 to nz with cells for every z layer. */
+function checkSlabs(dims: readonly [number, number, number], slabs: readonly SlabArrays[]): void {
+  const [nx, ny, nz] = dims;
+  let k = 0;
   for (const s of slabs) {
     if (s.k0 !== k || s.k1 <= s.k0 || s.cells.length !== 2 * nx * ny * (s.k1 - s.k0)) {
       throw new GridBuildError(`mergeGridSlabs: slab ${s.k0}..${s.k1} (${s.cells.length / 2} cells) does not continue at z cell ${k} of ${nx}×${ny}×${nz}`);
     }
     k = s.k1;
-    references += s.atomIndices.length;
   }
   if (k !== nz) throw new GridBuildError(`mergeGridSlabs: the slabs end at z cell ${k}, the grid has ${nz}`);
-  let cells: Uint32Array, atomIndices: Uint32Array;
-  if (slabs.length === 1) {
-    cells = slabs[0]!.cells;
-    atomIndices = slabs[0]!.atomIndices;
-  } else {
-    cells = new Uint32Array(2 * nx * ny * nz);
-    atomIndices = new Uint32Array(references);
-    let c = 0, r = 0;
-    for (const s of slabs) {
-      cells.set(s.cells, c);
-      for (let i = c; i < c + s.cells.length; i += 2) cells[i] = cells[i]! + r;
-      atomIndices.set(s.atomIndices, r);
-      c += s.cells.length;
-      r += s.atomIndices.length;
-    }
+}
+
+/**
+ * The whole grid's `cells` and `atomIndices` from its z-slabs (one slab: its own arrays, not
+ * copied): each slab's list appended, its starts shifted by the references before it.
+ */
+export function mergeSlabArrays(dims: readonly [number, number, number], slabs: readonly SlabArrays[]): { cells: Uint32Array; atomIndices: Uint32Array } {
+  checkSlabs(dims, slabs);
+  if (slabs.length === 1) return { cells: slabs[0]!.cells, atomIndices: slabs[0]!.atomIndices };
+  let references = 0;
+  for (const s of slabs) references += s.atomIndices.length;
+  const cells = new Uint32Array(2 * dims[0] * dims[1] * dims[2]);
+  const atomIndices = new Uint32Array(references);
+  let c = 0, r = 0;
+  for (const s of slabs) {
+    cells.set(s.cells, c);
+    for (let i = c; i < c + s.cells.length; i += 2) cells[i] = cells[i]! + r;
+    atomIndices.set(s.atomIndices, r);
+    c += s.cells.length;
+    r += s.atomIndices.length;
   }
-  let nonEmpty = 0, maxPerCell = 0;
+  return { cells, atomIndices };
+}
+
+/** The statistics of the grid the slabs make up (no merge needed); `t0` is the build's start. */
+export function slabStats(dims: readonly [number, number, number], slabs: readonly GridSlab[], t0: number = clock.now()): GridStats {
+  checkSlabs(dims, slabs);
+  let nonEmpty = 0, maxPerCell = 0, references = 0;
   for (const s of slabs) {
     nonEmpty += s.nonEmpty;
+    references += s.atomIndices.length;
     if (s.maxPerCell > maxPerCell) maxPerCell = s.maxPerCell;
   }
-  return {
-    dims: [nx, ny, nz],
-    origin: [...layout.origin],
-    cellSize: [...layout.cellSize],
-    cells,
-    atomIndices,
-    stats: { cells: [nx, ny, nz], nonEmpty, maxPerCell, references, buildMs: clock.now() - t0 },
-  };
+  return { cells: [dims[0], dims[1], dims[2]], nonEmpty, maxPerCell, references, buildMs: clock.now() - t0 };
 }
 
 interface SweepGeometry {

@@ -43,7 +43,7 @@ export function emptySpaceDistanceFast(
   if (k === null || !valid || cap > 255 || nx < 16) return emptySpaceDistance(dims, cells, maxDistance);
 
   const padded = (nx + 2) * (ny + 2) * (nz + 2);
-  const mem = paddedOccupancy(k, dims, cells, cap, 0, padded);
+  const mem = paddedOccupancy(k, dims, [{ k0: 0, k1: nz, cells }], cap, 0, padded);
   k.chamfer(0, nx, ny, nz); // grows no memory: `mem` stays valid
   const out = new Uint8Array(nx * ny * nz);
   const px = nx + 2, py = ny + 2;
@@ -63,18 +63,28 @@ function kernelBytes(k: Exports, bytes: number): Uint8Array {
   return new Uint8Array(k.memory.buffer);
 }
 
+/** A z-slab of a grid's cells (2 u32 per cell, the count second), z cells k0 ≤ iz < k1. */
+export interface CellSlab {
+  k0: number;
+  k1: number;
+  cells: Uint32Array;
+}
+
 /** Writes the padded u8 volume of the .wat file at `at`: 255 border, 0 non-empty, cap empty. */
-function paddedOccupancy(k: Exports, dims: readonly [number, number, number], cells: Uint32Array, cap: number, at: number, total: number): Uint8Array {
+function paddedOccupancy(k: Exports, dims: readonly [number, number, number], slabs: readonly CellSlab[], cap: number, at: number, total: number): Uint8Array {
   const [nx, ny, nz] = dims;
   const px = nx + 2, py = ny + 2;
   const mem = kernelBytes(k, total);
   const vol = mem.subarray(at, at + px * py * (nz + 2));
   vol.fill(255);
-  for (let z = 0; z < nz; z++) {
-    for (let y = 0; y < ny; y++) {
-      const src = nx * (y + ny * z);
-      const dst = px * (y + 1 + py * (z + 1)) + 1;
-      for (let x = 0; x < nx; x++) vol[dst + x] = cells[2 * (src + x) + 1]! > 0 ? 0 : cap;
+  for (const s of slabs) {
+    const cells = s.cells;
+    for (let z = s.k0; z < s.k1; z++) {
+      for (let y = 0; y < ny; y++) {
+        const src = nx * (y + ny * (z - s.k0));
+        const dst = px * (y + 1 + py * (z + 1)) + 1;
+        for (let x = 0; x < nx; x++) vol[dst + x] = cells[2 * (src + x) + 1]! > 0 ? 0 : cap;
+      }
     }
   }
   return mem;
@@ -119,11 +129,30 @@ export function replicatedCodes(dist: Uint8Array | Uint16Array): Uint32Array {
  * ~8 × 5 ms on 173³ cells), otherwise in JavaScript (~0.5 s there). `js` forces JavaScript.
  */
 export function octantDistanceCodes(dims: readonly [number, number, number], cells: Uint32Array, js = false): Uint32Array {
+  return octantDistanceCodesOfSlabs(dims, [{ k0: 0, k1: dims[2], cells }], js);
+}
+
+/**
+ * octantDistanceCodes of the grid whose cells are given as z-slabs in order (covering 0..nz, as
+ * @vizstream/grid buildGridSlab or packSlab give them; only the counts are read), so a grid
+ * built in slabs needs no merge first.
+ */
+export function octantDistanceCodesOfSlabs(dims: readonly [number, number, number], slabs: readonly CellSlab[], js = false): Uint32Array {
   const [nx, ny, nz] = dims;
   const n = nx * ny * nz;
+  const layer = nx * ny;
+  if (![nx, ny, nz].every((v) => Number.isInteger(v) && v >= 1)) throw new RangeError(`octant codes: grid dims ${nx}×${ny}×${nz}`);
+  let kz = 0;
+  for (const s of slabs) {
+    if (s.k0 !== kz || s.k1 <= s.k0 || s.cells.length < 2 * layer * (s.k1 - s.k0)) {
+      throw new RangeError(`octant codes: slab ${s.k0}..${s.k1} (${s.cells.length / 2} cells) does not continue at z cell ${kz} of ${nx}×${ny}×${nz}`);
+    }
+    kz = s.k1;
+  }
+  if (kz !== nz) throw new RangeError(`octant codes: the slabs end at z cell ${kz}, the grid has ${nz}`);
   const k = js ? null : chamferKernel();
-  const valid = [nx, ny, nz].every((v) => Number.isInteger(v) && v >= 1) && cells.length >= 2 * n;
-  if (k === null || !valid || nx < 16) {
+  if (k === null || nx < 16) {
+    const cells = slabs.length === 1 ? slabs[0]!.cells : joinedCounts(slabs, layer, n);
     const out = new Uint32Array(n);
     const d = new Uint8Array(n);
     for (let o = 0; o < 8; o++) {
@@ -135,7 +164,7 @@ export function octantDistanceCodes(dims: readonly [number, number, number], cel
   // Memory: work volume | pristine copy | codes (u32, 4-aligned).
   const padded = (nx + 2) * (ny + 2) * (nz + 2);
   const codesAt = (2 * padded + 3) & ~3;
-  const mem = paddedOccupancy(k, dims, cells, 255, padded, codesAt + 4 * n);
+  const mem = paddedOccupancy(k, dims, slabs, 255, padded, codesAt + 4 * n);
   mem.fill(0, codesAt, codesAt + 4 * n);
   for (let o = 0; o < 8; o++) {
     mem.copyWithin(0, padded, 2 * padded);
@@ -143,4 +172,14 @@ export function octantDistanceCodes(dims: readonly [number, number, number], cel
     k.codes(0, codesAt, nx, ny, nz, 4 * o);
   }
   return new Uint32Array(mem.buffer.slice(codesAt, codesAt + 4 * n));
+}
+
+/** The slabs' counts in one whole-grid cells array (starts 0): the JavaScript transform's input. */
+function joinedCounts(slabs: readonly CellSlab[], layer: number, n: number): Uint32Array {
+  const out = new Uint32Array(2 * n);
+  for (const s of slabs) {
+    const at = 2 * layer * s.k0, end = 2 * layer * (s.k1 - s.k0);
+    for (let i = 1; i < end; i += 2) out[at + i] = s.cells[i]!;
+  }
+  return out;
 }

@@ -4,4 +4,4 @@
  * (empty-space-wasm.ts). Imported as `@vizstream/render/grid-packing` by the page's load worker.
  */
 export { PAIR_BASE_ALIGN, sphereWords, pairCount, packCells, packSlab, assemblePrepacked, pairBases, placedPairs, prepackedPairSpan, validatePrepacked, type SphereWords, type PackedCells, type SlabCells, type PackedSlab, type PrepackedGrid, type PlacedPairs } from './packed-grid.ts';
-export { octantDistanceCodes, OCTANT_CODE_DISTANCES } from './empty-space-wasm.ts';
+export { octantDistanceCodes, octantDistanceCodesOfSlabs, OCTANT_CODE_DISTANCES, type CellSlab } from './empty-space-wasm.ts';

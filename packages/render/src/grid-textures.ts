@@ -15,7 +15,7 @@
  *
  * indirect (fallback when the padded list needs more rows than MAX_TEXTURE_SIZE):
  *   cells     3D RG32UI: start into the atom list, count
- *   atomList  2D R32UI, width 2^shift: grid.atomIndices
+ *   atomList  2D R32UI, width 2^shift: grid.atomIndices (gridArrays)
  *   spheres   2D RGBA32F, width 2^shift: per atom, xyz relative to the grid origin + radius
  *
  * Both: for an empty cell (count 0) the start field holds its empty-space distances, eight 4-bit
@@ -31,6 +31,7 @@
  * Index i lives at texel (i & (width - 1), i >> shift).
  */
 import { emptySpaceDistanceFast, octantDistanceCodes, replicatedCode } from './empty-space-wasm.ts';
+import { gridArrays } from './grid-arrays.ts';
 import { checkPlacedPairs, packCells, pairCount, sphereWords, validatePrepacked, type PlacedPairs, type PrepackedGrid } from './packed-grid.ts';
 import type { GridData, SceneData } from './scene-renderer.ts';
 
@@ -123,15 +124,16 @@ export function dequantizeAtoms(scene: SceneData, origin: readonly [number, numb
 export function cellsWithDistances(grid: GridData): Uint32Array {
   const [nx, ny, nz] = grid.dims;
   const n = nx * ny * nz;
-  const dist = emptySpaceDistanceFast(grid.dims, grid.cells);
-  const out = grid.cells.slice(0, 2 * n);
+  const { cells } = gridArrays(grid);
+  const dist = emptySpaceDistanceFast(grid.dims, cells);
+  const out = cells.slice(0, 2 * n);
   for (let c = 0; c < n; c++) if (out[2 * c + 1] === 0) out[2 * c] = replicatedCode(dist[c]!);
   return out;
 }
 
 /** Number of texels (sphere pairs) of the packed layout: Σ over non-empty cells of ⌈count / 2⌉. */
 export function packedPairCount(grid: GridData): number {
-  return pairCount(grid.cells, grid.dims[0] * grid.dims[1] * grid.dims[2]);
+  return pairCount(gridArrays(grid).cells, grid.dims[0] * grid.dims[1] * grid.dims[2]);
 }
 
 export interface PackedSpheres {
@@ -150,8 +152,9 @@ export interface PackedSpheres {
 export function packSpheres(scene: SceneData, grid: GridData, pairs = packedPairCount(grid)): PackedSpheres {
   const nCells = grid.dims[0] * grid.dims[1] * grid.dims[2];
   const { words, radiusScale } = sphereWords(scene.positions, scene.radii);
-  const p = packCells(grid.cells, grid.atomIndices, nCells, words, pairs);
-  const dist = emptySpaceDistanceFast(grid.dims, grid.cells);
+  const plain = gridArrays(grid);
+  const p = packCells(plain.cells, plain.atomIndices, nCells, words, pairs);
+  const dist = emptySpaceDistanceFast(grid.dims, plain.cells);
   const cells = p.cells;
   for (let c = 0; c < nCells; c++) if (cells[2 * c + 1] === 0) cells[2 * c] = replicatedCode(dist[c]!);
   return { cells, spheres: p.spheres, atomList: p.atomList, pairs, radiusScale };
@@ -242,7 +245,13 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
   const [nx, ny, nz] = grid.dims;
   const max3D = gl.getParameter(gl.MAX_3D_TEXTURE_SIZE) as number;
   if (Math.max(nx, ny, nz) > max3D) throw new Error(`grid renderer: grid ${nx}×${ny}×${nz} exceeds MAX_3D_TEXTURE_SIZE ${max3D}`);
-  if (grid.cells.length < 2 * nx * ny * nz) throw new Error(`grid renderer: grid.cells has ${grid.cells.length} values, need ${2 * nx * ny * nz}`);
+  // The plain grid, merged from its slabs only when the prepacked textures cannot serve.
+  const plainGrid = (): { cells: Uint32Array; atomIndices: Uint32Array } => {
+    const a = gridArrays(grid);
+    if (a.cells.length < 2 * nx * ny * nz) throw new Error(`grid renderer: grid.cells has ${a.cells.length} values, need ${2 * nx * ny * nz}`);
+    return a;
+  };
+  if (!grid.prepacked) plainGrid(); // throws before any texture is made
   const n = scene.atomCount;
   const maxRows = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
   const atomRows = rowsFor(gl, n, shift, 'the atom data');
@@ -261,7 +270,9 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
   let octant = false;
   let packed = true;
   let pairs: number | undefined;
-  if (pre && uploadPrepacked(gl, { cells, atomList, spheres }, pre, grid.dims, shift, staged !== undefined)) {
+  const viaPrepacked = pre !== undefined && uploadPrepacked(gl, { cells, atomList, spheres }, pre, grid.dims, shift, staged !== undefined);
+  if (!viaPrepacked) plainGrid(); // the layouts below pack the plain grid: merged and checked here
+  if (viaPrepacked) {
     radiusScale = pre.radiusScale;
     cellWords = null; // nothing to upgrade: the worker wrote the final codes (or none will come)
     octant = pre.octant;
@@ -277,11 +288,12 @@ export function createGridTextures(gl: WebGL2RenderingContext, scene: SceneData,
     upload2D(gl, spheres, shift, rowCount(pairs, shift), gl.RGBA32UI, gl.RGBA_INTEGER, gl.UNSIGNED_INT, p.spheres, 4, pairs);
   } else {
     packed = false;
-    const listRows = rowsFor(gl, grid.atomIndices.length, shift, 'the atom index list');
+    const { atomIndices } = plainGrid();
+    const listRows = rowsFor(gl, atomIndices.length, shift, 'the atom index list');
     cellWords = cellsWithDistances(grid);
     gl.bindTexture(gl.TEXTURE_3D, cells);
     gl.texImage3D(gl.TEXTURE_3D, 0, gl.RG32UI, nx, ny, nz, 0, gl.RG_INTEGER, gl.UNSIGNED_INT, cellWords);
-    upload2D(gl, atomList, shift, listRows, gl.R32UI, gl.RED_INTEGER, gl.UNSIGNED_INT, grid.atomIndices, 1, grid.atomIndices.length);
+    upload2D(gl, atomList, shift, listRows, gl.R32UI, gl.RED_INTEGER, gl.UNSIGNED_INT, atomIndices, 1, atomIndices.length);
     upload2D(gl, spheres, shift, atomRows, gl.RGBA32F, gl.RGBA, gl.FLOAT, dequantizeAtoms(scene, grid.origin), 4, n);
   }
 
@@ -302,7 +314,7 @@ export function upgradeToOctantDistances(gl: WebGL2RenderingContext, tex: GridTe
   const words = tex.cellWords;
   if (tex.octantDistances || words === null) return;
   const [nx, ny, nz] = grid.dims;
-  const codes = octantDistanceCodes(grid.dims, grid.cells);
+  const codes = octantDistanceCodes(grid.dims, gridArrays(grid).cells);
   for (let c = 0; c < codes.length; c++) if (words[2 * c + 1] === 0) words[2 * c] = codes[c]!;
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
   gl.bindTexture(gl.TEXTURE_3D, tex.cells);

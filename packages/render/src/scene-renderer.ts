@@ -4,6 +4,7 @@
  * Each renderer owns its canvas because a canvas can hold only one kind of context.
  */
 import type { MeshMessage } from '@vizstream/codec';
+import type { SlabArrays } from '@vizstream/grid';
 import type { LightingMode, LightingSettings } from './lighting/lighting-settings.ts';
 import type { PlacedPairs, PrepackedGrid } from './packed-grid.ts';
 import type { StagedPairs } from './grid-textures.ts';
@@ -22,9 +23,18 @@ export interface GridData {
   dims: [number, number, number];
   origin: [number, number, number];
   cellSize: [number, number, number];
-  /** Two u32 per cell (x fastest, then y, then z): start into atomIndices, count. */
+  /**
+   * Two u32 per cell (x fastest, then y, then z): start into atomIndices, count. Both empty while
+   * `slabs` holds the grid: read them through gridArrays (grid-arrays.ts), which merges then.
+   */
   cells: Uint32Array;
   atomIndices: Uint32Array;
+  /**
+   * The grid as z-slabs not merged yet (@vizstream/grid buildGridSlab's arrays, in z order): a
+   * client-side build on two threads sends them as built, since the grid renderer draws from
+   * `prepacked` and only a renderer that reads the plain grid needs them merged (gridArrays).
+   */
+  slabs?: SlabArrays[] | undefined;
   /**
    * The grid renderer's packed textures, already made (packed-grid.ts; a worker makes them beside
    * the grid build): used instead of packing on this thread, and released once uploaded.

@@ -2,7 +2,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { buildGrid, emptySpaceDistance, emptySpaceOctantDistance } from '@vizstream/grid';
 import {
-  chamferKernelAvailable, emptySpaceDistanceFast, OCTANT_CODE_DISTANCES, octantCode, octantDistanceCodes, replicatedCodes,
+  chamferKernelAvailable, emptySpaceDistanceFast, OCTANT_CODE_DISTANCES, octantCode, octantDistanceCodes, octantDistanceCodesOfSlabs, replicatedCodes,
 } from '../src/empty-space-wasm.ts';
 
 function rng(seed: number): () => number {
@@ -101,6 +101,21 @@ describe('octant distance codes (grid renderer, eight 4-bit codes per empty cell
         if (code < 15) expect(OCTANT_CODE_DISTANCES[code + 1]!).toBeGreaterThan(d[c]!);
       }
     }
+  });
+
+  it('codes of a grid given as z-slabs are the whole grid\'s codes (both transforms)', () => {
+    const dims: [number, number, number] = [18, 7, 11];
+    const layer = dims[0] * dims[1];
+    const cells = randomCells(dims, 0.01, 5);
+    // Starts that differ from the whole grid's: only the counts may matter.
+    const slab = (k0: number, k1: number) => ({ k0, k1, cells: cells.slice(2 * layer * k0, 2 * layer * k1).map((v, i) => (i & 1 ? v : 7 * i)) });
+    const slabs = [slab(0, 4), slab(4, 5), slab(5, 11)];
+    for (const js of [false, true]) {
+      expect(Array.from(octantDistanceCodesOfSlabs(dims, slabs, js)), `js ${js}`).toEqual(Array.from(octantDistanceCodes(dims, cells, js)));
+    }
+    expect(() => octantDistanceCodesOfSlabs(dims, [slab(0, 4), slab(5, 11)])).toThrow(/does not continue at z cell 4/);
+    expect(() => octantDistanceCodesOfSlabs(dims, [slab(0, 4)])).toThrow(/end at z cell 4/);
+    expect(() => octantDistanceCodesOfSlabs(dims, [{ k0: 0, k1: 11, cells: new Uint32Array(10) }])).toThrow(RangeError);
   });
 
   it('the table is what grid.frag decodes, and replicated codes repeat one code eight times', () => {

@@ -3,7 +3,8 @@ import { buildGridSlab, gridLayout } from '@vizstream/grid';
 import { packSpheres, dequantizeAtoms } from '../src/grid-textures.ts';
 import { octantDistanceCodes } from '../src/empty-space-wasm.ts';
 import { assemblePrepacked, packCells, packSlab, PAIR_BASE_ALIGN, pairBases, placedPairs, prepackedPairSpan, sphereWords, validatePrepacked, type PrepackedGrid } from '../src/packed-grid.ts';
-import type { SceneData } from '../src/scene-renderer.ts';
+import type { GridData, SceneData } from '../src/scene-renderer.ts';
+import { gridArrays } from '../src/grid-arrays.ts';
 import { randomScene } from './random-scene.ts';
 
 function scene(n: number, seed: number): SceneData {
@@ -104,5 +105,33 @@ describe('packed grid built slab by slab', () => {
     expect([...p.cells]).toEqual([0, 0, 0, 3]);
     expect([...p.atomList]).toEqual([1, 0, 1, 0]);
     expect([...p.spheres]).toEqual([3, 4, 1, 2, 3, 4, 0, 0]); // the padding sphere is all zero
+  });
+});
+
+describe('a grid sent as unmerged z-slabs (GridData.slabs)', () => {
+  it('gridArrays merges the slabs once into the plain grid; the packing from it equals the merged grid\'s', () => {
+    const sc = scene(700, 23);
+    const { grid } = slabbed(sc, 5, []);
+    const a = dequantizeAtoms(sc);
+    const n = sc.atomCount;
+    const x = new Float32Array(n), y = new Float32Array(n), z = new Float32Array(n);
+    for (let i = 0; i < n; i++) [x[i], y[i], z[i]] = [a[4 * i]!, a[4 * i + 1]!, a[4 * i + 2]!];
+    const layout = gridLayout(x, y, z, sc.radii, { density: 5 });
+    const nz = layout.dims[2];
+    const parts = [0, 3, 8, nz].map((k, i, b) => (i + 1 < b.length ? buildGridSlab(layout, x, y, z, sc.radii, k, b[i + 1]!) : null)).filter((s) => s !== null);
+    const slabbedGrid: GridData = { dims: layout.dims, origin: layout.origin, cellSize: layout.cellSize, cells: new Uint32Array(0), atomIndices: new Uint32Array(0), slabs: parts };
+    const fromSlabs = packSpheres({ ...sc, grid: slabbedGrid }, slabbedGrid);
+    expect(slabbedGrid.slabs).toBeUndefined();
+    expect(Array.from(slabbedGrid.cells)).toEqual(Array.from(grid.cells));
+    expect(Array.from(slabbedGrid.atomIndices)).toEqual(Array.from(grid.atomIndices));
+    const fromWhole = packSpheres({ ...sc, grid }, grid);
+    expect(Array.from(fromSlabs.cells)).toEqual(Array.from(fromWhole.cells));
+    expect(Array.from(fromSlabs.spheres)).toEqual(Array.from(fromWhole.spheres));
+    const again = gridArrays(slabbedGrid);
+    expect(again.cells).toBe(slabbedGrid.cells); // merged once
+    const plain: GridData = { ...grid };
+    expect(gridArrays(plain).cells).toBe(grid.cells); // a plain grid is returned as it is
+    const broken: GridData = { ...slabbedGrid, slabs: [parts[0]!, parts[2]!] };
+    expect(() => gridArrays(broken)).toThrow(/does not continue at z cell 3/);
   });
 });

@@ -29,6 +29,7 @@ import type { DrawResult, GridData, RendererKind, SceneData, SceneRenderer, View
 import { createCanvas, DEFAULT_BACKGROUND, type RendererOptions } from '../gl-context.ts';
 import { ProgramCache, type ProgramInfo } from '../shader-source.ts';
 import { validateColors, validateScene } from '../scene-validate.ts';
+import { gridArrays } from '../grid-arrays.ts';
 
 const WHO = 'grid-webgl1 renderer';
 
@@ -63,13 +64,14 @@ export function gridLoopBounds(grid: GridData, who = WHO): GridLoopBounds {
     if (!(s > 0) || !Number.isFinite(s)) throw new Error(`${who}: grid cellSize ${grid.cellSize.join(', ')} is not positive`);
   }
   const nCells = nx * ny * nz;
-  if (grid.cells.length !== 2 * nCells) {
-    throw new Error(`${who}: grid has ${grid.cells.length / 2} cells, dims ${nx}×${ny}×${nz} need ${nCells}`);
+  const { cells, atomIndices } = gridArrays(grid);
+  if (cells.length !== 2 * nCells) {
+    throw new Error(`${who}: grid has ${cells.length / 2} cells, dims ${nx}×${ny}×${nz} need ${nCells}`);
   }
   let maxPerCell = 0;
-  const total = grid.atomIndices.length;
+  const total = atomIndices.length;
   for (let c = 0; c < nCells; c++) {
-    const start = grid.cells[2 * c]!, count = grid.cells[2 * c + 1]!;
+    const start = cells[2 * c]!, count = cells[2 * c + 1]!;
     if (start + count > total) throw new Error(`${who}: grid cell ${c} lists [${start}, ${start + count}) beyond the ${total} atom references`);
     if (count > maxPerCell) maxPerCell = count;
   }
@@ -210,8 +212,9 @@ export class GridWebGL1Renderer implements SceneRenderer {
     // Pack everything first, so a scene too large for this GPU throws before anything changes.
     let cells, atomList, atoms, colors;
     try {
-      cells = packCells(grid.cells, max);
-      atomList = packAtomList(grid.atomIndices, max);
+      const plain = gridArrays(grid); // merged by gridLoopBounds above
+      cells = packCells(plain.cells, max);
+      atomList = packAtomList(plain.atomIndices, max);
       atoms = packAtomsQuantized(scene.positions.subarray(0, 3 * n), scene.bboxMin, scene.bboxMax, scene.radii.subarray(0, n), max);
       colors = packColors(scene.colors, n, max);
     } catch (e) {
