@@ -3,7 +3,7 @@
  * keeps its drawing buffer the size of the element, frames the molecule (every assembly operator
  * included), and reads one pixel back so a frame can be waited for.
  */
-import { DEFAULT_LIGHTING, Viewer, boxFitPoints, fitPoints, mergeLighting, sceneFitPoints, sceneWorldBounds, type FitPoints, type LightingMode, type LightingSettings, type PlacedPairs, type RendererKind, type SceneData, type SceneOverlay, type StagedPairs } from '@vizstream/render';
+import { DEFAULT_LIGHTING, Viewer, boxFitPoints, fitPointSets, mergeLighting, scenePointSets, sceneWorldBounds, worldPointSet, type AffinePointSet, type LightingMode, type LightingSettings, type PlacedPairs, type RendererKind, type SceneData, type SceneOverlay, type StagedPairs } from '@vizstream/render';
 import type { MeshMessage } from '@vizstream/codec';
 import type { FrameInfo } from './render-loop.ts';
 
@@ -33,7 +33,7 @@ export class ViewerHost {
   private wantedKind: RendererKind = 'impostor';
   private lightingSettings: LightingSettings = { ...DEFAULT_LIGHTING };
   /** World points of the scene for a tight fit (recomputed when the positions array changes). */
-  private fitCache: { positions: Uint16Array; pts: FitPoints } | null = null;
+  private fitCache: { positions: Uint16Array; sets: AffinePointSet[]; radius: number } | null = null;
   private lastPassMs: Record<string, number> = {};
   private lastSkip: 'chessboard' | 'octant' | null = null;
   /** World box of the overlay (a volume in the same scene): fit and the clip planes cover it too. */
@@ -125,6 +125,8 @@ export class ViewerHost {
   setScene(scene: SceneData): void {
     const v = this.ensure();
     v.setScene(scene, { fit: false });
+    const b = v.sceneBounds;
+    if (b) this.bounds = { positions: scene.positions, min: b.min, max: b.max }; // not computed twice
     const { min, max } = this.worldBox(scene);
     v.camera.setSceneBounds(min, max);
   }
@@ -174,20 +176,14 @@ export class ViewerHost {
     const r = this.container.getBoundingClientRect();
     const aspect = Math.max(1, r.width) / Math.max(1, r.height);
     v.camera.fit(min, max, aspect); // scene bounds for near/far, and the fallback framing
-    if (this.fitCache?.positions !== scene.positions) this.fitCache = { positions: scene.positions, pts: sceneFitPoints(scene) };
-    const atoms = this.fitCache.pts;
+    // The atoms straight from their u16 positions, per group and operator (no world copy).
+    if (this.fitCache?.positions !== scene.positions) this.fitCache = { positions: scene.positions, ...scenePointSets(scene) };
+    const atoms = this.fitCache;
     const o = this.overlayBounds;
-    if (!o) {
-      fitPoints(v.camera, atoms, aspect);
-      return;
-    }
     // A volume in the same scene: its box corners join the atoms (radius 0 for the corners is
     // covered by framing the atoms with their radius and the corners with the same one).
-    const corners = boxFitPoints(o.min, o.max).xyz;
-    const xyz = new Float32Array(atoms.xyz.length + corners.length);
-    xyz.set(atoms.xyz);
-    xyz.set(corners, atoms.xyz.length);
-    fitPoints(v.camera, { xyz, radius: atoms.radius }, aspect);
+    const sets = o ? [...atoms.sets, worldPointSet(boxFitPoints(o.min, o.max).xyz)] : atoms.sets;
+    fitPointSets(v.camera, sets, atoms.radius, aspect);
   }
 
   /** The molecule's world box joined with the overlay's (same camera, same fit for a combined scene). */

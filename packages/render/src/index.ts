@@ -6,7 +6,8 @@ export {
 export { hemisphereKernel, rotationNoise, seededRandom } from './lighting/ssao-kernel.ts';
 export { MeshLayer } from './mesh-layer.ts';
 export { OrbitCamera, CameraParseError } from './camera.ts';
-export { fitPoints, sceneFitPoints, boxFitPoints, FIT_MARGIN, type FitPoints } from './camera-fit.ts';
+export { gridArrays } from './grid-arrays.ts';
+export { fitPoints, fitPointSets, sceneFitPoints, scenePointSets, worldPointSet, boxFitPoints, FIT_MARGIN, type AffinePointSet, type FitPoints } from './camera-fit.ts';
 export { Viewer, type ViewerOptions, type RenderStats } from './viewer.ts';
 export { ImpostorRenderer, isSoftwareRenderer, type ImpostorOptions, type ImpostorPrimitive } from './impostor-renderer.ts';
 export { GridRenderer } from './grid-renderer.ts';

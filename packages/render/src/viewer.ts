@@ -49,6 +49,7 @@ export class Viewer extends EventTarget {
   private scene: SceneData | null = null;
   /** Largest atom radius of the scene, for the camera bounds of trajectory frames. */
   private sceneMaxRadius = 0;
+  private bounds: { min: [number, number, number]; max: [number, number, number] } | null = null;
   private contextLost = false;
   private resizeObserver: ResizeObserver | null = null;
   private cssSize: [number, number] = [512, 512];
@@ -111,6 +112,11 @@ export class Viewer extends EventTarget {
     return this.scene;
   }
 
+  /** sceneWorldBounds of the scene given to setScene (null before one); trajectory frames do not change it. */
+  get sceneBounds(): { min: [number, number, number]; max: [number, number, number] } | null {
+    return this.bounds;
+  }
+
   get pixelRatio(): number {
     return this.opts.pixelRatio ?? (typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? devicePixelRatio : 1);
   }
@@ -120,7 +126,7 @@ export class Viewer extends EventTarget {
     this.renderer.setScene(scene);
     this.scene = scene;
     this.sceneMaxRadius = maxAtomRadius(scene);
-    const { min, max } = sceneWorldBounds(scene);
+    const { min, max } = (this.bounds = sceneWorldBounds(scene));
     if (opts.fit ?? true) this.camera.fit(min, max, this.cssSize[0] / Math.max(1, this.cssSize[1]));
     else this.camera.setSceneBounds(min, max);
   }

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { OrbitCamera } from '../src/camera.ts';
-import { boxFitPoints, fitPoints, sceneFitPoints } from '../src/camera-fit.ts';
+import { boxFitPoints, fitPoints, fitPointSets, sceneFitPoints, scenePointSets, worldPointSet } from '../src/camera-fit.ts';
 import { mat4Multiply } from '../src/math/mat4.ts';
 import type { SceneData } from '../src/scene-renderer.ts';
 
@@ -84,5 +84,60 @@ describe('sceneFitPoints', () => {
     const few = sceneFitPoints(scene, 3);
     expect(few.xyz.length / 3).toBeLessThanOrEqual(4);
     expect(few.xyz.length / 3).toBeGreaterThanOrEqual(2);
+  });
+});
+
+describe('scenePointSets + fitPointSets', () => {
+  function randomScene(): SceneData {
+    let seed = 5;
+    const next = () => ((seed = (seed * 1664525 + 1013904223) >>> 0) / 4294967296);
+    const n = 500;
+    const positions = Uint16Array.from({ length: 3 * n }, () => Math.floor(next() * 65536));
+    const radii = Float32Array.from({ length: n }, () => 1 + next());
+    const rot = (a: number, tx: number) => [Math.cos(a), -Math.sin(a), 0, tx, Math.sin(a), Math.cos(a), 0, 2 * tx, 0, 0, 1, -tx];
+    return {
+      atomCount: n, bboxMin: [-3, 5, 10], bboxMax: [40, 22, 31], positions, radii, colors: new Uint8Array(4 * n),
+      groups: [
+        { start: 0, count: 300, operators: new Float32Array([...rot(0, 0), ...rot(1.1, 30), ...rot(2.5, -12)]) },
+        { start: 300, count: 200, operators: new Float32Array(rot(0.4, 7)) },
+      ],
+    } as SceneData;
+  }
+
+  it('frames the scene as fitPoints frames sceneFitPoints, perspective and orthographic, subsampled or not', () => {
+    const scene = randomScene();
+    for (const perspective of [true, false]) {
+      for (const cap of [1_000_000, 400]) {
+        const a = new OrbitCamera(), b = new OrbitCamera();
+        for (const c of [a, b]) { c.perspective = perspective; c.spin([0.3, 1, 0.2], 0.8); }
+        const pts = sceneFitPoints(scene, cap);
+        const sets = scenePointSets(scene, cap);
+        expect(sets.radius).toBe(pts.radius);
+        expect(sets.sets.reduce((k, s) => k + Math.ceil((s.end - s.start) / s.step), 0)).toBe(pts.xyz.length / 3);
+        expect(fitPoints(a, pts, W / H)).toBe(true);
+        expect(fitPointSets(b, sets.sets, sets.radius, W / H)).toBe(true);
+        for (let k = 0; k < 3; k++) expect(b.target[k]!).toBeCloseTo(a.target[k]!, 3);
+        expect(b.distance / a.distance).toBeCloseTo(1, 5);
+      }
+    }
+  });
+
+  it('world points and box corners join the sets; no points leaves the camera alone', () => {
+    const scene = randomScene();
+    const sets = scenePointSets(scene);
+    const corners = boxFitPoints([-200, 0, 0], [-190, 5, 5]);
+    const a = new OrbitCamera(), b = new OrbitCamera();
+    const joined = sceneFitPoints(scene);
+    const xyz = new Float32Array(joined.xyz.length + corners.xyz.length);
+    xyz.set(joined.xyz);
+    xyz.set(corners.xyz, joined.xyz.length);
+    fitPoints(a, { xyz, radius: joined.radius }, W / H);
+    fitPointSets(b, [...sets.sets, worldPointSet(corners.xyz)], sets.radius, W / H);
+    for (let k = 0; k < 3; k++) expect(b.target[k]!).toBeCloseTo(a.target[k]!, 3);
+    expect(b.distance / a.distance).toBeCloseTo(1, 5);
+    const c = new OrbitCamera();
+    const before = c.toString();
+    expect(fitPointSets(c, [{ ...worldPointSet(new Float32Array(0)) }], 1, 1)).toBe(false);
+    expect(c.toString()).toBe(before);
   });
 });
