@@ -12,7 +12,7 @@
  */
 import { buildGrid, buildGridSlab, gridLayout, mergeGridSlabs, slabStats, type GridOptions, type GridSlab, type UniformGrid } from '@vizstream/grid';
 import { packSlab, type SlabCells } from '@vizstream/render/grid-packing';
-import type { SlabJob, SlabReply, SlabWorkerReady } from './grid-slab-protocol.ts';
+import type { SlabJob, SlabReply, SlabWarmup, SlabWorkerReady } from './grid-slab-protocol.ts';
 
 export interface ParallelGrid {
   /** The grid; its cells and atomIndices are empty when `slabs` holds it. */
@@ -71,6 +71,16 @@ function slabWorker(): Worker | null {
  */
 export function warmGridSlabWorker(): void {
   slabWorker();
+}
+
+/** Has the helper warm its slab code up (grid-build-warmup.ts); call while no build runs. */
+export function warmGridSlabHelperCode(): void {
+  const w = slabWorker();
+  try {
+    w?.postMessage({ warmup: true } satisfies SlabWarmup);
+  } catch {
+    /* only a warm-up */
+  }
 }
 
 /**

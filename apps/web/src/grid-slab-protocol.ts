@@ -19,3 +19,6 @@ export type SlabReply = { id: number; slab: GridSlab; packed: SlabCells | null }
 
 /** Posted once by the grid-slab worker when its module has run: it takes jobs from now on. */
 export interface SlabWorkerReady { ready: true }
+
+/** Sent once by the load worker while idle: run the warm-up build (grid-build-warmup.ts). */
+export interface SlabWarmup { warmup: true }

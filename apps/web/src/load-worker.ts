@@ -7,7 +7,8 @@
  */
 import { decodeMolecule, dequantizePositions, quantizePositions, type MoleculeMessage } from '@vizstream/codec';
 import { colorAtoms } from '@vizstream/structure';
-import { buildGridParallel, gridSlabWorkerReady, PARALLEL_GRID_MIN_ATOMS, warmGridSlabWorker } from './grid-build-parallel.ts';
+import { buildGridParallel, gridSlabWorkerReady, PARALLEL_GRID_MIN_ATOMS, warmGridSlabHelperCode, warmGridSlabWorker } from './grid-build-parallel.ts';
+import { gridBuildWarmupSteps, runSteps } from './grid-build-warmup.ts';
 import type { SceneData } from '@vizstream/render';
 import { assemblePrepacked, octantDistanceCodesOfSlabs, placedPairs, sphereWords, type PrepackedGrid } from '@vizstream/render/grid-packing';
 import { errorFromBody, ApiError } from './api.ts';
@@ -371,6 +372,7 @@ async function load(req: LoadRequest): Promise<void> {
       { type: 'loaded', seq: req.seq, name: m.name, chainIds: m.chainIds, color: req.color, scene, expanded, grid: gridSummary, timings },
       transferablesOf(scene),
     );
+    scheduleWarmup();
   } catch (e) {
     if (ctrl.signal.aborted) return;
     post({
@@ -413,6 +415,21 @@ function transferablesOf(scene: SceneData): Transferable[] {
 // A client-side grid of a large structure takes the second core: its helper starts now, while
 // this worker is idle, rather than on the first such load (see warmGridSlabWorker).
 warmGridSlabWorker();
+
+/** Delay after the first load before the build code is warmed (grid-build-warmup.ts). */
+const WARMUP_AFTER_MS = 250;
+let warmupScheduled = false;
+
+/** Once, a little after the first load: warm the grid build here and in the slab helper. */
+function scheduleWarmup(): void {
+  if (warmupScheduled) return;
+  warmupScheduled = true;
+  setTimeout(() => {
+    if (inFlight.size > 0) { warmupScheduled = false; return; } // a load is running: after the next one
+    warmGridSlabHelperCode();
+    runSteps(gridBuildWarmupSteps());
+  }, WARMUP_AFTER_MS);
+}
 
 self.onmessage = (ev: MessageEvent<WorkerRequest>) => {
   const req = ev.data;
