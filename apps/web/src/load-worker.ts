@@ -331,7 +331,7 @@ async function load(req: LoadRequest): Promise<void> {
           : m.groups,
         grid: {
           dims: grid.dims, origin: grid.origin, cellSize: grid.cellSize, cells: grid.cells, atomIndices: grid.atomIndices, prepacked,
-          ...(built.slabs ? { slabs: built.slabs.map(({ k0, k1, cells, atomIndices }) => ({ k0, k1, cells, atomIndices })) } : {}),
+          ...(built.slabs ? { slabs: built.slabs } : {}),
         },
       };
     } else {
