@@ -13,6 +13,9 @@
 // leaves that cube (then the DDA restarts there). The same jump serves the direction-free
 // chessboard distance the textures start with.
 //
+// Rays are clipped to the atoms' bounding sphere (grid-bounding-sphere.ts) as well as to the box:
+// a pixel whose ray misses it discards at once, and the walk starts where the ray enters it.
+//
 // Everything is in grid-local coordinates (world minus the grid origin), so the numbers stay
 // small and float rounding low however far the structure lies from the world origin.
 // Defines: PERSPECTIVE (otherwise orthographic), PACKED_SPHERES (per-cell sphere lists, two
@@ -47,6 +50,7 @@ uniform vec3 uForward;       // world (= grid-local) viewing direction (orthogra
 uniform float uNear;
 uniform mat4 uViewProj;      // grid-local to clip
 uniform vec3 uLightDirWorld; // towards the light
+uniform vec4 uBound;         // grid-local centre and radius of a sphere holding every atom
 
 #ifdef DEFERRED
 uniform mat3 uViewRotation;  // world to view
@@ -125,7 +129,14 @@ void main() {
   vec3 tn = min(ta, tb);
   vec3 tf = max(ta, tb);
   float tEnter = max(max(tn.x, tn.y), max(tn.z, 0.0));
-  float tExit = min(min(tf.x, tf.y), tf.z);
+  // The bounding sphere's chord (empty when missed: h2 < 0 makes the interval empty).
+  vec3 bc = uBound.xyz - o;
+  float btc = dot(bc, d);
+  vec3 bperp = bc - btc * d;
+  float bh2 = uBound.w * uBound.w - dot(bperp, bperp);
+  float bh = sqrt(max(bh2, 0.0));
+  tEnter = max(tEnter, btc - bh);
+  float tExit = min(min(min(tf.x, tf.y), tf.z), bh2 > 0.0 ? btc + bh : -1.0);
 #ifdef PERSPECTIVE
   float tCell = max(tEnter, uNear / max(dot(d, uForward), 1e-6)); // hits before the near plane are clipped
 #else

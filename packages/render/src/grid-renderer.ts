@@ -13,6 +13,7 @@ import { LitSphereRenderer } from './lit-sphere-renderer.ts';
 import { ProgramCache } from './shader-source.ts';
 import { createCanvas, createWebGL2Context, DEFAULT_BACKGROUND, type RendererOptions } from './gl-context.ts';
 import { validateColors, validateScene } from './scene-validate.ts';
+import { gridBoundingSphere, type BoundingSphere } from './grid-bounding-sphere.ts';
 import { createGridTextures, deleteGridTextures, stagePairs, textureShift, upgradeToOctantDistances, uploadColors, type GridTextures, type StagedPairs } from './grid-textures.ts';
 import type { PlacedPairs } from './packed-grid.ts';
 import { mat4Multiply } from './math/mat4.ts';
@@ -51,6 +52,8 @@ export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
   private readonly shift: number;
   private scene: SceneData | null = null;
   private grid: GridData | null = null;
+  /** The scene's atoms' bounding sphere, grid-local (rays are clipped to it). */
+  private bound: BoundingSphere = [0, 0, 0, 0];
   private textures: GridTextures | null = null;
   private upgradeTimer: ReturnType<typeof setTimeout> | null = null;
   protected readonly frame: LitFrame;
@@ -101,6 +104,7 @@ export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
     this.textures = textures;
     this.scene = scene;
     this.grid = grid;
+    this.bound = gridBoundingSphere(scene, grid.origin);
   }
 
   get pairsUploadedAhead(): boolean | undefined {
@@ -215,6 +219,7 @@ export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
     gl.uniform3f(p.u('uQuantOffset'), b0[0] - gx, b0[1] - gy, b0[2] - gz);
     gl.uniform3f(p.u('uQuantScale'), (b1[0] - b0[0]) / 65535, (b1[1] - b0[1]) / 65535, (b1[2] - b0[2]) / 65535);
     gl.uniform1f(p.u('uRadiusScale'), tex.radiusScale);
+    gl.uniform4fv(p.u('uBound'), this.bound);
 
     gl.enable(gl.CULL_FACE);
     gl.cullFace(gl.FRONT);
