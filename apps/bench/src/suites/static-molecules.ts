@@ -9,6 +9,7 @@
  * frame rate is taken over ≥ minMs and ≥ minFrames, each frame finished by a 1-pixel read-back;
  * the share of the screen covered is measured on a still of the fitted view next to it.
  */
+import { markPartialDraws } from '../partial-draws.ts';
 import { existsSync, statSync } from 'node:fs';
 import type { BrowserContext, Page } from '@playwright/test';
 import { decodeMolecule } from '@vizstream/codec';
@@ -51,7 +52,7 @@ interface OurRun {
   matched: { renderer: Renderer; fps: number; frames: number; coverage: number; target: number } | null;
 }
 interface PeerRun {
-  rep: number; peer: string; variant: string; variantLabel: string; status: 'ok' | 'timeout' | 'crashed';
+  rep: number; peer: string; variant: string; variantLabel: string; status: 'ok' | 'timeout' | 'crashed' | 'partial';
   message?: string; loadMs?: number; fps?: number; frames?: number; ms?: number; coverage?: number; buffer?: [number, number]; atoms?: number | null;
 }
 interface DatasetResult {
@@ -480,7 +481,7 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
   };
   const tPeers: Table = {
     id: 'peers', title: 'Peers in the same browser: same file, same canvas, spacefill, each viewer fitted by its own fit',
-    note: 'fps ratio = vizstream best renderer at its own fit ÷ this viewer (> 1: vizstream faster); fps ratio (matched) = vizstream\'s fastest renderer when zoomed in or out to cover the share of the screen the fastest peer covers (every renderer within 2× of our own-fit best is tried) ÷ this viewer (the figure the targets use: same framing, same shaded pixels); load ratio = vizstream\'s fastest first frame (the impostor view on a warm server or the grid view with a client-side grid, from a link; or that grid view requested in a viewer already open) ÷ this viewer\'s load (< 1: vizstream faster). Loads are request to first finished frame with the library already loaded. Covered = share of the screen the fitted structure covers on a still: on a CPU rasterizer cost follows shaded pixels, so compare frame rates at similar coverage. Buffer = the drawing buffer (3Dmol.js upscales to 2× by default).',
+    note: 'fps ratio = vizstream best renderer at its own fit ÷ this viewer (> 1: vizstream faster); fps ratio (matched) = vizstream\'s fastest renderer when zoomed in or out to cover the share of the screen the fastest peer covers (every renderer within 2× of our own-fit best is tried) ÷ this viewer (the figure the targets use: same framing, same shaded pixels); load ratio = vizstream\'s fastest first frame (the impostor view on a warm server or the grid view with a client-side grid, from a link; or that grid view requested in a viewer already open) ÷ this viewer\'s load (< 1: vizstream faster). Loads are request to first finished frame with the library already loaded. Covered = share of the screen the fitted structure covers on a still: on a CPU rasterizer cost follows shaded pixels, so compare frame rates at similar coverage. Buffer = the drawing buffer (3Dmol.js upscales to 2× by default). Status partial = the run covered under an eighth of the median share of the peer runs of its repetition (it drew only part of the structure) and is left out of the figures and ratios.',
     columns: [{ key: 'dataset', label: 'structure' }, { key: 'viewer', label: 'viewer' }, { key: 'variant', label: 'variant' }, num('loadMs', 'load ms', 0), num('fps', 'fps', 2), num('coverage', 'covered %', 1), { key: 'buffer', label: 'buffer' }, num('fpsRatio', 'fps ratio', 2), num('matchedRatio', 'fps ratio (matched)', 2), num('loadRatio', 'load ratio', 2), { key: 'status', label: 'status' }],
     rows: peerRows,
   };
@@ -538,6 +539,7 @@ const suite: BenchSuite = {
             if (!id) { ctx.fail(`${d.file} is not listed by the server`); continue; }
             ctx.log(`— ${d.label} (${d.atoms.toLocaleString('en-US')} atoms), repetition ${rep + 1}`);
             if (c.peers) for (const spec of PEERS) r.peers.push(...(await measurePeer(ctx, fileServer.url, spec, d, rep, pages, images)));
+            for (const p of markPartialDraws(r.peers.filter((x) => x.rep === rep))) ctx.log(`${d.key} rep ${rep + 1} ${p.peer} ${p.variant}: left out, ${p.message}`);
             // Our best renderer is re-measured framed like the fastest peer run of this repetition
             // (zoomed in or out to its share of the screen): the ratio the targets use.
             const peerRuns = r.peers.filter((p) => p.rep === rep && p.status === 'ok' && Number.isFinite(p.fps) && Number.isFinite(p.coverage));
