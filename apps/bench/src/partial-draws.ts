@@ -6,6 +6,8 @@
  * 52.8 %, at a frame rate far above its usual one. Such a run is marked 'partial' (with the shares
  * in its message), so the fps and load figures, the ratios and the matched framing leave it out.
  */
+import { figure } from './stats.ts';
+
 export interface CoverageRun {
   status: string;
   coverage?: number | undefined;
@@ -14,17 +16,11 @@ export interface CoverageRun {
 
 export const PARTIAL_DRAW_FACTOR = 8;
 
-function median(xs: number[]): number {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
-}
-
 /** Marks the runs (of one dataset and repetition) that drew only part of the structure; returns them. */
 export function markPartialDraws<T extends CoverageRun>(runs: T[]): T[] {
   const ok = runs.filter((r) => r.status === 'ok' && Number.isFinite(r.coverage));
   if (ok.length < 3) return []; // too few viewers to tell a partial draw from a loose fit
-  const typical = median(ok.map((r) => r.coverage!));
+  const typical = figure(ok.map((r) => r.coverage!), '').median;
   const partial = ok.filter((r) => r.coverage! * PARTIAL_DRAW_FACTOR < typical);
   for (const r of partial) {
     r.status = 'partial';
