@@ -1,7 +1,8 @@
 /**
  * Triangle meshes with ray-cast spheres: a square mesh through the middle of 4E43, facing the
  * camera, must cut the spheres exactly where their analytic depth crosses the plane, in forward
- * (phong) and deferred (ssao) lighting, through drawElements (u16 indices) and drawArrays alike.
+ * (phong) and deferred (ssao) lighting, through drawElements (u16 indices) and drawArrays alike,
+ * with impostors and with grid ray casting (which writes no depth while nothing else needs it).
  */
 import { writeFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
@@ -35,9 +36,9 @@ const yellow = (img: Image, i: number) => img.data[4 * i]! > 120 && img.data[4 *
 test.describe('meshes', () => {
   test.skip(!hasSharedData, '../shared/data is absent: mesh + sphere depth checks on 4E43 skipped');
 
-  test('a plane mesh and the spheres cut each other at the analytic depth (phong and ssao, indexed and not)', async ({ page }) => {
+  for (const renderer of ['impostor', 'grid'] as const) test(`${renderer}: a plane mesh and the spheres cut each other at the analytic depth (phong and ssao, indexed and not)`, async ({ page }) => {
     const id = await structureId('4E43.pdb');
-    await openView(page, { structure: id, assembly: '0', renderer: 'impostor', color: 'element', lighting: 'phong' });
+    await openView(page, { structure: id, assembly: '0', renderer, color: 'element', lighting: 'phong' });
     const first = await canvasImage(page);
     const cam = await pageCamera(page, first);
     const spheres = await serverSpheres(id, '0');
@@ -58,7 +59,7 @@ test.describe('meshes', () => {
         await page.evaluate((m) => window.vizstream.setLighting({ mode: m }), mode);
         const img = await canvasImage(page);
         images.push(img);
-        if (process.env.VIZSTREAM_E2E_SHOTS) writeFileSync(`${process.env.VIZSTREAM_E2E_SHOTS}/mesh-${mode}-${indexed ? 'elements' : 'arrays'}.png`, encodePng(img));
+        if (process.env.VIZSTREAM_E2E_SHOTS) writeFileSync(`${process.env.VIZSTREAM_E2E_SHOTS}/mesh-${renderer}-${mode}-${indexed ? 'elements' : 'arrays'}.png`, encodePng(img));
         let n = 0, agree = 0, planeShown = 0, sphereShown = 0;
         for (let py = 0; py < img.height; py++) {
           for (let px = 0; px < img.width; px++) {
@@ -79,7 +80,7 @@ test.describe('meshes', () => {
         }
         expect(planeShown, 'plane pixels expected').toBeGreaterThan(200);
         expect(sphereShown, 'sphere pixels in front of the plane expected').toBeGreaterThan(200);
-        expect(agree / n, `${mode}, ${indexed ? 'drawElements' : 'drawArrays'}: plane vs sphere in front, per pixel`).toBeGreaterThan(0.95);
+        expect(agree / n, `${renderer}, ${mode}, ${indexed ? 'drawElements' : 'drawArrays'}: plane vs sphere in front, per pixel`).toBeGreaterThan(0.95);
       }
     }
     // drawArrays and drawElements draw the same triangles.

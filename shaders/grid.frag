@@ -2,10 +2,12 @@
 // Ray casting through a uniform grid (Amanatides-Woo traversal) with ray-sphere tests in each
 // non-empty cell. The ray keeps the nearest hit t of every sphere it has tested (after its start)
 // and ends in the first cell whose exit lies at or beyond that t: any sphere hit nearer has its
-// hit point in a cell already visited, and is listed there. The loop tracks only t; the sphere is
-// found again afterwards among the pairs of the cell that gave it (the same test, so the same t),
-// which is cheaper on SwiftShader than carrying the argmin through every test. Lighting as the
-// impostor renderer (world space here, view space there).
+// hit point in a cell already visited, and is listed there. With packed spheres the loop keeps
+// the pair (texel) that gave the nearest t, and the sphere is told apart within that pair
+// afterwards (the same two tests, so the same t): on SwiftShader one select per pair costs less
+// than testing the best cell's pairs again (3J6R assembly 1: ~0.85 of the frame time of doing
+// that). The indirect layout keeps only t per cell and finds the sphere again among the entries
+// of the cell that gave it. Lighting as the impostor renderer (world space here, view space there).
 //
 // Empty-space skipping: an empty cell (count 0) carries in its start field eight 4-bit codes, one
 // per octant of the ray direction (grid-textures.ts): the edge k of a cube of empty cells that
@@ -21,7 +23,8 @@
 // Defines: PERSPECTIVE (otherwise orthographic), PACKED_SPHERES (per-cell sphere lists, two
 // spheres per texel; otherwise per-atom spheres indexed through the atom list), TEX_SHIFT (log2
 // width of the 2D textures, uint literal), DEFERRED (G-buffer outputs, gbuffer.glsl; the normal
-// turned into view space by uViewRotation).
+// turned into view space by uViewRotation), NO_DEPTH (no gl_FragDepth: nothing after this pass
+// reads the depth, and the renderer draws with the depth test off).
 precision highp float;
 precision highp int;
 precision highp usampler3D;
@@ -161,7 +164,11 @@ void main() {
 #endif
   float tStart = tCell;
   float bestT = 1e30;
-  uint bestFirst = 0u, bestEnd = 0u; // the entries (pairs when packed) of the cell that gave bestT
+#ifdef PACKED_SPHERES
+  uint bestPair = 0u; // the texel of the pair that gave bestT
+#else
+  uint bestFirst = 0u, bestEnd = 0u; // the atom-list entries of the cell that gave bestT
+#endif
   for (int i = 0; i < uMaxSteps; ++i) {
     uvec2 sc = texelFetch(uCells, cell, 0).rg;
     // The ray leaves the cube of cells cell .. cell + stp * k at tJump: k = 0 for a non-empty cell
@@ -175,10 +182,11 @@ void main() {
     // sc.x: first texel of this cell's sphere pairs (0 of them when empty); the second sphere of the
     // last pair is padding (radius 0: never hit) when the count is odd.
     uint end = sc.x + (sc.y > 0u ? (sc.y + 1u) >> 1 : 0u);
-    float cellT = 1e30;
     for (uint e = sc.x; e < end; ++e) {
       uvec4 w = texelFetch(uSpheres, texAddr(e), 0);
-      cellT = min(cellT, min(hitPacked(w.xy, qo, d, tStart), hitPacked(w.zw, qo, d, tStart)));
+      float t = min(hitPacked(w.xy, qo, d, tStart), hitPacked(w.zw, qo, d, tStart));
+      bestPair = select(bestPair, e, t < bestT);
+      bestT = min(bestT, t);
     }
 #else
     uint end = sc.x + sc.y;
@@ -187,11 +195,11 @@ void main() {
       uint a = texelFetch(uAtomList, texAddr(e), 0).r;
       cellT = min(cellT, hitT(o, d, texelFetch(uSpheres, texAddr(a), 0), tStart));
     }
-#endif
     bool nearer = cellT < bestT;
     bestT = min(bestT, cellT);
     bestFirst = select(bestFirst, sc.x, nearer);
     bestEnd = select(bestEnd, end, nearer);
+#endif
     ivec3 next = clamp(ivec3(floor(oCell + dCell * tJump)), cell - k, cell + k);
     cell = next + ivec3(firstAxis(tFace)) * (cell + stp * (k + 1) - next);
     // Done: no nearer hit can follow, or the ray leaves the grid.
@@ -199,34 +207,25 @@ void main() {
   }
   if (bestT >= 1e29) discard;
 
-  // The nearest sphere among the entries that gave bestT, with its t.
-  uint bestEntry = 0u; // PACKED_SPHERES: sphere-list entry; otherwise atom index
-  bestT = 1e30;
-  for (uint e = bestFirst; e < bestEnd; ++e) {
 #ifdef PACKED_SPHERES
-    uvec4 w = texelFetch(uSpheres, texAddr(e), 0);
-    float t0 = hitPacked(w.xy, qo, d, tStart);
-    float t1 = hitPacked(w.zw, qo, d, tStart);
-    bestEntry = select(bestEntry, 2u * e, t0 < bestT);
-    bestT = min(bestT, t0);
-    bestEntry = select(bestEntry, 2u * e + 1u, t1 < bestT);
-    bestT = min(bestT, t1);
-#else
-    uint a = texelFetch(uAtomList, texAddr(e), 0).r;
-    float t = hitT(o, d, texelFetch(uSpheres, texAddr(a), 0), tStart);
-    bestEntry = select(bestEntry, a, t < bestT);
-    bestT = min(bestT, t);
-#endif
-  }
-  if (bestT >= 1e29) discard; // not reached: the same tests found it above
-
-#ifdef PACKED_SPHERES
-  uvec4 w = texelFetch(uSpheres, texAddr(bestEntry >> 1), 0);
-  vec4 best = unpackSphere((bestEntry & 1u) == 0u ? w.xy : w.zw);
+  // Which sphere of the pair gave bestT (the nearer of its two, as the loop took their min).
+  uvec4 w = texelFetch(uSpheres, texAddr(bestPair), 0);
+  bool second = hitPacked(w.zw, qo, d, tStart) < hitPacked(w.xy, qo, d, tStart);
+  uint bestEntry = 2u * bestPair + uint(second); // sphere-list entry
+  vec4 best = unpackSphere(second ? w.zw : w.xy);
   uint bestAtom = texelFetch(uAtomList, texAddr(bestEntry), 0).r; // entry -> atom
 #else
-  vec4 best = texelFetch(uSpheres, texAddr(bestEntry), 0);
-  uint bestAtom = bestEntry;
+  // The nearest sphere among the entries that gave bestT, with its t.
+  uint bestAtom = 0u;
+  bestT = 1e30;
+  for (uint e = bestFirst; e < bestEnd; ++e) {
+    uint a = texelFetch(uAtomList, texAddr(e), 0).r;
+    float t = hitT(o, d, texelFetch(uSpheres, texAddr(a), 0), tStart);
+    bestAtom = select(bestAtom, a, t < bestT);
+    bestT = min(bestT, t);
+  }
+  if (bestT >= 1e29) discard; // not reached: the same tests found it above
+  vec4 best = texelFetch(uSpheres, texAddr(bestAtom), 0);
 #endif
   vec3 p = o + bestT * d;
   vec3 n = (p - best.xyz) / best.w;
@@ -236,6 +235,8 @@ void main() {
 #else
   fragColor = vec4(blinnPhong(base, n, -d, uLightDirWorld), 1.0);
 #endif
+#ifndef NO_DEPTH
   vec4 clip = uViewProj * vec4(p, 1.0);
   gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
+#endif
 }

@@ -76,16 +76,18 @@ export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
     gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 12, 0);
     gl.bindVertexArray(null);
     gl.bindBuffer(gl.ARRAY_BUFFER, null);
-    this.program(true, true);
-    this.program(false, true);
+    // A phong frame of spheres alone (no meshes, no overlay) writes no depth.
+    this.program(true, true, false, false);
+    this.program(false, true, false, false);
   }
 
-  private program(perspective: boolean, packed: boolean, deferred = false) {
+  private program(perspective: boolean, packed: boolean, deferred: boolean, depth: boolean) {
     return this.programs.get('grid.vert', gridVert, 'grid.frag', gridFrag, {
       PERSPECTIVE: perspective,
       PACKED_SPHERES: packed,
       TEX_SHIFT: `${this.shift}u`,
       DEFERRED: deferred,
+      NO_DEPTH: !depth,
     });
   }
 
@@ -169,7 +171,11 @@ export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
     const scene = this.scene, grid = this.grid, tex = this.textures;
     if (!scene || !grid || !tex || scene.atomCount === 0) return { atomsDrawn: 0 };
 
-    const p = this.program(view.perspective, tex.packed, this.frame.deferred);
+    // Nothing reads the depth of a frame of spheres alone: the box's back faces give one fragment
+    // per pixel, so the pass then runs without gl_FragDepth and without the depth test (~2 % of a
+    // 3J6R assembly 1 frame).
+    const depth = this.frame.depthNeeded;
+    const p = this.program(view.perspective, tex.packed, this.frame.deferred, depth);
     gl.useProgram(p.program);
     if (this.frame.deferred) {
       const v = view.view;
@@ -221,12 +227,14 @@ export class GridRenderer extends LitSphereRenderer implements SceneRenderer {
     gl.uniform1f(p.u('uRadiusScale'), tex.radiusScale);
     gl.uniform4fv(p.u('uBound'), this.bound);
 
+    if (!depth) gl.disable(gl.DEPTH_TEST);
     gl.enable(gl.CULL_FACE);
     gl.cullFace(gl.FRONT);
     gl.bindVertexArray(this.vao);
     gl.drawArrays(gl.TRIANGLES, 0, 36);
     gl.bindVertexArray(null);
     gl.disable(gl.CULL_FACE);
+    if (!depth) gl.enable(gl.DEPTH_TEST);
     return { atomsDrawn: scene.atomCount };
   }
 

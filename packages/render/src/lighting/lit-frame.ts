@@ -50,6 +50,15 @@ export class LitFrame {
     return this.deferredSupported ? this.settings.mode : 'phong';
   }
 
+  /**
+   * Whether anything after the sphere pass reads this frame's depth (valid between begin and end):
+   * meshes depth-tested against the spheres, an overlay compositing over them, or the deferred
+   * passes. Without any of them a sphere pass may skip writing depth.
+   */
+  get depthNeeded(): boolean {
+    return this.frameDeferred || this.overlay !== null || this.meshes.count > 0;
+  }
+
   /** Whether the current frame writes the G-buffer (valid between begin and end). */
   get deferred(): boolean {
     return this.frameDeferred;
