@@ -5,8 +5,8 @@
 // hit point in a cell already visited, and is listed there. With packed spheres the loop keeps
 // the pair (texel) that gave the nearest t, and the sphere is told apart within that pair
 // afterwards (the same two tests, so the same t): on SwiftShader one select per pair costs less
-// than testing the best cell's pairs again (3J6R assembly 1: ~0.85 of the frame time of doing
-// that). The indirect layout keeps only t per cell and finds the sphere again among the entries
+// than testing the best cell's pairs again (3J6R assembly 1, one page, frames alternating: a
+// median of ~0.87 of the frame time of doing that). The indirect layout keeps only t per cell and finds the sphere again among the entries
 // of the cell that gave it. Lighting as the impostor renderer (world space here, view space there).
 //
 // Empty-space skipping: an empty cell (count 0) carries in its start field eight 4-bit codes, one
