@@ -10,6 +10,7 @@
  * the share of the screen covered is measured on a still of the fitted view next to it.
  */
 import { markPartialDraws } from '../partial-draws.ts';
+import { matchedRunsFor, peerRunName, type MatchedRun } from '../matched-runs.ts';
 import { existsSync, statSync } from 'node:fs';
 import type { BrowserContext, Page } from '@playwright/test';
 import { decodeMolecule } from '@vizstream/codec';
@@ -48,8 +49,8 @@ interface OurRun {
   renderers: Partial<Record<Renderer, FrameRun | { error: string }>>;
   serverGrid: { bytes: number; preprocessMs: number; downloadMs: number; switchMs: number } | null;
   clientGrid: { bytes: number; gridMs: number; downloadMs: number; switchMs: number } | null;
-  /** Our fastest renderer when zoomed in or out to the screen share of the fastest peer run. */
-  matched: { renderer: Renderer; fps: number; frames: number; coverage: number; target: number } | null;
+  /** Our fastest renderer when zoomed in or out to the screen share of the fastest peer run of this repetition (`peer`). */
+  matched: (MatchedRun & { renderer: Renderer; frames: number; target: number }) | null;
 }
 interface PeerRun {
   rep: number; peer: string; variant: string; variantLabel: string; status: 'ok' | 'timeout' | 'crashed' | 'partial';
@@ -124,7 +125,7 @@ async function openViewerLoad(context: BrowserContext, base: string, id: string,
   }
 }
 
-async function measureOurs(ctx: BenchContext, base: string, id: string, d: Dataset, rep: number, res: DatasetResult, ctxPages: Awaited<ReturnType<typeof guardedContext>>, analytic: { spheres: Spheres | null }, images: SectionImage[], matchCoverage: number | null): Promise<OurRun | null> {
+async function measureOurs(ctx: BenchContext, base: string, id: string, d: Dataset, rep: number, res: DatasetResult, ctxPages: Awaited<ReturnType<typeof guardedContext>>, analytic: { spheres: Spheres | null }, images: SectionImage[], match: { coverage: number; peer: string } | null): Promise<OurRun | null> {
   const { config: c } = ctx;
   const params = { structure: id, assembly: d.assembly, renderer: 'impostor', color: 'element', pre: 'server' };
   const tag = `${d.key} rep ${rep + 1}`;
@@ -220,10 +221,10 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
       page = (await openOurs(ctxPages.context, base, params, c.width, c.height, c.loadCapMs)).page;
       await ourStill(page, camera);
     }
-    if (matchCoverage !== null) {
+    if (match !== null) {
       for (const o of own.filter((x) => x.fps >= top / 2)) {
         await ourChange(page, 'renderer', o.k, c.loadCapMs);
-        const m = await matchedSpin(ctx, page, camera, o.k, o.coverage, matchCoverage, tag);
+        const m = await matchedSpin(ctx, page, camera, o.k, o.coverage, match, tag);
         if (m && (!run.matched || m.fps > run.matched.fps)) run.matched = m;
       }
     }
@@ -250,8 +251,9 @@ async function measureOurs(ctx: BenchContext, base: string, id: string, d: Datas
  * rate at that peer's framing, so the ratio is neither flattered by a looser fit nor penalized
  * by a tighter one (on a CPU rasterizer cost follows shaded pixels).
  */
-async function matchedSpin(ctx: BenchContext, page: Page, camera: string, renderer: Renderer, current: number, target: number, tag: string): Promise<OurRun['matched']> {
+async function matchedSpin(ctx: BenchContext, page: Page, camera: string, renderer: Renderer, current: number, match: { coverage: number; peer: string }, tag: string): Promise<OurRun['matched']> {
   const c = ctx.config;
+  const target = match.coverage;
   const cam = OrbitCamera.fromString(camera);
   let share = current;
   for (let i = 0; i < 6 && Math.abs(share / target - 1) > 0.03; i++) {
@@ -261,9 +263,9 @@ async function matchedSpin(ctx: BenchContext, page: Page, camera: string, render
   }
   const spin = await ourSpin(page, { minMs: c.minMs, minFrames: c.minFrames, capMs: c.capMs, dps: c.spinDps });
   if (!Number.isFinite(spin.fps) || spin.frames === 0) ctx.fail(`${tag} ${renderer} matched: no finished frames`);
-  ctx.log(`${tag} ${renderer} at ${(share * 100).toFixed(1)} % covered (fastest peer ${(target * 100).toFixed(1)} %): ${spin.fps.toFixed(2)} fps over ${spin.frames} frames`);
+  ctx.log(`${tag} ${renderer} at ${(share * 100).toFixed(1)} % covered (fastest peer ${match.peer} ${(target * 100).toFixed(1)} %): ${spin.fps.toFixed(2)} fps over ${spin.frames} frames`);
   await ourStill(page, camera);
-  return { renderer, fps: spin.fps, frames: spin.frames, coverage: share, target };
+  return { peer: match.peer, renderer, fps: spin.fps, frames: spin.frames, coverage: share, target };
 }
 
 async function measurePeer(ctx: BenchContext, fileUrl: string, spec: PeerSpec, d: Dataset, rep: number, ctxPages: Awaited<ReturnType<typeof guardedContext>>, images: SectionImage[]): Promise<PeerRun[]> {
@@ -329,7 +331,8 @@ function fig(xs: number[], unit: string): Figure | null {
   return f.n ? f : null;
 }
 
-function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<string, unknown>, images: SectionImage[]): Section {
+/** The section from the measured results (also re-derives one from a perf.json section's `data.datasets`). */
+export function summarize(ctx: Pick<BenchContext, 'config'>, results: DatasetResult[], env: Record<string, unknown>, images: SectionImage[]): Section {
   const c = ctx.config;
   const rows41: Record<string, Cell>[] = [];
   const peerRows: Record<string, Cell>[] = [];
@@ -404,33 +407,43 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
     for (const k of RENDERERS) { const f = fpsBy[k]; if (f && (!bestOurs || f.median > bestOurs.f.median)) bestOurs = { k, f }; }
     const keys = new Map<string, PeerRun[]>();
     for (const p of r.peers) { const key = `${p.peer}\u0000${p.variant}`; if (!keys.has(key)) keys.set(key, []); keys.get(key)!.push(p); }
-    const matchedF = fig(ours.map((o) => o.matched?.fps ?? NaN), 'fps');
-    const matchedCov = median(ours.map((o) => o.matched?.coverage ?? NaN));
-    let bestPeer: { name: string; fps: number; cov: number } | null = null;
-    let bestPeerLoad: { name: string; ms: number } | null = null;
-    peerRows.push({ dataset: d.label, viewer: `vizstream ${bestOurs?.k ?? ''}`, variant: 'best renderer', loadMs: bestLoad?.f ?? null, fps: bestOurs?.f ?? null, coverage: bestOurs ? cov(bestOurs.k) * 100 : null, buffer: `${c.width}×${c.height}`, fpsRatio: null, matchedRatio: null, loadRatio: null, status: 'ok' });
-    const matchedBy = [...new Set(ours.map((o) => o.matched?.renderer).filter((k): k is Renderer => !!k))].join('/');
-    if (matchedF) peerRows.push({ dataset: d.label, viewer: `vizstream ${matchedBy}`, variant: 'framed to the fastest peer\'s coverage', loadMs: null, fps: matchedF, coverage: matchedCov * 100, buffer: `${c.width}×${c.height}`, fpsRatio: null, matchedRatio: null, loadRatio: null, status: 'ok' });
-    for (const [, runs] of keys) {
+    const peerFigures = [...keys.values()].map((runs) => {
       const ok = runs.filter((p) => p.status === 'ok');
       const first = runs[0]!;
-      const name = `${first.peer} ${first.variant}`;
-      const fpsF = fig(ok.map((p) => p.fps!), 'fps');
-      const loadF = fig(ok.filter((p) => p.loadMs !== undefined).map((p) => p.loadMs!), 'ms');
-      const covM = median(ok.map((p) => p.coverage!));
+      return {
+        runs, ok, first, name: peerRunName(first),
+        fpsF: fig(ok.map((p) => p.fps!), 'fps'),
+        loadF: fig(ok.filter((p) => p.loadMs !== undefined).map((p) => p.loadMs!), 'ms'),
+        covM: median(ok.map((p) => p.coverage!)),
+      };
+    });
+    let bestPeer: { name: string; fps: number; cov: number } | null = null;
+    let bestPeerLoad: { name: string; ms: number } | null = null;
+    for (const p of peerFigures) {
+      if (p.fpsF && (!bestPeer || p.fpsF.median > bestPeer.fps)) bestPeer = { name: p.name, fps: p.fpsF.median, cov: p.covM };
+      if (p.loadF && (!bestPeerLoad || p.loadF.median < bestPeerLoad.ms)) bestPeerLoad = { name: p.name, ms: p.loadF.median };
+    }
+    // Framed like a peer: only the repetitions framed like that peer (matched-runs.ts).
+    const matchedFor = (peer: string) => fig(matchedRunsFor(ours, peer).map((m) => m.fps), 'fps');
+    const bestMatched = bestPeer ? matchedRunsFor(ours, bestPeer.name) : [];
+    const matchedF = bestPeer ? matchedFor(bestPeer.name) : null;
+    const matchedCov = median(bestMatched.map((m) => m.coverage));
+    peerRows.push({ dataset: d.label, viewer: `vizstream ${bestOurs?.k ?? ''}`, variant: 'best renderer', loadMs: bestLoad?.f ?? null, fps: bestOurs?.f ?? null, coverage: bestOurs ? cov(bestOurs.k) * 100 : null, buffer: `${c.width}×${c.height}`, fpsRatio: null, matchedRatio: null, loadRatio: null, status: 'ok' });
+    const matchedBy = [...new Set(bestMatched.map((m) => m.renderer))].join('/');
+    if (matchedF) peerRows.push({ dataset: d.label, viewer: `vizstream ${matchedBy}`, variant: `framed to the fastest peer's coverage (${bestMatched.length} of ${ours.length} repetitions framed like ${bestPeer!.name})`, loadMs: null, fps: matchedF, coverage: matchedCov * 100, buffer: `${c.width}×${c.height}`, fpsRatio: null, matchedRatio: null, loadRatio: null, status: 'ok' });
+    for (const { runs, ok, first, name, fpsF, loadF, covM } of peerFigures) {
       const status = ok.length === runs.length ? 'ok' : `${runs.length - ok.length}/${runs.length} ${runs.find((p) => p.status !== 'ok')!.status}`;
+      const matchedHere = matchedFor(name);
       peerRows.push({
         dataset: d.label, viewer: first.peer, variant: first.variantLabel, loadMs: loadF, fps: fpsF, coverage: Number.isFinite(covM) ? covM * 100 : null,
         buffer: ok[0]?.buffer ? ok[0].buffer.join('×') : '–',
         fpsRatio: bestOurs && fpsF ? bestOurs.f.median / fpsF.median : null,
-        matchedRatio: matchedF && fpsF ? matchedF.median / fpsF.median : null,
+        matchedRatio: matchedHere && fpsF ? matchedHere.median / fpsF.median : null,
         loadRatio: bestLoad && loadF ? bestLoad.f.median / loadF.median : null,
         status,
       });
-      add(fpsSeries, `${first.peer} ${first.variant}`, d.atoms, fpsF, d.label);
-      if (first.variant === 'default' || loadF) add(loadSeries, `${first.peer} ${first.variant}`, d.atoms, loadF, d.label);
-      if (fpsF && (!bestPeer || fpsF.median > bestPeer.fps)) bestPeer = { name, fps: fpsF.median, cov: covM };
-      if (loadF && (!bestPeerLoad || loadF.median < bestPeerLoad.ms)) bestPeerLoad = { name, ms: loadF.median };
+      add(fpsSeries, name, d.atoms, fpsF, d.label);
+      if (first.variant === 'default' || loadF) add(loadSeries, name, d.atoms, loadF, d.label);
     }
     const fpsRatio = bestOurs && bestPeer ? bestOurs.f.median / bestPeer.fps : null;
     const matchedRatio = matchedF && bestPeer ? matchedF.median / bestPeer.fps : null;
@@ -481,7 +494,7 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
   };
   const tPeers: Table = {
     id: 'peers', title: 'Peers in the same browser: same file, same canvas, spacefill, each viewer fitted by its own fit',
-    note: 'fps ratio = vizstream best renderer at its own fit ÷ this viewer (> 1: vizstream faster); fps ratio (matched) = vizstream\'s fastest renderer when zoomed in or out to cover the share of the screen the fastest peer covers (every renderer within 2× of our own-fit best is tried) ÷ this viewer (the figure the targets use: same framing, same shaded pixels); load ratio = vizstream\'s fastest first frame (the impostor view on a warm server or the grid view with a client-side grid, from a link; or that grid view requested in a viewer already open) ÷ this viewer\'s load (< 1: vizstream faster). Loads are request to first finished frame with the library already loaded. Covered = share of the screen the fitted structure covers on a still: on a CPU rasterizer cost follows shaded pixels, so compare frame rates at similar coverage. Buffer = the drawing buffer (3Dmol.js upscales to 2× by default). Status partial = the run covered under an eighth of the median share of the peer runs of its repetition (it drew only part of the structure) and is left out of the figures and ratios.',
+    note: 'fps ratio = vizstream best renderer at its own fit ÷ this viewer (> 1: vizstream faster); fps ratio (matched) = vizstream\'s fastest renderer when zoomed in or out to cover the share of the screen the fastest peer run of each repetition covers (every renderer within 2× of our own-fit best is tried) ÷ this viewer, over the repetitions framed like this viewer (blank for the others; the figure the targets use: same framing, same shaded pixels); load ratio = vizstream\'s fastest first frame (the impostor view on a warm server or the grid view with a client-side grid, from a link; or that grid view requested in a viewer already open) ÷ this viewer\'s load (< 1: vizstream faster). Loads are request to first finished frame with the library already loaded. Covered = share of the screen the fitted structure covers on a still: on a CPU rasterizer cost follows shaded pixels, so compare frame rates at similar coverage. Buffer = the drawing buffer (3Dmol.js upscales to 2× by default). Status partial = the run covered under an eighth of the median share of the peer runs of its repetition (it drew only part of the structure) and is left out of the figures and ratios.',
     columns: [{ key: 'dataset', label: 'structure' }, { key: 'viewer', label: 'viewer' }, { key: 'variant', label: 'variant' }, num('loadMs', 'load ms', 0), num('fps', 'fps', 2), num('coverage', 'covered %', 1), { key: 'buffer', label: 'buffer' }, num('fpsRatio', 'fps ratio', 2), num('matchedRatio', 'fps ratio (matched)', 2), num('loadRatio', 'load ratio', 2), { key: 'status', label: 'status' }],
     rows: peerRows,
   };
@@ -544,9 +557,9 @@ const suite: BenchSuite = {
             // (zoomed in or out to its share of the screen): the ratio the targets use.
             const peerRuns = r.peers.filter((p) => p.rep === rep && p.status === 'ok' && Number.isFinite(p.fps) && Number.isFinite(p.coverage));
             const fastest = peerRuns.reduce<PeerRun | null>((a, p) => (!a || p.fps! > a.fps! ? p : a), null);
-            const matchCoverage = fastest ? fastest.coverage! : null;
+            const match = fastest ? { coverage: fastest.coverage!, peer: peerRunName(fastest) } : null;
             try {
-              const run = await measureOurs(ctx, server.url, id, d, rep, r, pages, analytic.get(d.key)!, images, matchCoverage);
+              const run = await measureOurs(ctx, server.url, id, d, rep, r, pages, analytic.get(d.key)!, images, match);
               if (run) r.ours.push(run);
               if (rep === 0) r.gridDims = r.unavailable.grid ? null : await gridDims(server.url, id, d.assembly);
             } catch (e) {
