@@ -331,8 +331,7 @@ function fig(xs: number[], unit: string): Figure | null {
   return f.n ? f : null;
 }
 
-/** The section from the measured results (also re-derives one from a perf.json section's `data.datasets`). */
-export function summarize(ctx: Pick<BenchContext, 'config'>, results: DatasetResult[], env: Record<string, unknown>, images: SectionImage[]): Section {
+function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<string, unknown>, images: SectionImage[]): Section {
   const c = ctx.config;
   const rows41: Record<string, Cell>[] = [];
   const peerRows: Record<string, Cell>[] = [];
