@@ -6,8 +6,9 @@
 // the pair (texel) that gave the nearest t, and the sphere is told apart within that pair
 // afterwards (the same two tests, so the same t): on SwiftShader one select per pair costs less
 // than testing the best cell's pairs again (3J6R assembly 1, one page, frames alternating: a
-// median of ~0.87 of the frame time of doing that). The indirect layout keeps only t per cell and finds the sphere again among the entries
-// of the cell that gave it. Lighting as the impostor renderer (world space here, view space there).
+// median of ~0.87 of the frame time of doing that). The indirect layout keeps only t per cell
+// and finds the sphere again among the entries of the cell that gave it. Lighting as the impostor
+// renderer (world space here, view space there).
 //
 // Empty-space skipping: an empty cell (count 0) carries in its start field eight 4-bit codes, one
 // per octant of the ray direction (grid-textures.ts): the edge k of a cube of empty cells that

@@ -425,7 +425,7 @@ function summarize(ctx: BenchContext, results: DatasetResult[], env: Record<stri
     // Framed like a peer: only the repetitions framed like that peer (matched-runs.ts).
     const matchedFor = (peer: string) => fig(matchedRunsFor(ours, peer).map((m) => m.fps), 'fps');
     const bestMatched = bestPeer ? matchedRunsFor(ours, bestPeer.name) : [];
-    const matchedF = bestPeer ? matchedFor(bestPeer.name) : null;
+    const matchedF = fig(bestMatched.map((m) => m.fps), 'fps');
     const matchedCov = median(bestMatched.map((m) => m.coverage));
     peerRows.push({ dataset: d.label, viewer: `vizstream ${bestOurs?.k ?? ''}`, variant: 'best renderer', loadMs: bestLoad?.f ?? null, fps: bestOurs?.f ?? null, coverage: bestOurs ? cov(bestOurs.k) * 100 : null, buffer: `${c.width}×${c.height}`, fpsRatio: null, matchedRatio: null, loadRatio: null, status: 'ok' });
     const matchedBy = [...new Set(bestMatched.map((m) => m.renderer))].join('/');
